@@ -1,0 +1,1 @@
+//! Implicit time integration (being written).

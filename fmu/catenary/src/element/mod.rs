@@ -1,0 +1,1 @@
+//! ANCF element kernels (being written).
