@@ -1,1 +1,30 @@
-//! (skeleton; being written)
+//! Generic FMI 2.0 + FMI 3.0 co-simulation export layer.
+//!
+//! A physics crate implements [`Model`] (a variable table plus get/set, initialise, step and
+//! state snapshot) in its `src/fmu.rs` and ends that file with `fmi_export::export_fmu!(MyModel);`.
+//! The macro emits, into the crate's cdylib, all 34 `fmi2*` functions (common + co-simulation) and
+//! all 75 `fmi3*` functions over one generic instance type, so the same library is packaged as an
+//! FMI 2.0 and an FMI 3.0 FMU.
+//!
+//! What the glue does, so models do not have to:
+//! - the FMI state machine as one table ([`state_machine::allowed`]); a call in the wrong state
+//!   returns Error and logs why;
+//! - `catch_unwind` on every entry point (a panic becomes `Fatal`), NULL checks, `nValues` checks,
+//!   type / value-reference / min-max / finiteness checks against the variable table;
+//! - token check in instantiate, communication-point and stop-time checks in `doStep`;
+//! - logging per FMI 2 (pre-formatted, `%` escaped, environment passed back) and FMI 3 (silent
+//!   when logging is off);
+//! - FMU state get/set/free/serialise/deserialise (serde of [`Model::State`]);
+//! - both `modelDescription.xml` files ([`description`]) and the token ([`token`]) from the table.
+//!
+//! No global state: every instance owns its model, logger and buffers.
+#![warn(missing_docs)]
+
+mod model;
+mod variable;
+
+pub use model::{Model, ModelError, StepOutcome};
+pub use variable::{
+    Causality, DefaultExperiment, DisplayUnit, Initial, Start, TIME_VALUE_REFERENCE, Unit,
+    ValueReference, Variability, Variable, VariableType,
+};
