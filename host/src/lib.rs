@@ -1,0 +1,9 @@
+//! contactline host library: the FMU importer, co-simulation masters, scenarios, post-processing
+//! and reports behind the `contactline` binary.
+//!
+//! Entry points, in the order a run uses them: [`scenario::Scenario`] (what to run),
+//! [`fmi::Fmu`] / [`fmi::FmuInstance`] (load and drive FMUs), [`master`] (couple them in time),
+//! [`stats`] (filters, EN 50318 statistics, EN 50367 verdicts), [`report`] (files in `--out`).
+#![warn(missing_docs)]
+
+pub mod stats;

@@ -1,0 +1,21 @@
+//! Post-processing of contact-force time series: zero-phase filters, band statistics,
+//! EN 50318 statistics per pantograph and EN 50367 verdicts.
+//!
+//! The entry point is [`contact::ContactStatistics::compute`]; it filters the whole record with
+//! the chosen [`band::FilterKind`] first and only then cuts the analysis window, so filter edge
+//! transients stay outside the statistics. [`en50367::assess`] turns the statistics into verdicts.
+//!
+//! Conventions (stated in every report):
+//! - σ is the **population** standard deviation (divide by N) over the analysis window;
+//! - band 0–f is a low-pass at f, band f₁–f₂ is a high-pass at f₁ followed by a low-pass at f₂;
+//! - loss of contact is counted on the **unfiltered** force (F ≤ 0), filtering would smear zeros.
+
+pub mod band;
+pub mod brickwall;
+pub mod butterworth;
+pub mod contact;
+pub mod en50367;
+pub mod spectrum;
+
+#[cfg(test)]
+mod tests;
