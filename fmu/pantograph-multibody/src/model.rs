@@ -1,0 +1,199 @@
+//! The time-stepped pantograph: state, step, outputs.
+//!
+//! The entry point is [`MultibodyPantograph::try_new`], then [`MultibodyPantograph::step`] once
+//! per communication step with the contact force held over the step. `step` runs:
+//! (1) input check, (2) RK4 sub-steps of the Lagrange equations (`equations`), (3) state check,
+//! (4) commit. A failed step leaves the state untouched.
+
+use serde::{Deserialize, Serialize};
+use thiserror::Error;
+
+use crate::equations::{PantographState, accelerations, total_energy};
+use crate::integrator::{rk4_step, substep_count};
+use crate::kinematics::ClosureError;
+use crate::linearisation::{Linearisation, LumpedEquivalent};
+use crate::parameters::{PantographParameters, ParameterError};
+use crate::statics::{StaticError, StaticSetup};
+
+/// The model cannot be built.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum ModelError {
+    /// A parameter is out of range.
+    #[error(transparent)]
+    Parameter(#[from] ParameterError),
+    /// The static set-up failed.
+    #[error(transparent)]
+    Static(#[from] StaticError),
+}
+
+/// A step could not be taken; the state is unchanged.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum StepError {
+    /// The contact force is NaN or infinite.
+    #[error("contact force {0} N is not finite")]
+    NonFiniteInput(f64),
+    /// The step size is not positive and finite.
+    #[error("step size {0} s is not positive and finite")]
+    InvalidStepSize(f64),
+    /// The frame left its assembly range (collapsed or over-extended).
+    #[error("frame left its assembly range: {0}")]
+    Closure(#[from] ClosureError),
+    /// The state became non-finite.
+    #[error("state became non-finite at t = {time} s")]
+    NonFiniteState {
+        /// Model time at the end of the failed step (s).
+        time: f64,
+    },
+}
+
+/// What persists between steps (the FMU state).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Snapshot {
+    /// Generalised coordinates and velocities.
+    pub state: PantographState,
+    /// Model time (s).
+    pub time: f64,
+}
+
+/// The multibody pantograph (four-bar frame + head), started in static equilibrium at the
+/// working height under the contact force `equilibrium_contact_force()`.
+///
+/// ```
+/// use pantograph_multibody::{MultibodyPantograph, PantographParameters};
+/// let mut pantograph = MultibodyPantograph::try_new(PantographParameters::default()).unwrap();
+/// let held = pantograph.parameters().equilibrium_contact_force();
+/// pantograph.step(5e-4, held).unwrap();
+/// assert!(pantograph.head_position().abs() < 1e-12);
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct MultibodyPantograph {
+    parameters: PantographParameters,
+    setup: StaticSetup,
+    snapshot: Snapshot,
+}
+
+impl MultibodyPantograph {
+    /// Validates the parameters, makes the static set-up and starts at rest in it.
+    ///
+    /// # Errors
+    /// [`ModelError`] naming the bad parameter or why the set-up failed.
+    pub fn try_new(parameters: PantographParameters) -> Result<Self, ModelError> {
+        parameters.validate()?;
+        let setup = StaticSetup::try_new(&parameters)?;
+        Ok(Self {
+            snapshot: Snapshot {
+                state: setup.equilibrium,
+                time: 0.0,
+            },
+            parameters,
+            setup,
+        })
+    }
+
+    /// Advances by `dt` with the contact force held (N, positive pushes the head down).
+    ///
+    /// # Errors
+    /// [`StepError`]; the state is unchanged when it fails.
+    pub fn step(&mut self, dt: f64, contact_force: f64) -> Result<(), StepError> {
+        if !contact_force.is_finite() {
+            return Err(StepError::NonFiniteInput(contact_force));
+        }
+        if !(dt > 0.0 && dt.is_finite()) {
+            return Err(StepError::InvalidStepSize(dt));
+        }
+        let n = substep_count(dt, self.parameters.max_internal_step);
+        let h = dt / n as f64;
+        let (p, preload) = (&self.parameters, &self.setup.preload);
+        let rate = |x: &[f64; 4]| {
+            let (alpha_acc, head_acc) =
+                accelerations(p, preload, &PantographState::from_array(*x), contact_force)?;
+            Ok::<_, ClosureError>([x[2], x[3], alpha_acc, head_acc])
+        };
+        let mut x = self.snapshot.state.to_array();
+        for _ in 0..n {
+            x = rk4_step(rate, &x, h)?;
+        }
+        let time = self.snapshot.time + dt;
+        if x.iter().any(|v| !v.is_finite()) {
+            return Err(StepError::NonFiniteState { time });
+        }
+        self.snapshot = Snapshot {
+            state: PantographState::from_array(x),
+            time,
+        };
+        Ok(())
+    }
+
+    /// Head displacement from the initial static position, up positive (m).
+    pub fn head_position(&self) -> f64 {
+        self.snapshot.state.head_height - self.setup.equilibrium.head_height
+    }
+
+    /// Head velocity (m/s).
+    pub fn head_velocity(&self) -> f64 {
+        self.snapshot.state.head_rate
+    }
+
+    /// Rising angle α (rad).
+    pub fn frame_angle(&self) -> f64 {
+        self.snapshot.state.alpha
+    }
+
+    /// Model time (s).
+    pub fn time(&self) -> f64 {
+        self.snapshot.time
+    }
+
+    /// The parameters in use.
+    pub fn parameters(&self) -> &PantographParameters {
+        &self.parameters
+    }
+
+    /// Working angle, $M_0$, $h_0$ and the equilibrium state.
+    pub fn setup(&self) -> &StaticSetup {
+        &self.setup
+    }
+
+    /// The persistent state (for FMU get/set state).
+    pub fn snapshot(&self) -> Snapshot {
+        self.snapshot
+    }
+
+    /// Restores a state taken by [`Self::snapshot`].
+    pub fn restore(&mut self, snapshot: Snapshot) {
+        self.snapshot = snapshot;
+    }
+
+    /// Energy including the potentials of the held loads (J); see `equations::total_energy`.
+    ///
+    /// # Errors
+    /// [`ClosureError`] outside the assembly range.
+    pub fn energy(&self, contact_force: f64) -> Result<f64, ClosureError> {
+        total_energy(
+            &self.parameters,
+            &self.setup.preload,
+            &self.snapshot.state,
+            contact_force,
+        )
+    }
+
+    /// Linearisation about the static equilibrium at the working height.
+    ///
+    /// # Errors
+    /// [`ClosureError`] (cannot happen for a model built by `try_new`).
+    pub fn linearisation(&self) -> Result<Linearisation, ClosureError> {
+        Linearisation::try_at(
+            &self.parameters,
+            &self.setup.preload,
+            &self.setup.equilibrium,
+        )
+    }
+
+    /// Equivalent lumped parameters at the working height.
+    ///
+    /// # Errors
+    /// [`ClosureError`] (cannot happen for a model built by `try_new`).
+    pub fn lumped_equivalent(&self) -> Result<LumpedEquivalent, ClosureError> {
+        Ok(self.linearisation()?.lumped_equivalent(&self.parameters))
+    }
+}
