@@ -1,0 +1,284 @@
+//! Shared kernels of the 12-coordinate ANCF elements ([`super::AncfBeam`], [`super::AncfCable`]).
+//!
+//! Every energy density here depends on the slope $a = r'$ and the second derivative
+//! $b = r''$ at one material point; both are linear in the element coordinates
+//! ($a = \sum_k S'_k e_k$, $b = \sum_k S''_k e_k$), so the element force and tangent are the
+//! pull-back of the point gradient and Hessian with the Hermite weights:
+//! $Q_k = \sum_{gp} w\,l_0\,(S'_k g_a + S''_k g_b)$ and the same for the 3×3 Hessian blocks.
+//!
+//! Axial: engineering strain $\varepsilon = \|a\| - 1$, energy density $\tfrac12 N(\varepsilon)\varepsilon$
+//! for a linear law (generally $\int N\,d\varepsilon$). Bending: $\tfrac12 EI \kappa^2$ with
+//! $\kappa^2 = \|a \times b\|^2 / \|a\|^6 = (hp - c^2)/h^3$, $h = a\cdot a$, $p = b\cdot b$, $c = a\cdot b$:
+//! a rational function of $(a, b)$, smooth at zero curvature, so the tangent is exact and
+//! regular for straight elements (no $\|a\times b\|$ in a denominator).
+
+use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
+
+use super::quadrature::{AXIAL_RULE, BENDING_RULE};
+use super::shape::{DX_L0_POWER, DXX_L0_POWER, combine, hermite_dx, hermite_dxx};
+
+/// 12-vector of ANCF element coordinates or forces.
+pub type Vector12 = SVector<f64, 12>;
+/// 12×12 ANCF element matrix.
+pub type Matrix12 = SMatrix<f64, 12, 12>;
+
+/// Constitutive law of the axial force as a function of engineering strain.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum AxialLaw {
+    /// $N = EA\,\varepsilon$ in tension and compression.
+    Linear { ea: f64 },
+    /// $N = EA\,\varepsilon$ for $\varepsilon > 0$, $N = r\,EA\,\varepsilon$ for $\varepsilon \le 0$.
+    TensionOnly { ea: f64, compression_ratio: f64 },
+}
+
+impl AxialLaw {
+    /// Axial stiffness $dN/d\varepsilon$ at strain `strain`.
+    fn stiffness(self, strain: f64) -> f64 {
+        match self {
+            AxialLaw::Linear { ea } => ea,
+            AxialLaw::TensionOnly {
+                ea,
+                compression_ratio,
+            } => {
+                if strain > 0.0 {
+                    ea
+                } else {
+                    compression_ratio * ea
+                }
+            }
+        }
+    }
+    /// Axial force $N(\varepsilon)$ (N, tension positive).
+    pub(crate) fn force(self, strain: f64) -> f64 {
+        self.stiffness(strain) * strain
+    }
+    /// Energy density per unit unstrained length $\int_0^\varepsilon N\,d\varepsilon$ (J/m).
+    fn energy(self, strain: f64) -> f64 {
+        0.5 * self.stiffness(strain) * strain * strain
+    }
+}
+
+/// Consistent mass matrix $\rho A \int_0^{l_0} S^\top S\,dx$ (exact, closed form).
+pub(crate) fn consistent_mass(rho_a: f64, l0: f64) -> Matrix12 {
+    let l = l0;
+    let c = [
+        [13.0 / 35.0, 11.0 * l / 210.0, 9.0 / 70.0, -13.0 * l / 420.0],
+        [
+            11.0 * l / 210.0,
+            l * l / 105.0,
+            13.0 * l / 420.0,
+            -l * l / 140.0,
+        ],
+        [9.0 / 70.0, 13.0 * l / 420.0, 13.0 / 35.0, -11.0 * l / 210.0],
+        [
+            -13.0 * l / 420.0,
+            -l * l / 140.0,
+            -11.0 * l / 210.0,
+            l * l / 105.0,
+        ],
+    ];
+    let mut m = Matrix12::zeros();
+    for (i, row) in c.iter().enumerate() {
+        for (j, cij) in row.iter().enumerate() {
+            for d in 0..3 {
+                m[(3 * i + d, 3 * j + d)] = rho_a * l * cij;
+            }
+        }
+    }
+    m
+}
+
+/// Consistent gravity load $\rho A \int S^\top (-g\,e_z)\,dx$ for gravity `g` (m/s², > 0, along −z).
+pub(crate) fn gravity(rho_a: f64, l0: f64, g: f64) -> Vector12 {
+    let w = rho_a * l0 * g;
+    let mut q = Vector12::zeros();
+    q[2] = -0.5 * w;
+    q[5] = -w * l0 / 12.0;
+    q[8] = -0.5 * w;
+    q[11] = w * l0 / 12.0;
+    q
+}
+
+/// $\partial/\partial l_0$ of [`gravity`].
+pub(crate) fn d_gravity_d_l0(rho_a: f64, l0: f64, g: f64) -> Vector12 {
+    let w = rho_a * g;
+    let mut q = Vector12::zeros();
+    q[2] = -0.5 * w;
+    q[5] = -w * l0 / 6.0;
+    q[8] = -0.5 * w;
+    q[11] = w * l0 / 6.0;
+    q
+}
+
+/// Engineering strain $\|r'\| - 1$ at $\xi$.
+pub(crate) fn strain_at(e: &Vector12, xi: f64, l0: f64) -> f64 {
+    combine(&hermite_dx(xi, l0), e).norm() - 1.0
+}
+
+/// Point gradient and Hessian of the axial energy density with respect to the slope $a$.
+fn axial_point(law: AxialLaw, a: &Vector3<f64>) -> (f64, Vector3<f64>, Matrix3<f64>) {
+    let norm = a.norm();
+    let strain = norm - 1.0;
+    let n = law.force(strain);
+    let k = law.stiffness(strain);
+    let t = a / norm;
+    let grad = n * t;
+    // d(N t)/da = k t t^T + N (I - t t^T)/|a|
+    let tt = t * t.transpose();
+    let hess = k * tt + (n / norm) * (Matrix3::identity() - tt);
+    (law.energy(strain), grad, hess)
+}
+
+/// Gradient $(g_a, g_b)$ and Hessian blocks of $\tfrac12 EI \kappa^2$ at one point.
+struct BendingPoint {
+    energy: f64,
+    grad_a: Vector3<f64>,
+    grad_b: Vector3<f64>,
+    h_aa: Matrix3<f64>,
+    /// $\partial^2\psi / \partial a\,\partial b$ (rows $a$, columns $b$).
+    h_ab: Matrix3<f64>,
+    h_bb: Matrix3<f64>,
+}
+
+fn bending_point(ei: f64, a: &Vector3<f64>, b: &Vector3<f64>) -> BendingPoint {
+    let h = a.dot(a);
+    let p = b.dot(b);
+    let c = a.dot(b);
+    let f = h * p - c * c; // |a x b|^2
+    let w = h.powi(-3);
+    let id = Matrix3::identity();
+    let fa = 2.0 * p * a - 2.0 * c * b;
+    let fb = 2.0 * h * b - 2.0 * c * a;
+    let f_aa = 2.0 * p * id - 2.0 * b * b.transpose();
+    let f_bb = 2.0 * h * id - 2.0 * a * a.transpose();
+    let f_ab = 4.0 * a * b.transpose() - 2.0 * b * a.transpose() - 2.0 * c * id;
+    let wa = -6.0 * h.powi(-4) * a;
+    let w_aa = -6.0 * h.powi(-4) * id + 48.0 * h.powi(-5) * a * a.transpose();
+    let s = 0.5 * ei;
+    BendingPoint {
+        energy: s * f * w,
+        grad_a: s * (w * fa + f * wa),
+        grad_b: s * (w * fb),
+        h_aa: s * (w * f_aa + fa * wa.transpose() + wa * fa.transpose() + f * w_aa),
+        h_ab: s * (w * f_ab + wa * fb.transpose()),
+        h_bb: s * (w * f_bb),
+    }
+}
+
+/// What to evaluate in [`evaluate`].
+#[derive(Clone, Copy, PartialEq, Eq)]
+pub(crate) enum Want {
+    Force,
+    ForceAndTangent,
+    DForceDL0,
+}
+
+/// Result of [`evaluate`]; fields not asked for stay zero.
+pub(crate) struct Evaluation {
+    pub energy: f64,
+    pub force: Vector12,
+    pub tangent: Matrix12,
+    pub d_force_d_l0: Vector12,
+}
+
+fn add_block(m: &mut Matrix12, i: usize, j: usize, block: &Matrix3<f64>) {
+    let mut view = m.fixed_view_mut::<3, 3>(3 * i, 3 * j);
+    view += block;
+}
+
+fn add_vec(v: &mut Vector12, i: usize, x: &Vector3<f64>) {
+    let mut view = v.fixed_rows_mut::<3>(3 * i);
+    view += x;
+}
+
+/// Integrates the axial and bending energies of one element.
+// `k`, `m` index the four nodal blocks and several parallel weight arrays at once.
+#[allow(clippy::needless_range_loop)]
+pub(crate) fn evaluate(law: AxialLaw, ei: f64, l0: f64, e: &Vector12, want: Want) -> Evaluation {
+    let mut out = Evaluation {
+        energy: 0.0,
+        force: Vector12::zeros(),
+        tangent: Matrix12::zeros(),
+        d_force_d_l0: Vector12::zeros(),
+    };
+    for &(xi, weight) in AXIAL_RULE {
+        let s1 = hermite_dx(xi, l0);
+        let a = combine(&s1, e);
+        let (energy, grad, hess) = axial_point(law, &a);
+        let wl = weight * l0;
+        out.energy += wl * energy;
+        for k in 0..4 {
+            add_vec(&mut out.force, k, &(wl * s1[k] * grad));
+        }
+        match want {
+            Want::Force => {}
+            Want::ForceAndTangent => {
+                for k in 0..4 {
+                    for m in 0..4 {
+                        add_block(&mut out.tangent, k, m, &(wl * s1[k] * s1[m] * hess));
+                    }
+                }
+            }
+            Want::DForceDL0 => {
+                let ds1: [f64; 4] = std::array::from_fn(|k| -DX_L0_POWER[k] * s1[k] / l0);
+                let da = combine(&ds1, e);
+                let dgrad = hess * da;
+                for k in 0..4 {
+                    let term = weight * s1[k] * grad + wl * (ds1[k] * grad + s1[k] * dgrad);
+                    add_vec(&mut out.d_force_d_l0, k, &term);
+                }
+            }
+        }
+    }
+    if ei == 0.0 {
+        return out;
+    }
+    for &(xi, weight) in BENDING_RULE {
+        let s1 = hermite_dx(xi, l0);
+        let s2 = hermite_dxx(xi, l0);
+        let a = combine(&s1, e);
+        let b = combine(&s2, e);
+        let bp = bending_point(ei, &a, &b);
+        let wl = weight * l0;
+        out.energy += wl * bp.energy;
+        for k in 0..4 {
+            add_vec(
+                &mut out.force,
+                k,
+                &(wl * (s1[k] * bp.grad_a + s2[k] * bp.grad_b)),
+            );
+        }
+        match want {
+            Want::Force => {}
+            Want::ForceAndTangent => {
+                let h_ba = bp.h_ab.transpose();
+                for k in 0..4 {
+                    for m in 0..4 {
+                        let block = s1[k] * s1[m] * bp.h_aa
+                            + s1[k] * s2[m] * bp.h_ab
+                            + s2[k] * s1[m] * h_ba
+                            + s2[k] * s2[m] * bp.h_bb;
+                        add_block(&mut out.tangent, k, m, &(wl * block));
+                    }
+                }
+            }
+            Want::DForceDL0 => {
+                let ds1: [f64; 4] = std::array::from_fn(|k| -DX_L0_POWER[k] * s1[k] / l0);
+                let ds2: [f64; 4] = std::array::from_fn(|k| -DXX_L0_POWER[k] * s2[k] / l0);
+                let da = combine(&ds1, e);
+                let db = combine(&ds2, e);
+                let dga = bp.h_aa * da + bp.h_ab * db;
+                let dgb = bp.h_ab.transpose() * da + bp.h_bb * db;
+                for k in 0..4 {
+                    let term = weight * (s1[k] * bp.grad_a + s2[k] * bp.grad_b)
+                        + wl * (ds1[k] * bp.grad_a
+                            + ds2[k] * bp.grad_b
+                            + s1[k] * dga
+                            + s2[k] * dgb);
+                    add_vec(&mut out.d_force_d_l0, k, &term);
+                }
+            }
+        }
+    }
+    out
+}

@@ -1,0 +1,138 @@
+//! ANCF cable for droppers: tension-only axial force, a small bending stiffness.
+
+use super::ancf::{self, AxialLaw, Matrix12, Vector12, Want};
+use super::quadrature::AXIAL_RULE;
+use super::{ElementError, Section, validate_length};
+
+/// Tension state of a cable, from the sign of the strain at its axial Gauss points.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum CableStatus {
+    /// Strain positive at every axial Gauss point.
+    Taut,
+    /// Strain non-positive at every axial Gauss point: no axial force at all.
+    Slack,
+    /// Some points in tension, some not (a bent, partly slack cable).
+    Partial,
+}
+
+/// The [`super::AncfBeam`] element with $N = EA\max(\varepsilon, 0)$ (plus an optional
+/// residual compression stiffness), for droppers.
+///
+/// `section.ei` should be small (it only keeps the slope coordinates regular; a value
+/// of order $10^{-3}$–$10^{-1}$ N·m² is typical for a dropper). A straight slack cable
+/// still has one singular mode (slopes scaled along its own axis); dynamics is regular
+/// through the mass matrix, a static solve may want `compression_ratio` > 0.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct AncfCable {
+    /// Section properties ($EA$ in tension, small $EI$, $\rho A$ per unstrained length).
+    pub section: Section,
+    /// Unstrained length $l_0$ (m, > 0).
+    pub l0: f64,
+    /// Compression stiffness as a fraction of $EA$ (default 0 = purely tension-only, range [0, 1]).
+    pub compression_ratio: f64,
+}
+
+impl AncfCable {
+    /// A tension-only cable of unstrained length `l0` (m), `compression_ratio` = 0.
+    ///
+    /// # Errors
+    /// As [`super::AncfBeam::try_new`].
+    pub fn try_new(section: Section, l0: f64) -> Result<Self, ElementError> {
+        section.validate()?;
+        validate_length(l0)?;
+        Ok(Self {
+            section,
+            l0,
+            compression_ratio: 0.0,
+        })
+    }
+
+    /// The same cable with a residual compression stiffness `ratio`·EA.
+    ///
+    /// # Errors
+    /// [`ElementError::CompressionRatio`] unless `ratio` is in [0, 1].
+    pub fn with_compression_ratio(mut self, ratio: f64) -> Result<Self, ElementError> {
+        if !(0.0..=1.0).contains(&ratio) {
+            return Err(ElementError::CompressionRatio(ratio));
+        }
+        self.compression_ratio = ratio;
+        Ok(self)
+    }
+
+    fn law(&self) -> AxialLaw {
+        AxialLaw::TensionOnly {
+            ea: self.section.ea,
+            compression_ratio: self.compression_ratio,
+        }
+    }
+
+    /// Constant consistent mass matrix, exact.
+    pub fn mass_matrix(&self) -> Matrix12 {
+        ancf::consistent_mass(self.section.rho_a, self.l0)
+    }
+
+    /// Consistent gravity load (N) for gravity `g` (m/s², positive, along −z).
+    pub fn gravity_force(&self, g: f64) -> Vector12 {
+        ancf::gravity(self.section.rho_a, self.l0, g)
+    }
+
+    /// $\partial/\partial l_0$ of [`Self::gravity_force`].
+    pub fn d_gravity_force_d_l0(&self, g: f64) -> Vector12 {
+        ancf::d_gravity_d_l0(self.section.rho_a, self.l0, g)
+    }
+
+    /// Strain energy (J).
+    pub fn strain_energy(&self, e: &Vector12) -> f64 {
+        ancf::evaluate(self.law(), self.section.ei, self.l0, e, Want::Force).energy
+    }
+
+    /// Generalised internal force $\partial U/\partial e$.
+    pub fn internal_force(&self, e: &Vector12) -> Vector12 {
+        ancf::evaluate(self.law(), self.section.ei, self.l0, e, Want::Force).force
+    }
+
+    /// Internal force and consistent tangent (the axial part vanishes where slack).
+    pub fn internal_force_and_tangent(&self, e: &Vector12) -> (Vector12, Matrix12) {
+        let ev = ancf::evaluate(
+            self.law(),
+            self.section.ei,
+            self.l0,
+            e,
+            Want::ForceAndTangent,
+        );
+        (ev.force, ev.tangent)
+    }
+
+    /// Axial force $EA\max(\varepsilon, 0)$ (N; $r\,EA\,\varepsilon$ in compression if
+    /// `compression_ratio` $r > 0$), engineering strain as in [`super::AncfBeam::axial_force`].
+    pub fn axial_force(&self, e: &Vector12, xi: f64) -> f64 {
+        self.law().force(ancf::strain_at(e, xi, self.l0))
+    }
+
+    /// $\partial Q / \partial l_0$ at fixed $e$ (zero axial part where slack).
+    pub fn d_internal_force_d_l0(&self, e: &Vector12) -> Vector12 {
+        ancf::evaluate(self.law(), self.section.ei, self.l0, e, Want::DForceDL0).d_force_d_l0
+    }
+
+    /// Bit `i` set when axial Gauss point `i` is in tension: the exact active set of the
+    /// tangent (a change of this mask is a change of the tangent's axial part).
+    pub fn taut_mask(&self, e: &Vector12) -> u8 {
+        AXIAL_RULE
+            .iter()
+            .enumerate()
+            .filter(|(_, (xi, _))| ancf::strain_at(e, *xi, self.l0) > 0.0)
+            .fold(0u8, |mask, (i, _)| mask | (1 << i))
+    }
+
+    /// Taut, slack or partly slack, from [`Self::taut_mask`].
+    pub fn status(&self, e: &Vector12) -> CableStatus {
+        let mask = self.taut_mask(e);
+        if mask == 0 {
+            CableStatus::Slack
+        } else if mask == (1u8 << AXIAL_RULE.len()) - 1 {
+            CableStatus::Taut
+        } else {
+            CableStatus::Partial
+        }
+    }
+}
