@@ -1,4 +1,12 @@
-//! Nonlinear ANCF finite-element catenary (skeleton; modules are being written).
+//! Nonlinear ANCF finite-element catenary.
+//!
+//! Modules form a ladder, each using only those above it:
+//! [`line`] (line files) → [`mesh`] (nodes, unknowns) → [`element`] (kernels) →
+//! [`assembly`] (global residual, tangent, mass) → [`linalg`] (sparse solves,
+//! eigenvalues) → [`statics`] / [`formfind`] / [`dynamics`].
+#![warn(missing_docs)]
 
 pub mod dynamics;
 pub mod element;
+pub mod line;
+pub mod mesh;

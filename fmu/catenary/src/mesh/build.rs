@@ -1,0 +1,452 @@
+//! Meshing a validated [`Line`]: wires into ANCF elements with nodes at every support,
+//! dropper and clamp, droppers as cables, steady arms as trusses, supports as springs;
+//! then unknowns numbered along x, interleaving the wires, so the matrix stays banded.
+
+use super::ids::{CoordId, Dof, ElementId, NodeId};
+use super::model::*;
+use crate::element::Section as ElementSection;
+use crate::line::{Anchor, Line, Section, Wire as WireSpec};
+use nalgebra::Vector3;
+
+/// Bending stiffness given to dropper cables (N m²): it only keeps their slope
+/// coordinates regular (see [`crate::element::AncfCable`]); 1e-2 N m² bends a 1 m dropper
+/// by a negligible ~1e-2 N/m laterally.
+pub const DROPPER_BENDING_STIFFNESS: f64 = 1.0e-2;
+
+/// Meshing failed.
+#[derive(Debug, thiserror::Error)]
+pub enum MeshError {
+    /// A line feature the mesher does not handle.
+    #[error("{origin}: section `{section}`: {what} is not supported by the mesher yet")]
+    Unsupported {
+        /// Line origin.
+        origin: String,
+        /// Section name.
+        section: String,
+        /// The feature.
+        what: &'static str,
+    },
+}
+
+#[derive(Clone)]
+struct NodeDraft {
+    x: f64,
+    /// Order among nodes of the same x (contact wire first, then dropper ends, messenger).
+    rank: u8,
+    position: Vector3<f64>,
+    slope: Vector3<f64>,
+    shares_position_of: Option<usize>,
+    fixed_position: [bool; 3],
+    fixed_slope: bool,
+}
+
+#[derive(Default)]
+struct Builder {
+    nodes: Vec<NodeDraft>,
+    beams: Vec<BeamElement>,
+    droppers: Vec<DropperElement>,
+    steady_arms: Vec<SteadyArmElement>,
+    /// (node, axis, stiffness, damping, rest)
+    springs: Vec<(usize, usize, f64, f64, f64)>,
+    point_masses: Vec<(NodeId, f64)>,
+    /// (node, axis, force)
+    forces: Vec<(usize, usize, f64)>,
+    wires: Vec<Wire>,
+    /// (node, axis z, value, unknown)
+    targets: Vec<(usize, f64, FormUnknown)>,
+    contact_points: Vec<ContactPoint>,
+}
+
+impl Builder {
+    fn add_node(&mut self, rank: u8, position: Vector3<f64>, slope: Vector3<f64>) -> usize {
+        self.nodes.push(NodeDraft {
+            x: position.x,
+            rank,
+            position,
+            slope,
+            shares_position_of: None,
+            fixed_position: [false; 3],
+            fixed_slope: false,
+        });
+        self.nodes.len() - 1
+    }
+}
+
+/// A wire's design polyline: hard points (x, y, z) in order.
+struct HardPoint {
+    x: f64,
+    y: f64,
+    z: f64,
+}
+
+fn interp(x: f64, x0: f64, x1: f64, v0: f64, v1: f64) -> f64 {
+    if x1 == x0 { v0 } else { v0 + (v1 - v0) * (x - x0) / (x1 - x0) }
+}
+
+/// Meshes a wire through its hard points; returns the node index at each hard point.
+fn mesh_wire(
+    b: &mut Builder,
+    wire: &WireSpec,
+    kind: WireKind,
+    section: usize,
+    points: &[HardPoint],
+    design_z: &dyn Fn(f64) -> f64,
+) -> Vec<usize> {
+    let rank = match kind {
+        WireKind::Contact => 0,
+        WireKind::Messenger => 2,
+    };
+    let stretch = 1.0 + wire.tension / wire.axial_stiffness;
+    let mut positions: Vec<Vector3<f64>> = Vec::new();
+    let mut hard_index = Vec::new();
+    for (k, p) in points.iter().enumerate() {
+        if k == 0 {
+            positions.push(Vector3::new(p.x, p.y, p.z));
+            hard_index.push(0);
+            continue;
+        }
+        let q = &points[k - 1];
+        let n = (((p.x - q.x) / wire.element_length) - 1e-9).ceil().max(1.0) as usize;
+        for i in 1..=n {
+            let t = i as f64 / n as f64;
+            let x = q.x + t * (p.x - q.x);
+            let y = q.y + t * (p.y - q.y);
+            let z = if i == n { p.z } else { design_z(x) };
+            positions.push(Vector3::new(x, y, z));
+        }
+        hard_index.push(positions.len() - 1);
+    }
+    let wire_index = b.wires.len();
+    let first = b.nodes.len();
+    for i in 0..positions.len() {
+        let prev = positions[i.saturating_sub(1)];
+        let next = positions[(i + 1).min(positions.len() - 1)];
+        let tangent = (next - prev).normalize();
+        b.add_node(rank, positions[i], tangent * stretch);
+    }
+    let section_props = ElementSection {
+        ea: wire.axial_stiffness,
+        ei: wire.bending_stiffness,
+        rho_a: wire.mass_per_length,
+    };
+    let mut elements = Vec::new();
+    for i in 0..positions.len() - 1 {
+        let chord = (positions[i + 1] - positions[i]).norm();
+        elements.push(ElementId(b.beams.len()));
+        b.beams.push(BeamElement {
+            nodes: [NodeId(first + i), NodeId(first + i + 1)],
+            section: section_props,
+            l0: chord / stretch,
+            wire: wire_index,
+        });
+    }
+    b.wires.push(Wire {
+        kind,
+        section,
+        elements,
+        tension: wire.tension,
+    });
+    hard_index.into_iter().map(|h| first + h).collect()
+}
+
+fn anchor_wire(b: &mut Builder, node: usize, anchor: Anchor, tension: f64, outward: f64) {
+    match anchor {
+        Anchor::Fixed => b.nodes[node].fixed_position = [true; 3],
+        Anchor::BalanceWeight => {
+            b.nodes[node].fixed_position = [false, true, true];
+            b.forces.push((node, 0, outward * tension));
+        }
+    }
+}
+
+fn mesh_section(b: &mut Builder, line: &Line, si: usize, section: &Section) -> Result<(), MeshError> {
+    if section.stitch_wire.is_some() {
+        return Err(MeshError::Unsupported {
+            origin: line.origin.clone(),
+            section: section.name.clone(),
+            what: "a stitch wire",
+        });
+    }
+    let g = line.gravity;
+    let sup = &line.supports;
+    let first = section.first_support;
+    let last = section.last_support;
+    let cw = &section.contact_wire;
+    let at = |j: usize| section.at_support(j).expect("support inside section");
+    let cw_support_z = |j: usize| line.contact_wire_height + at(j).lift;
+    let span_of = |x: f64| -> usize {
+        (first..last)
+            .find(|&sp| x <= sup[sp + 1].x + 1e-9)
+            .unwrap_or(last - 1)
+    };
+    // Contact-wire design profile: linear between supports minus the pre-sag, which is
+    // interpolated linearly between droppers (zero at the supports' neighbours' ends).
+    let cw_design_z = |x: f64| -> f64 {
+        let sp = span_of(x);
+        let (x0, x1) = (sup[sp].x, sup[sp + 1].x);
+        let base = interp(x, x0, x1, cw_support_z(sp), cw_support_z(sp + 1));
+        let mut xs = vec![x0];
+        let mut sags = vec![0.0];
+        for d in &line.spans[sp].droppers {
+            xs.push(x0 + d.x_in_span);
+            sags.push(d.pre_sag);
+        }
+        xs.push(x1);
+        sags.push(0.0);
+        let k = (1..xs.len()).find(|&k| x <= xs[k] + 1e-12).unwrap_or(xs.len() - 1);
+        base - interp(x, xs[k - 1], xs[k], sags[k - 1], sags[k])
+    };
+    let stagger_at = |x: f64| -> f64 {
+        let sp = span_of(x);
+        interp(x, sup[sp].x, sup[sp + 1].x, at(sp).stagger, at(sp + 1).stagger)
+    };
+    let mut cw_points = Vec::new();
+    for sp in first..last {
+        cw_points.push(HardPoint { x: sup[sp].x, y: at(sp).stagger, z: cw_support_z(sp) });
+        for d in &line.spans[sp].droppers {
+            let x = sup[sp].x + d.x_in_span;
+            cw_points.push(HardPoint { x, y: stagger_at(x), z: cw_design_z(x) });
+        }
+    }
+    cw_points.push(HardPoint { x: sup[last].x, y: at(last).stagger, z: cw_support_z(last) });
+    let cw_nodes = mesh_wire(b, cw, WireKind::Contact, si, &cw_points, &cw_design_z);
+    anchor_wire(b, cw_nodes[0], section.start_anchor, cw.tension, -1.0);
+    anchor_wire(b, *cw_nodes.last().unwrap(), section.end_anchor, cw.tension, 1.0);
+
+    // Messenger: design height at supports, string-sag estimate between (initial guess).
+    let mw_nodes = if let Some(mw) = &section.messenger_wire {
+        let mw_z = |x: f64| -> f64 {
+            let sp = span_of(x);
+            let (x0, x1) = (sup[sp].x, sup[sp + 1].x);
+            let span = &line.spans[sp];
+            let clamps: f64 = span
+                .droppers
+                .iter()
+                .map(|d| d.kind.clamp_mass_contact + d.kind.clamp_mass_messenger)
+                .sum();
+            let w = g * (mw.mass_per_length + cw.mass_per_length + clamps / span.length);
+            let top0 = cw_support_z(sp) + sup[sp].encumbrance;
+            let top1 = cw_support_z(sp + 1) + sup[sp + 1].encumbrance;
+            let base = interp(x, x0, x1, top0, top1);
+            // The contact wire carries part of its own weight through its tension and pre-sag.
+            base - w * (x - x0) * (x1 - x) / (2.0 * mw.tension)
+        };
+        let points: Vec<HardPoint> = cw_points
+            .iter()
+            .map(|p| HardPoint { x: p.x, y: p.y, z: mw_z(p.x) })
+            .collect();
+        let nodes = mesh_wire(b, mw, WireKind::Messenger, si, &points, &mw_z);
+        anchor_wire(b, nodes[0], section.start_anchor, mw.tension, -1.0);
+        anchor_wire(b, *nodes.last().unwrap(), section.end_anchor, mw.tension, 1.0);
+        Some(nodes)
+    } else {
+        None
+    };
+
+    // Walk the hard points: supports and droppers.
+    let mut k = 0;
+    for sp in first..=last {
+        let support = &sup[sp];
+        let cw_node = cw_nodes[k];
+        if sp < last {
+            b.contact_points.push(ContactPoint {
+                name: "support".into(),
+                span: sp,
+                section: si,
+                node: NodeId(cw_node),
+                x: support.x,
+                pre_sag: 0.0,
+                support_height: cw_support_z(sp),
+            });
+        }
+        let intermediate = sp > first && sp < last;
+        if intermediate {
+            let arm = support.steady_arm.as_ref().expect("validated: steady arm at intermediate support");
+            let stagger = at(sp).stagger;
+            let outward = if stagger < 0.0 { -1.0 } else { 1.0 };
+            let p = b.nodes[cw_node].position;
+            let hinge = b.add_node(1, p + Vector3::new(0.0, outward * arm.length, 0.0), Vector3::zeros());
+            b.nodes[hinge].fixed_position = [true; 3];
+            b.nodes[hinge].fixed_slope = true;
+            let index = b.steady_arms.len();
+            b.steady_arms.push(SteadyArmElement {
+                nodes: [NodeId(cw_node), NodeId(hinge)],
+                ea: arm.axial_stiffness,
+                rho_a: arm.mass / arm.length,
+                l0: arm.length,
+                label: (si, sp),
+            });
+            b.targets.push((cw_node, cw_support_z(sp), FormUnknown::HingeHeight(index)));
+            if let Some(mw_nodes) = &mw_nodes {
+                let mw_node = mw_nodes[k];
+                match &support.messenger_support {
+                    Some(spring) => {
+                        let p = b.nodes[mw_node].position;
+                        b.springs.push((mw_node, 1, spring.lateral_stiffness, spring.lateral_damping, p.y));
+                        b.targets.push((mw_node, p.z, FormUnknown::SpringRest(b.springs.len())));
+                        b.springs.push((mw_node, 2, spring.vertical_stiffness, spring.vertical_damping, p.z));
+                    }
+                    None => {
+                        b.nodes[mw_node].fixed_position[1] = true;
+                        b.nodes[mw_node].fixed_position[2] = true;
+                    }
+                }
+            }
+        }
+        k += 1;
+        if sp == last {
+            break;
+        }
+        for (n, d) in line.spans[sp].droppers.iter().enumerate() {
+            let cw_node = cw_nodes[k];
+            let x = support.x + d.x_in_span;
+            b.contact_points.push(ContactPoint {
+                name: format!("d{}", n + 1),
+                span: sp,
+                section: si,
+                node: NodeId(cw_node),
+                x,
+                pre_sag: d.pre_sag,
+                support_height: cw_support_z(sp),
+            });
+            let mw_node = mw_nodes.as_ref().expect("validated: droppers need a messenger")[k];
+            let pa = b.nodes[cw_node].position;
+            let pb = b.nodes[mw_node].position;
+            let length = (pb - pa).norm();
+            // Initial guess of the dropper tension: the contact-wire weight it carries.
+            let spacing = 5.0_f64.min(line.spans[sp].length / (line.spans[sp].droppers.len() as f64 + 1.0));
+            let tension = g * (cw.mass_per_length * spacing + d.kind.clamp_mass_contact);
+            let l0 = length / (1.0 + tension / d.kind.axial_stiffness);
+            let slope = (pb - pa) / l0;
+            let end_a = b.add_node(1, pa, slope);
+            b.nodes[end_a].shares_position_of = Some(cw_node);
+            let end_b = b.add_node(1, pb, slope);
+            b.nodes[end_b].shares_position_of = Some(mw_node);
+            let index = b.droppers.len();
+            b.droppers.push(DropperElement {
+                nodes: [NodeId(end_a), NodeId(end_b)],
+                section: ElementSection {
+                    ea: d.kind.axial_stiffness,
+                    ei: DROPPER_BENDING_STIFFNESS,
+                    rho_a: d.kind.mass_per_length,
+                },
+                l0,
+                label: (si, sp, n + 1),
+            });
+            b.point_masses.push((NodeId(cw_node), d.kind.clamp_mass_contact));
+            b.point_masses.push((NodeId(mw_node), d.kind.clamp_mass_messenger));
+            if line.form_finding {
+                b.targets.push((cw_node, pa.z, FormUnknown::DropperLength(index)));
+            }
+            k += 1;
+        }
+    }
+    if !line.form_finding {
+        b.targets.clear();
+    }
+    Ok(())
+}
+
+/// Meshes a line.
+///
+/// # Errors
+/// [`MeshError::Unsupported`] for a stitch wire (not meshed yet).
+pub fn mesh_line(line: &Line) -> Result<Mesh, MeshError> {
+    let mut b = Builder::default();
+    for (si, section) in line.sections.iter().enumerate() {
+        mesh_section(&mut b, line, si, section)?;
+    }
+    if !line.form_finding {
+        b.targets.clear();
+    }
+    // Coordinates in node order along x, wires interleaved: a narrow band.
+    let mut order: Vec<usize> = (0..b.nodes.len()).collect();
+    order.sort_by(|&i, &j| {
+        let (a, c) = (&b.nodes[i], &b.nodes[j]);
+        a.x.total_cmp(&c.x).then(a.rank.cmp(&c.rank)).then(i.cmp(&j))
+    });
+    let mut nodes = vec![
+        Node {
+            position: [CoordId(0); 3],
+            slope: [CoordId(0); 3],
+            x: 0.0
+        };
+        b.nodes.len()
+    ];
+    let mut reference = Vec::new();
+    let mut fixed = Vec::new();
+    let mut assigned = vec![false; b.nodes.len()];
+    let alloc = |value: f64, is_fixed: bool, reference: &mut Vec<f64>, fixed: &mut Vec<bool>| {
+        reference.push(value);
+        fixed.push(is_fixed);
+        CoordId(reference.len() - 1)
+    };
+    // Owners of positions first within the sorted order; sharers reuse them.
+    for &i in &order {
+        let d = &b.nodes[i];
+        let owner = d.shares_position_of;
+        if owner.is_none() {
+            for a in 0..3 {
+                nodes[i].position[a] = alloc(d.position[a], d.fixed_position[a], &mut reference, &mut fixed);
+            }
+            assigned[i] = true;
+        }
+        for a in 0..3 {
+            nodes[i].slope[a] = alloc(d.slope[a], d.fixed_slope, &mut reference, &mut fixed);
+        }
+        nodes[i].x = d.x;
+    }
+    for i in 0..b.nodes.len() {
+        if let Some(owner) = b.nodes[i].shares_position_of {
+            debug_assert!(assigned[owner]);
+            nodes[i].position = nodes[owner].position;
+        }
+    }
+    let mut dof_of = Vec::with_capacity(fixed.len());
+    let mut count = 0;
+    for &f in &fixed {
+        if f {
+            dof_of.push(None);
+        } else {
+            dof_of.push(Some(Dof(count)));
+            count += 1;
+        }
+    }
+    let z_of = |n: usize| nodes[n].position[2];
+    let springs = b
+        .springs
+        .iter()
+        .map(|&(n, axis, stiffness, damping, rest)| GroundSpring {
+            coordinate: nodes[n].position[axis],
+            stiffness,
+            damping,
+            rest,
+        })
+        .collect();
+    let constant_forces = b
+        .forces
+        .iter()
+        .map(|&(n, axis, f)| (nodes[n].position[axis], f))
+        .collect();
+    let height_targets = b
+        .targets
+        .iter()
+        .map(|&(n, z, unknown)| HeightTarget { coordinate: z_of(n), z, unknown })
+        .collect();
+    Ok(Mesh {
+        nodes,
+        reference,
+        dof_of,
+        dof_count: count,
+        beams: b.beams,
+        droppers: b.droppers,
+        steady_arms: b.steady_arms,
+        springs,
+        point_masses: b.point_masses,
+        constant_forces,
+        wires: b.wires,
+        height_targets,
+        contact_points: b.contact_points,
+        gravity: line.gravity,
+    })
+}
