@@ -74,7 +74,8 @@ pub struct PantographParameters {
     pub damping_d: f64,
     /// Equivalent roof stiffness of the frame at the working height (N/m), i.e. minus the slope
     /// of the static force over height. Default 0.1 (DSA380 $k_3$). It sets the slope $k_u$ of
-    /// the uplift moment $M(\alpha) = M_0 - k_u(\alpha - \alpha_w)$.
+    /// the uplift moment $M(\alpha) = M_0 - k_u(\alpha - \alpha_w)$; any finite value (the
+    /// value that gives $k_u = 0$, the seed's constant $M_0$, is negative for the default frame).
     pub frame_stiffness: f64,
     /// Static contact force at the working height without wind (N). Default 70 (China, DSA380).
     /// The static uplift moment $M_0$ follows from it.
@@ -201,7 +202,6 @@ impl PantographParameters {
             ("damping_c", self.damping_c),
             ("damping_d", self.damping_d),
             ("static_force", self.static_force),
-            ("frame_stiffness", self.frame_stiffness),
             ("speed", self.speed),
             ("gravity", self.gravity),
         ];
@@ -221,6 +221,7 @@ impl PantographParameters {
             ("aero_quadratic", self.aero_quadratic),
             ("aero_linear", self.aero_linear),
             ("aero_constant", self.aero_constant),
+            ("frame_stiffness", self.frame_stiffness),
         ];
         for (name, value) in finite {
             if !value.is_finite() {
