@@ -6,4 +6,5 @@
 //! [`stats`] (filters, EN 50318 statistics, EN 50367 verdicts), [`report`] (files in `--out`).
 #![warn(missing_docs)]
 
+pub mod fmi;
 pub mod stats;
