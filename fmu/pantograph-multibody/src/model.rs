@@ -10,7 +10,7 @@ use thiserror::Error;
 
 use crate::equations::{PantographState, accelerations, total_energy};
 use crate::integrator::{rk4_step, substep_count};
-use crate::kinematics::ClosureError;
+use crate::kinematics::{ClosureError, FrameKinematics};
 use crate::linearisation::{Linearisation, LumpedEquivalent};
 use crate::parameters::{PantographParameters, ParameterError};
 use crate::statics::{StaticError, StaticSetup};
@@ -137,6 +137,16 @@ impl MultibodyPantograph {
     /// Rising angle α (rad).
     pub fn frame_angle(&self) -> f64 {
         self.snapshot.state.alpha
+    }
+
+    /// Head joint E (top of the frame) displacement from its static position, up positive (m):
+    /// the seed's $z_E$.
+    ///
+    /// # Errors
+    /// [`ClosureError`] (cannot happen for a state reached by `step`).
+    pub fn frame_position(&self) -> Result<f64, ClosureError> {
+        let k = FrameKinematics::try_at(&self.parameters, self.snapshot.state.alpha)?;
+        Ok(k.e.z.value - self.parameters.working_height)
     }
 
     /// Model time (s).

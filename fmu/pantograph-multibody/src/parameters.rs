@@ -99,7 +99,6 @@ pub struct PantographParameters {
 
 impl Default for PantographParameters {
     fn default() -> Self {
-        let kmh = 1.0 / 3.6;
         Self {
             lower_arm_length: 1.60,
             lower_link_length: 1.64,
@@ -128,8 +127,9 @@ impl Default for PantographParameters {
             static_force: 70.0,
             working_height: 1.5,
             speed: 0.0,
-            aero_quadratic: 0.00095 / (kmh * kmh),
-            aero_linear: 0.0017 / kmh,
+            // the formula's v is in km/h: 0.00095 (3.6 v)² + 0.0017 (3.6 v) − 0.2 with v in m/s
+            aero_quadratic: 0.00095 * 3.6 * 3.6,
+            aero_linear: 0.0017 * 3.6,
             aero_constant: -0.2,
             gravity: 9.81,
             max_internal_step: 1e-4,
