@@ -10,3 +10,6 @@ pub mod dynamics;
 pub mod element;
 pub mod line;
 pub mod mesh;
+pub mod assembly;
+pub mod linalg;
+pub mod statics;

@@ -127,7 +127,9 @@ fn mesh_wire(
     let section_props = ElementSection {
         ea: wire.axial_stiffness,
         ei: wire.bending_stiffness,
-        rho_a: wire.mass_per_length,
+        // Catalogue mass per length refers to the wire as hung (stretched); the element
+        // takes mass per unstrained length.
+        rho_a: wire.mass_per_length * stretch,
     };
     let mut elements = Vec::new();
     for i in 0..positions.len() - 1 {

@@ -1,0 +1,23 @@
+//! Linear algebra of the global system: sparse symmetric factorisation with the symbolic
+//! analysis done once ([`SparseFactor`]), and the dense generalised symmetric eigenproblem
+//! ([`generalized_eigen`]) for eigenfrequencies.
+
+mod eigen;
+mod factor;
+
+pub use eigen::{Eigen, generalized_eigen};
+pub use factor::{Factorization, SparseFactor};
+
+/// A linear-algebra step failed.
+#[derive(Debug, thiserror::Error)]
+pub enum LinalgError {
+    /// Symbolic analysis failed.
+    #[error("symbolic factorisation failed: {0}")]
+    Symbolic(String),
+    /// The matrix is singular (also tried as an indefinite LU).
+    #[error("the tangent stiffness is singular ({0})")]
+    Singular(String),
+    /// The mass matrix is not positive definite or the eigensolver failed.
+    #[error("eigenvalue problem failed: {0}")]
+    Eigen(String),
+}

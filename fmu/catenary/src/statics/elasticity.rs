@@ -1,0 +1,54 @@
+//! Elasticity: contact-wire uplift per unit upward force.
+//!
+//! [`elasticity_tangent`] solves $K\,\delta u = f$ with the tangent at the static
+//! equilibrium: the limit $F \to 0$ of a static solve with an upward force $F$ (the
+//! droppers stay taut). [`elasticity_nonlinear`] applies a finite force $F$ and solves
+//! the full nonlinear equilibrium; with slack droppers it depends on $F$.
+
+use super::{NewtonOptions, StaticsError, solve_equilibrium};
+use crate::assembly::{Assembly, LoadCase};
+use crate::linalg::SparseFactor;
+use crate::mesh::WirePoint;
+use nalgebra::Vector3;
+
+/// Elasticity (m/N) at each point, from the tangent at equilibrium `q`.
+///
+/// # Errors
+/// [`StaticsError::Linalg`] if the tangent is singular.
+pub fn elasticity_tangent(asm: &Assembly, q: &[f64], points: &[WirePoint]) -> Result<Vec<f64>, StaticsError> {
+    let n = asm.dof_count();
+    let k = asm.tangent(q);
+    let mut factor = SparseFactor::try_new(asm.pattern().symbolic())?;
+    let f = factor.factorize(&k)?;
+    let mut rhs = Vec::with_capacity(n * points.len());
+    for p in points {
+        rhs.extend(asm.point_load(*p, Vector3::new(0.0, 0.0, 1.0)));
+    }
+    f.solve_in_place(&mut rhs, n);
+    Ok(points
+        .iter()
+        .enumerate()
+        .map(|(i, p)| asm.vertical_displacement(*p, &rhs[i * n..(i + 1) * n]))
+        .collect())
+}
+
+/// Elasticity (m/N) at `point` from a nonlinear static solve with an upward force `force`
+/// (N) added to equilibrium `q`: (uplift under the force) / `force`.
+///
+/// # Errors
+/// As [`solve_equilibrium`].
+pub fn elasticity_nonlinear(asm: &Assembly, q: &[f64], point: WirePoint, force: f64) -> Result<f64, StaticsError> {
+    let extra = asm.point_load(point, Vector3::new(0.0, 0.0, force));
+    let mut loaded = q.to_vec();
+    solve_equilibrium(asm, &mut loaded, LoadCase::default(), Some(&extra), NewtonOptions::default())?;
+    let du: Vec<f64> = {
+        let mut d = vec![0.0; asm.dof_count()];
+        for (c, dof) in asm.mesh.dof_of.iter().enumerate() {
+            if let Some(dof) = dof {
+                d[dof.0] = loaded[c] - q[c];
+            }
+        }
+        d
+    };
+    Ok(asm.vertical_displacement(point, &du) / force)
+}

@@ -1,0 +1,115 @@
+//! Newton's method with load stepping for $R(q) = 0$.
+
+use super::StaticsError;
+use crate::assembly::{Assembly, LoadCase};
+use crate::linalg::SparseFactor;
+
+/// Newton parameters.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NewtonOptions {
+    /// Converged when the largest residual is below this (N), default 1e-6 N.
+    pub residual_tolerance: f64,
+    /// ... or when the largest increment is below this (m), default 1e-11 m.
+    pub increment_tolerance: f64,
+    /// Iterations per load step, default 40.
+    pub max_iterations: usize,
+    /// Gravity is applied in this many equal steps, default 1.
+    pub load_steps: usize,
+    /// Largest change of any unknown per iteration (m), default 0.5 m.
+    pub max_increment: f64,
+}
+
+impl Default for NewtonOptions {
+    fn default() -> Self {
+        Self {
+            residual_tolerance: 1e-6,
+            increment_tolerance: 1e-11,
+            max_iterations: 40,
+            load_steps: 1,
+            max_increment: 0.5,
+        }
+    }
+}
+
+/// What the solve did.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct NewtonReport {
+    /// Newton iterations over all load steps.
+    pub iterations: usize,
+    /// Final largest residual (N).
+    pub residual: f64,
+}
+
+fn max_abs(v: &[f64]) -> (f64, usize) {
+    v.iter()
+        .enumerate()
+        .fold((0.0, 0), |(m, i), (j, x)| if x.abs() > m { (x.abs(), j) } else { (m, i) })
+}
+
+/// Solves static equilibrium from configuration `q` (all coordinates; updated in place)
+/// under gravity (stepped up to `load.gravity_factor`), balance weights and `extra`
+/// (a load over the unknowns).
+///
+/// # Errors
+/// [`StaticsError::NotConverged`] naming the load factor and residual;
+/// [`StaticsError::Linalg`] for a singular tangent.
+pub fn solve_equilibrium(
+    asm: &Assembly,
+    q: &mut [f64],
+    load: LoadCase,
+    extra: Option<&[f64]>,
+    options: NewtonOptions,
+) -> Result<NewtonReport, StaticsError> {
+    let n = asm.dof_count();
+    let mut factor = SparseFactor::try_new(asm.pattern().symbolic())?;
+    let mut residual = vec![0.0; n];
+    let mut values = vec![0.0; asm.value_count()];
+    let mut iterations = 0;
+    let steps = options.load_steps.max(1);
+    let mut last = 0.0;
+    for step in 1..=steps {
+        let factor_now = load.gravity_factor * step as f64 / steps as f64;
+        let mut external = asm.external_force(LoadCase { gravity_factor: factor_now });
+        if let Some(f) = extra {
+            let scale = step as f64 / steps as f64;
+            external.iter_mut().zip(f).for_each(|(e, f)| *e += scale * f);
+        }
+        let mut converged = false;
+        for _ in 0..options.max_iterations {
+            asm.residual_and_tangent_into(q, &external, &mut residual, &mut values);
+            let (r, worst) = max_abs(&residual);
+            last = r;
+            if !r.is_finite() {
+                return Err(StaticsError::NonFinite { iteration: iterations });
+            }
+            if r < options.residual_tolerance {
+                converged = true;
+                break;
+            }
+            let k = asm.pattern().matrix(&values);
+            let f = factor.factorize(&k)?;
+            let mut du: Vec<f64> = residual.iter().map(|r| -r).collect();
+            f.solve_in_place(&mut du, n);
+            let (big, _) = max_abs(&du);
+            let scale = if big > options.max_increment { options.max_increment / big } else { 1.0 };
+            asm.add_to_unknowns(&du, q, scale);
+            iterations += 1;
+            if big * scale < options.increment_tolerance {
+                converged = true;
+                break;
+            }
+            let _ = worst;
+        }
+        if !converged {
+            asm.residual_and_tangent_into(q, &external, &mut residual, &mut values);
+            let (r, worst) = max_abs(&residual);
+            return Err(StaticsError::NotConverged {
+                load_factor: factor_now,
+                residual: r,
+                iterations,
+                worst_dof: worst,
+            });
+        }
+    }
+    Ok(NewtonReport { iterations, residual: last })
+}
