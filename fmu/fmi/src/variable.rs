@@ -28,6 +28,18 @@ pub enum Causality {
     Output,
 }
 
+impl Causality {
+    /// The XML spelling.
+    pub const fn as_str(self) -> &'static str {
+        match self {
+            Causality::Parameter => "parameter",
+            Causality::CalculatedParameter => "calculatedParameter",
+            Causality::Input => "input",
+            Causality::Output => "output",
+        }
+    }
+}
+
 /// FMI `variability` of a model variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Variability {
@@ -43,6 +55,19 @@ pub enum Variability {
     Continuous,
 }
 
+impl Variability {
+    /// The XML spelling.
+    pub const fn as_str(self) -> &'static str {
+        match self {
+            Variability::Constant => "constant",
+            Variability::Fixed => "fixed",
+            Variability::Tunable => "tunable",
+            Variability::Discrete => "discrete",
+            Variability::Continuous => "continuous",
+        }
+    }
+}
+
 /// FMI `initial` attribute, derived from causality and start value by [`Variable::initial`].
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Initial {
@@ -50,6 +75,16 @@ pub enum Initial {
     Exact,
     /// The model computes the value during initialisation (no start value).
     Calculated,
+}
+
+impl Initial {
+    /// The XML spelling.
+    pub const fn as_str(self) -> &'static str {
+        match self {
+            Initial::Exact => "exact",
+            Initial::Calculated => "calculated",
+        }
+    }
 }
 
 /// The type of a variable as the C API sees it.

@@ -1,0 +1,24 @@
+//! The FMUs this workspace ships: one line per FMU. Append a line to add an FMU; everything
+//! else (`cargo xtask fmus`, `xml`, `test`, the integration tests) iterates over this table.
+
+/// One FMU: its `modelIdentifier`, the crate whose cdylib is its binary, and the directories
+/// (relative to the workspace root) copied into `resources/` and `documentation/`.
+#[derive(Debug, Clone, Copy)]
+pub struct FmuSpec {
+    /// `modelIdentifier` (library name inside the FMU, folder under `modelDescription/`).
+    pub model_identifier: &'static str,
+    /// Cargo package name of the cdylib.
+    pub crate_name: &'static str,
+    /// Directory copied to `resources/`, if the model needs files at run time.
+    pub resources: Option<&'static str>,
+    /// Directory copied to `documentation/` (a readme with the equations and their validation).
+    pub documentation: &'static str,
+}
+
+/// Every FMU, in build order.
+pub const FMUS: &[FmuSpec] = &[FmuSpec {
+    model_identifier: "PantographLumped",
+    crate_name: "pantograph-lumped",
+    resources: None,
+    documentation: "fmu/pantograph-lumped/documentation",
+}];
