@@ -7,4 +7,5 @@
 #![warn(missing_docs)]
 
 pub mod fmi;
+pub mod scenario;
 pub mod stats;

@@ -1,0 +1,406 @@
+//! Scenario files (TOML): which FMUs, how they are named and parameterised, how fast, how long,
+//! with which master, and what to analyse and write.
+//!
+//! The entry points are [`Scenario::from_file`] and [`Scenario::builtin_default`] (the EN 50318
+//! reference case at 320 km/h with our FMUs). `examples/scenarios/en50318-320.toml` is the
+//! annotated example; relative paths in a file are relative to the file's directory, those of
+//! the built-in default to the current directory.
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use serde::{Deserialize, Serialize};
+
+use crate::stats::band::FilterKind;
+
+/// Why a scenario cannot be used.
+#[derive(Debug, thiserror::Error)]
+pub enum ScenarioError {
+    /// The file cannot be read.
+    #[error("scenario {path}: cannot read: {source}")]
+    Read {
+        /// The file.
+        path: PathBuf,
+        /// The I/O error.
+        source: std::io::Error,
+    },
+    /// The TOML is invalid or has unknown/missing keys.
+    #[error("scenario {path}: {source}")]
+    Parse {
+        /// The file.
+        path: PathBuf,
+        /// The TOML error (with line and column).
+        source: toml::de::Error,
+    },
+    /// A value is out of range or inconsistent.
+    #[error("scenario {origin}: {problem}")]
+    Invalid {
+        /// The file or "built-in default".
+        origin: String,
+        /// What is wrong.
+        problem: String,
+    },
+}
+
+/// Co-simulation master.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default, clap::ValueEnum)]
+#[serde(rename_all = "kebab-case")]
+pub enum MasterKind {
+    /// All FMUs step in parallel from the outputs at t_n.
+    Jacobi,
+    /// Catenary first, then the pantographs with the catenary's new contact forces.
+    #[default]
+    GaussSeidel,
+    /// Repeats each step with rollback until the coupling values converge.
+    Iterative,
+}
+
+impl MasterKind {
+    /// Name as written in files and on the command line.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            MasterKind::Jacobi => "jacobi",
+            MasterKind::GaussSeidel => "gauss-seidel",
+            MasterKind::Iterative => "iterative",
+        }
+    }
+}
+
+/// Convergence settings of the iterative master.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Iteration {
+    /// Relative tolerance on every coupling value, -.
+    pub relative_tolerance: f64,
+    /// Absolute tolerance on forces, N.
+    pub force_tolerance_n: f64,
+    /// Absolute tolerance on positions, m.
+    pub position_tolerance_m: f64,
+    /// Absolute tolerance on velocities, m/s.
+    pub velocity_tolerance_m_s: f64,
+    /// Iterations per step before the run fails.
+    pub max_iterations: usize,
+}
+
+impl Default for Iteration {
+    fn default() -> Self {
+        Self {
+            relative_tolerance: 1e-6,
+            force_tolerance_n: 1e-3,
+            position_tolerance_m: 1e-8,
+            velocity_tolerance_m_s: 1e-5,
+            max_iterations: 30,
+        }
+    }
+}
+
+/// Time, speed and master.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Simulation {
+    /// Train speed, km/h (> 0).
+    pub speed_kmh: f64,
+    /// Start time, s.
+    #[serde(default)]
+    pub start_time_s: f64,
+    /// Stop time, s; (stop − start) must be a whole number of steps.
+    pub stop_time_s: f64,
+    /// Communication step, s.
+    #[serde(default = "default_step")]
+    pub step_s: f64,
+    /// Master algorithm.
+    #[serde(default)]
+    pub master: MasterKind,
+    /// Iterative-master settings.
+    #[serde(default)]
+    pub iteration: Iteration,
+}
+
+fn default_step() -> f64 {
+    5e-4
+}
+
+/// A parameter value: number, integer, boolean or string (e.g. the catenary `line`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum ParameterValue {
+    /// Boolean.
+    Bool(bool),
+    /// Integer.
+    Integer(i64),
+    /// Real number.
+    Real(f64),
+    /// Text.
+    Text(String),
+}
+
+/// Variable names of the catenary interface; `{i}` stands for the 1-based pantograph index.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct CatenaryNames {
+    /// Input: collector displacement.
+    pub head_position: String,
+    /// Input: collector velocity.
+    pub head_velocity: String,
+    /// Output: contact force.
+    pub contact_force: String,
+    /// Optional output: contact-wire height at the contact point.
+    pub wire_height: String,
+    /// Optional output: contact-point position along the track.
+    pub position: String,
+    /// Optional parameter: pantograph offset along the track.
+    pub offset: String,
+    /// Optional parameter: number of pantographs.
+    pub pantograph_count: String,
+    /// Optional parameter: train speed (m/s).
+    pub speed: String,
+    /// Optional outputs: uplift of support `{j}` (1-based), m.
+    pub support_uplift: String,
+    /// Optional parameters/outputs: position of support `{j}`, m.
+    pub support_position: String,
+}
+
+impl Default for CatenaryNames {
+    fn default() -> Self {
+        Self {
+            head_position: "pantograph[{i}].head_position".into(),
+            head_velocity: "pantograph[{i}].head_velocity".into(),
+            contact_force: "pantograph[{i}].contact_force".into(),
+            wire_height: "pantograph[{i}].wire_height".into(),
+            position: "pantograph[{i}].x".into(),
+            offset: "pantograph[{i}].offset".into(),
+            pantograph_count: "pantograph_count".into(),
+            speed: "speed".into(),
+            support_uplift: "support[{j}].uplift".into(),
+            support_position: "support[{j}].x".into(),
+        }
+    }
+}
+
+/// Variable names of the pantograph interface (rename for third-party FMUs).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct PantographNames {
+    /// Input: contact force, N.
+    pub contact_force: String,
+    /// Output: collector displacement, m.
+    pub head_position: String,
+    /// Output: collector velocity, m/s.
+    pub head_velocity: String,
+}
+
+impl Default for PantographNames {
+    fn default() -> Self {
+        Self {
+            contact_force: "contact_force".into(),
+            head_position: "head_position".into(),
+            head_velocity: "head_velocity".into(),
+        }
+    }
+}
+
+/// The catenary FMU.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Catenary {
+    /// Path of the FMU.
+    pub fmu: PathBuf,
+    /// Parameters set before initialisation (name → value).
+    #[serde(default)]
+    pub parameters: BTreeMap<String, ParameterValue>,
+    /// Interface variable names.
+    #[serde(default)]
+    pub variables: CatenaryNames,
+}
+
+/// One pantograph FMU.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Pantograph {
+    /// Name in reports.
+    pub name: String,
+    /// Path of the FMU.
+    pub fmu: PathBuf,
+    /// Position along the track relative to the leading pantograph, m (≤ 0 for trailing ones).
+    #[serde(default)]
+    pub offset_m: f64,
+    /// Parameters set before initialisation.
+    #[serde(default)]
+    pub parameters: BTreeMap<String, ParameterValue>,
+    /// Interface variable names.
+    #[serde(default)]
+    pub variables: PantographNames,
+}
+
+/// What is analysed.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Analysis {
+    /// Start of the analysis section (pantograph position), m.
+    pub start_m: f64,
+    /// End of the analysis section, m.
+    pub end_m: f64,
+    /// Filter kind for every band.
+    #[serde(default)]
+    pub filter: FilterKind,
+    /// Span length for marking supports when the catenary gives no support positions, m.
+    #[serde(default)]
+    pub span_length_m: Option<f64>,
+    /// Position of the first support for those marks, m.
+    #[serde(default)]
+    pub first_support_m: f64,
+}
+
+/// Where results go.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Output {
+    /// Output directory.
+    pub dir: PathBuf,
+}
+
+/// A complete scenario.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    /// Title for reports.
+    pub title: String,
+    /// Time, speed, master.
+    pub simulation: Simulation,
+    /// The catenary FMU.
+    pub catenary: Catenary,
+    /// Pantograph FMUs, leading first.
+    #[serde(rename = "pantograph")]
+    pub pantographs: Vec<Pantograph>,
+    /// Analysis section and filter.
+    pub analysis: Analysis,
+    /// Output directory.
+    pub output: Output,
+}
+
+/// The built-in default (EN 50318 reference case at 320 km/h), paths relative to the current
+/// directory.
+pub const BUILTIN_DEFAULT: &str = include_str!("scenario/default.toml");
+
+/// Spacing given to extra pantographs added on the command line, m (EN 50318 double-pantograph
+/// case; recalled-unverified value of reference/en50318.toml, an assumption).
+pub const EXTRA_PANTOGRAPH_SPACING_M: f64 = 200.0;
+
+impl Scenario {
+    /// Reads a scenario file; relative paths become relative to its directory.
+    ///
+    /// # Errors
+    /// [`ScenarioError`] for unreadable, malformed or inconsistent files.
+    pub fn from_file(path: &Path) -> Result<Self, ScenarioError> {
+        let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Read {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        let mut scenario: Scenario =
+            toml::from_str(&text).map_err(|source| ScenarioError::Parse {
+                path: path.to_path_buf(),
+                source,
+            })?;
+        let base = path.parent().unwrap_or(Path::new("."));
+        scenario.rebase(base);
+        scenario.validate(&path.display().to_string())?;
+        Ok(scenario)
+    }
+
+    /// The built-in EN 50318 reference scenario at 320 km/h.
+    ///
+    /// # Errors
+    /// Never for the shipped text (a test checks it); kept fallible for symmetry.
+    pub fn builtin_default() -> Result<Self, ScenarioError> {
+        let scenario: Scenario =
+            toml::from_str(BUILTIN_DEFAULT).map_err(|source| ScenarioError::Parse {
+                path: PathBuf::from("(built-in default)"),
+                source,
+            })?;
+        scenario.validate("(built-in default)")?;
+        Ok(scenario)
+    }
+
+    fn rebase(&mut self, base: &Path) {
+        let join = |p: &mut PathBuf| {
+            if p.is_relative() {
+                *p = base.join(&*p);
+            }
+        };
+        join(&mut self.catenary.fmu);
+        for pantograph in &mut self.pantographs {
+            join(&mut pantograph.fmu);
+        }
+        join(&mut self.output.dir);
+    }
+
+    /// Number of communication steps, checked to be a whole number.
+    pub fn step_count(&self) -> usize {
+        let s = &self.simulation;
+        ((s.stop_time_s - s.start_time_s) / s.step_s).round() as usize
+    }
+
+    /// Train speed in m/s.
+    pub fn speed_m_s(&self) -> f64 {
+        self.simulation.speed_kmh / 3.6
+    }
+
+    /// Checks ranges and consistency.
+    ///
+    /// # Errors
+    /// [`ScenarioError::Invalid`] naming the first problem.
+    pub fn validate(&self, origin: &str) -> Result<(), ScenarioError> {
+        let invalid = |problem: String| {
+            Err(ScenarioError::Invalid {
+                origin: origin.to_string(),
+                problem,
+            })
+        };
+        let s = &self.simulation;
+        if !(s.speed_kmh.is_finite() && s.speed_kmh > 0.0) {
+            return invalid(format!("speed_kmh = {} must be positive", s.speed_kmh));
+        }
+        if !(s.step_s.is_finite() && s.step_s > 0.0) {
+            return invalid(format!("step_s = {} must be positive", s.step_s));
+        }
+        if !(s.stop_time_s > s.start_time_s) {
+            return invalid(format!(
+                "stop_time_s = {} must be after start_time_s = {}",
+                s.stop_time_s, s.start_time_s
+            ));
+        }
+        let steps = (s.stop_time_s - s.start_time_s) / s.step_s;
+        if (steps - steps.round()).abs() > 1e-6 * steps.max(1.0) {
+            return invalid(format!(
+                "(stop_time_s - start_time_s) / step_s = {steps} is not a whole number of steps"
+            ));
+        }
+        if s.iteration.max_iterations == 0 || !(s.iteration.relative_tolerance >= 0.0) {
+            return invalid("iteration: max_iterations must be >= 1 and tolerances >= 0".into());
+        }
+        if self.pantographs.is_empty() {
+            return invalid("at least one [[pantograph]] is needed".into());
+        }
+        for (i, p) in self.pantographs.iter().enumerate() {
+            if self.pantographs[..i].iter().any(|q| q.name == p.name) {
+                return invalid(format!("two pantographs are named '{}'", p.name));
+            }
+        }
+        let a = &self.analysis;
+        if !(a.end_m > a.start_m) {
+            return invalid(format!(
+                "analysis end_m = {} must be after start_m = {}",
+                a.end_m, a.start_m
+            ));
+        }
+        if let Some(span) = a.span_length_m
+            && !(span > 0.0)
+        {
+            return invalid(format!("analysis span_length_m = {span} must be positive"));
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,118 @@
+//! Scenario parsing: the built-in default, the annotated example and rejected files.
+
+use std::path::Path;
+
+use super::{MasterKind, ParameterValue, Scenario, ScenarioError};
+
+fn example_path() -> &'static Path {
+    Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../examples/scenarios/en50318-320.toml"
+    ))
+}
+
+#[test]
+fn builtin_default_is_the_en50318_case_at_320_kmh() {
+    let s = Scenario::builtin_default().unwrap();
+    assert_eq!(s.simulation.speed_kmh, 320.0);
+    assert_eq!(s.simulation.step_s, 5e-4);
+    assert_eq!(s.simulation.master, MasterKind::GaussSeidel);
+    assert_eq!(s.step_count(), 8000);
+    assert_eq!(s.catenary.fmu, Path::new("target/fmu/fmi3/Catenary.fmu"));
+    assert_eq!(s.pantographs.len(), 1);
+    assert_eq!(
+        s.pantographs[0].fmu,
+        Path::new("target/fmu/fmi3/PantographLumped.fmu")
+    );
+    assert_eq!((s.analysis.start_m, s.analysis.end_m), (220.0, 330.0));
+}
+
+#[test]
+fn annotated_example_equals_the_builtin_default_up_to_paths() {
+    let example = Scenario::from_file(example_path()).unwrap();
+    let mut builtin = Scenario::builtin_default().unwrap();
+    let base = example_path().parent().unwrap();
+    builtin.catenary.fmu = base.join("../../target/fmu/fmi3/Catenary.fmu");
+    builtin.pantographs[0].fmu = base.join("../../target/fmu/fmi3/PantographLumped.fmu");
+    builtin.output.dir = base.join("../../out/en50318-320");
+    assert_eq!(example, builtin);
+}
+
+fn parse(text: &str) -> Result<Scenario, ScenarioError> {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("s.toml");
+    std::fs::write(&path, text).unwrap();
+    Scenario::from_file(&path)
+}
+
+const MINIMAL: &str = r#"
+title = "t"
+[simulation]
+speed_kmh = 250.0
+stop_time_s = 1.0
+[catenary]
+fmu = "c.fmu"
+[catenary.parameters]
+line = "en50318"
+contact_stiffness = 50000.0
+pantograph_count = 2
+[[pantograph]]
+name = "a"
+fmu = "/abs/p.fmu"
+[pantograph.variables]
+contact_force = "Fc"
+[analysis]
+start_m = 10.0
+end_m = 20.0
+[output]
+dir = "out"
+"#;
+
+#[test]
+fn minimal_file_gets_defaults_and_relative_paths() {
+    let s = parse(MINIMAL).unwrap();
+    assert_eq!(s.simulation.step_s, 5e-4);
+    assert_eq!(s.simulation.master, MasterKind::GaussSeidel);
+    assert!(s.catenary.fmu.is_absolute() && s.catenary.fmu.ends_with("c.fmu"));
+    assert_eq!(s.pantographs[0].fmu, Path::new("/abs/p.fmu"));
+    assert_eq!(s.pantographs[0].variables.contact_force, "Fc");
+    assert_eq!(s.pantographs[0].variables.head_position, "head_position");
+    assert_eq!(
+        s.catenary.parameters["line"],
+        ParameterValue::Text("en50318".into())
+    );
+    assert_eq!(
+        s.catenary.parameters["pantograph_count"],
+        ParameterValue::Integer(2)
+    );
+    assert_eq!(
+        s.catenary.parameters["contact_stiffness"],
+        ParameterValue::Real(50000.0)
+    );
+}
+
+#[test]
+fn bad_files_are_rejected_with_the_reason() {
+    let typo = MINIMAL.replace("speed_kmh", "sped_kmh");
+    let err = parse(&typo).unwrap_err().to_string();
+    assert!(err.contains("sped_kmh"), "{err}");
+    let fraction = MINIMAL.replace("stop_time_s = 1.0", "stop_time_s = 1.00025");
+    let err = parse(&fraction).unwrap_err().to_string();
+    assert!(err.contains("whole number of steps"), "{err}");
+    let negative = MINIMAL.replace("speed_kmh = 250.0", "speed_kmh = -1.0");
+    assert!(
+        parse(&negative)
+            .unwrap_err()
+            .to_string()
+            .contains("must be positive")
+    );
+    let window = MINIMAL.replace("end_m = 20.0", "end_m = 5.0");
+    assert!(parse(&window).unwrap_err().to_string().contains("end_m"));
+    let master = MINIMAL.replace(
+        "stop_time_s = 1.0",
+        "stop_time_s = 1.0\nmaster = \"newton\"",
+    );
+    assert!(parse(&master).unwrap_err().to_string().contains("newton"));
+    let missing = Scenario::from_file(Path::new("/nonexistent/s.toml")).unwrap_err();
+    assert!(missing.to_string().contains("cannot read"));
+}
