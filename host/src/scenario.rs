@@ -363,7 +363,7 @@ impl Scenario {
         if !(s.step_s.is_finite() && s.step_s > 0.0) {
             return invalid(format!("step_s = {} must be positive", s.step_s));
         }
-        if !(s.stop_time_s > s.start_time_s) {
+        if !is_after(s.stop_time_s, s.start_time_s) {
             return invalid(format!(
                 "stop_time_s = {} must be after start_time_s = {}",
                 s.stop_time_s, s.start_time_s
@@ -375,7 +375,10 @@ impl Scenario {
                 "(stop_time_s - start_time_s) / step_s = {steps} is not a whole number of steps"
             ));
         }
-        if s.iteration.max_iterations == 0 || !(s.iteration.relative_tolerance >= 0.0) {
+        if s.iteration.max_iterations == 0
+            || s.iteration.relative_tolerance.is_nan()
+            || s.iteration.relative_tolerance < 0.0
+        {
             return invalid("iteration: max_iterations must be >= 1 and tolerances >= 0".into());
         }
         if self.pantographs.is_empty() {
@@ -387,19 +390,24 @@ impl Scenario {
             }
         }
         let a = &self.analysis;
-        if !(a.end_m > a.start_m) {
+        if !is_after(a.end_m, a.start_m) {
             return invalid(format!(
                 "analysis end_m = {} must be after start_m = {}",
                 a.end_m, a.start_m
             ));
         }
         if let Some(span) = a.span_length_m
-            && !(span > 0.0)
+            && !is_after(span, 0.0)
         {
             return invalid(format!("analysis span_length_m = {span} must be positive"));
         }
         Ok(())
     }
+}
+
+/// `later > earlier`, false when either is NaN.
+fn is_after(later: f64, earlier: f64) -> bool {
+    later.partial_cmp(&earlier) == Some(std::cmp::Ordering::Greater)
 }
 
 #[cfg(test)]
