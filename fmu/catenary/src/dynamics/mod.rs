@@ -1,1 +1,54 @@
-//! Implicit time integration (being written).
+//! Implicit time integration of the discretised catenary.
+//!
+//! Entry point: [`Stepper`]. Build it with [`Stepper::try_new`] from anything that
+//! implements [`DynamicSystem`] (mass matrix, net force and tangent on one fixed sparse
+//! pattern, an active-set hook) and a [`DynamicState`]; call [`Stepper::step`] once per
+//! time step. The integrator knows nothing of elements.
+//!
+//! Schemes ([`Scheme`]): Newmark average acceleration (default) and generalised-α with
+//! $\rho_\infty$; default step 0.5 ms. Constant mass matrix; Rayleigh damping
+//! $C = \alpha M + \beta K_0$ with $K_0$ the tangent at the starting state (the static
+//! equilibrium), constant. Newton or modified Newton ([`NewtonMode`]) with the exact residual
+//! evaluated every iteration; the sparse Cholesky factorisation (faer, AMD ordering, symbolic
+//! analysis once) is reused while the active set is unchanged and convergence is fast.
+//!
+//! ```
+//! use catenary::dynamics::{DynamicState, DynamicsParams, Stepper};
+//! # use catenary::dynamics::DynamicSystem;
+//! # use faer::sparse::{SymbolicSparseColMat, SymbolicSparseColMatRef};
+//! # struct Oscillator { pattern: SymbolicSparseColMat<usize>, k: f64 }
+//! # impl DynamicSystem for Oscillator {
+//! #     fn dof_count(&self) -> usize { 1 }
+//! #     fn pattern(&self) -> SymbolicSparseColMatRef<'_, usize> { self.pattern.as_ref() }
+//! #     fn mass_values(&self, m: &mut [f64]) { m[0] = 1.0 }
+//! #     fn force(&mut self, _t: f64, q: &[f64], _v: &[f64], f: &mut [f64], k: Option<&mut [f64]>) {
+//! #         f[0] = self.k * q[0];
+//! #         if let Some(k) = k { k[0] = self.k }
+//! #     }
+//! # }
+//! # let pattern = SymbolicSparseColMat::new_checked(1, 1, vec![0, 1], None, vec![0]);
+//! let mut system = Oscillator { pattern, k: 4.0 * std::f64::consts::PI.powi(2) }; // 1 Hz
+//! let mut state = DynamicState::at_rest(0.0, vec![1.0]);
+//! let mut stepper = Stepper::try_new(&mut system, DynamicsParams::default(), &mut state)?;
+//! for _ in 0..2000 {
+//!     stepper.step(&mut system, &mut state)?; // one period of 1 s
+//! }
+//! assert!((state.q[0] - 1.0).abs() < 1e-5);
+//! # Ok::<(), catenary::dynamics::StepError>(())
+//! ```
+
+mod params;
+mod report;
+mod sparse;
+mod state;
+mod stepper;
+mod system;
+
+#[cfg(test)]
+mod tests;
+
+pub use params::{DynamicsParams, NewtonMode, Rayleigh, Scheme};
+pub use report::{StageTimers, StepError, StepReport};
+pub use state::DynamicState;
+pub use stepper::Stepper;
+pub use system::DynamicSystem;

@@ -1,0 +1,161 @@
+//! Integrator parameters with their defaults.
+
+use serde::{Deserialize, Serialize};
+
+use super::StepError;
+
+/// Time-integration scheme.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub enum Scheme {
+    /// Newmark average acceleration ($\beta = 1/4$, $\gamma = 1/2$): no numerical damping,
+    /// energy-conserving for linear undamped systems.
+    NewmarkAverageAcceleration,
+    /// Generalised-α (Chung–Hulbert) with high-frequency spectral radius `rho_infinity` in
+    /// [0, 1]; 1 reproduces Newmark average acceleration.
+    GeneralizedAlpha {
+        /// Spectral radius at infinite frequency (typ. 0.8–0.9).
+        rho_infinity: f64,
+    },
+}
+
+/// How often the iteration matrix is refactorised.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum NewtonMode {
+    /// Fresh tangent and factorisation at every iteration.
+    Full,
+    /// One fresh factorisation at the start of every step, reused in its iterations
+    /// (the seed's "stiffness updated every time step").
+    ModifiedPerStep,
+    /// Factorisation reused across steps while the active set is unchanged and the
+    /// iterations converge fast; refactorised otherwise.
+    Modified,
+}
+
+/// Rayleigh damping $C = \alpha M + \beta K_0$.
+///
+/// $K_0$ is the tangent $\partial f/\partial q$ at the state the [`super::Stepper`] was
+/// created from (the static equilibrium at an FMU start), kept constant: $C$ is linear,
+/// slack droppers keep their stiffness-proportional damping, and the factorisation does not
+/// change because of the damping.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Rayleigh {
+    /// Mass-proportional coefficient $\alpha$ (1/s, ≥ 0, default 0).
+    pub alpha: f64,
+    /// Stiffness-proportional coefficient $\beta$ (s, ≥ 0, default 0).
+    pub beta: f64,
+}
+
+/// Parameters of the [`super::Stepper`].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct DynamicsParams {
+    /// Time step (s, > 0, default 5e-4 = 2 kHz).
+    pub dt: f64,
+    /// Integration scheme (default Newmark average acceleration).
+    pub scheme: Scheme,
+    /// Rayleigh damping (default none).
+    pub rayleigh: Rayleigh,
+    /// Refactorisation policy (default [`NewtonMode::Modified`]).
+    pub newton: NewtonMode,
+    /// Maximum Newton iterations per step (default 25).
+    pub max_iterations: usize,
+    /// Absolute residual tolerance on $\|R\|_\infty$ (N, default 1e-6).
+    pub residual_tolerance: f64,
+    /// Relative residual tolerance, times the largest of $\|Ma\|_\infty$, $\|f\|_\infty$,
+    /// $\|C v\|_\infty$ (default 1e-10).
+    pub relative_tolerance: f64,
+    /// Modified Newton refactorises when the residual falls by less than this factor per
+    /// iteration (default 0.25).
+    pub slow_convergence_ratio: f64,
+    /// Compute the initial acceleration from the equation of motion at creation
+    /// (default true); otherwise the given one is kept.
+    pub consistent_initial_acceleration: bool,
+}
+
+impl Default for DynamicsParams {
+    fn default() -> Self {
+        Self {
+            dt: 5e-4,
+            scheme: Scheme::NewmarkAverageAcceleration,
+            rayleigh: Rayleigh {
+                alpha: 0.0,
+                beta: 0.0,
+            },
+            newton: NewtonMode::Modified,
+            max_iterations: 25,
+            residual_tolerance: 1e-6,
+            relative_tolerance: 1e-10,
+            slow_convergence_ratio: 0.25,
+            consistent_initial_acceleration: true,
+        }
+    }
+}
+
+/// Newmark/generalised-α coefficients.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Coefficients {
+    pub alpha_m: f64,
+    pub alpha_f: f64,
+    pub beta: f64,
+    pub gamma: f64,
+}
+
+impl DynamicsParams {
+    /// Checks ranges.
+    ///
+    /// # Errors
+    /// [`StepError::InvalidParameter`] naming the parameter.
+    pub fn validate(&self) -> Result<(), StepError> {
+        let bad = |name: &'static str, value: f64| StepError::InvalidParameter { name, value };
+        if !(self.dt.is_finite() && self.dt > 0.0) {
+            return Err(bad("dt", self.dt));
+        }
+        if let Scheme::GeneralizedAlpha { rho_infinity } = self.scheme
+            && !(0.0..=1.0).contains(&rho_infinity)
+        {
+            return Err(bad("rho_infinity", rho_infinity));
+        }
+        for (name, value) in [
+            ("rayleigh.alpha", self.rayleigh.alpha),
+            ("rayleigh.beta", self.rayleigh.beta),
+            ("residual_tolerance", self.residual_tolerance),
+            ("relative_tolerance", self.relative_tolerance),
+        ] {
+            if !(value.is_finite() && value >= 0.0) {
+                return Err(bad(name, value));
+            }
+        }
+        if self.residual_tolerance == 0.0 && self.relative_tolerance == 0.0 {
+            return Err(bad("residual_tolerance", 0.0));
+        }
+        if !(self.slow_convergence_ratio > 0.0 && self.slow_convergence_ratio < 1.0) {
+            return Err(bad("slow_convergence_ratio", self.slow_convergence_ratio));
+        }
+        if self.max_iterations == 0 {
+            return Err(bad("max_iterations", 0.0));
+        }
+        Ok(())
+    }
+
+    pub(crate) fn coefficients(&self) -> Coefficients {
+        match self.scheme {
+            Scheme::NewmarkAverageAcceleration => Coefficients {
+                alpha_m: 0.0,
+                alpha_f: 0.0,
+                beta: 0.25,
+                gamma: 0.5,
+            },
+            Scheme::GeneralizedAlpha { rho_infinity: rho } => {
+                let alpha_m = (2.0 * rho - 1.0) / (rho + 1.0);
+                let alpha_f = rho / (rho + 1.0);
+                let gamma = 0.5 - alpha_m + alpha_f;
+                let beta = 0.25 * (1.0 - alpha_m + alpha_f).powi(2);
+                Coefficients {
+                    alpha_m,
+                    alpha_f,
+                    beta,
+                    gamma,
+                }
+            }
+        }
+    }
+}

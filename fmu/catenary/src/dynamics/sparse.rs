@@ -1,0 +1,149 @@
+//! Sparse kernels on the system's fixed pattern: symmetric product and a reusable
+//! Cholesky factorisation (symbolic once, numeric on demand, no allocation after setup).
+
+use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
+use faer::linalg::cholesky::llt::factor::LltError;
+use faer::sparse::linalg::cholesky::{
+    LltRef, SymbolicCholesky, SymmetricOrdering, factorize_symbolic_cholesky,
+};
+use faer::sparse::{SparseColMatRef, SymbolicSparseColMat, SymbolicSparseColMatRef};
+use faer::{Conj, MatMut, Par, Side};
+
+use super::StepError;
+
+/// $y = A x$ for $A$ stored with both triangles on `pattern`.
+pub(crate) fn multiply(
+    pattern: SymbolicSparseColMatRef<'_, usize>,
+    values: &[f64],
+    x: &[f64],
+    y: &mut [f64],
+) {
+    y.fill(0.0);
+    let col_ptr = pattern.col_ptr();
+    let row_idx = pattern.row_idx();
+    for (j, xj) in x.iter().enumerate() {
+        for k in col_ptr[j]..col_ptr[j + 1] {
+            y[row_idx[k]] += values[k] * xj;
+        }
+    }
+}
+
+/// Copies and checks a system pattern: square $n\times n$, sorted, diagonal present,
+/// structurally symmetric.
+pub(crate) fn checked_pattern(
+    pattern: SymbolicSparseColMatRef<'_, usize>,
+    n: usize,
+) -> Result<SymbolicSparseColMat<usize>, StepError> {
+    if pattern.nrows() != n || pattern.ncols() != n {
+        return Err(StepError::Size(format!(
+            "pattern is {}x{}, system has {n} unknowns",
+            pattern.nrows(),
+            pattern.ncols()
+        )));
+    }
+    let col_ptr = pattern.col_ptr();
+    if let Some(col_nnz) = pattern.col_nnz()
+        && col_nnz
+            .iter()
+            .enumerate()
+            .any(|(j, nnz)| col_ptr[j] + nnz != col_ptr[j + 1])
+    {
+        return Err(StepError::Size("pattern must be compact (no gaps)".into()));
+    }
+    let row_idx = &pattern.row_idx()[..col_ptr[n]];
+    let column = |j: usize| &row_idx[col_ptr[j]..col_ptr[j + 1]];
+    for j in 0..n {
+        let rows = column(j);
+        if rows.windows(2).any(|w| w[0] >= w[1]) {
+            return Err(StepError::Size(format!(
+                "rows of column {j} are not sorted"
+            )));
+        }
+        if rows.binary_search(&j).is_err() {
+            return Err(StepError::Size(format!("diagonal entry {j} is missing")));
+        }
+        if let Some(&i) = rows.iter().find(|&&i| column(i).binary_search(&j).is_err()) {
+            return Err(StepError::Size(format!(
+                "pattern is not symmetric: ({i}, {j}) present, ({j}, {i}) missing"
+            )));
+        }
+    }
+    Ok(SymbolicSparseColMat::new_checked(
+        n,
+        n,
+        col_ptr.to_vec(),
+        None,
+        row_idx.to_vec(),
+    ))
+}
+
+/// Sparse $LL^\top$ of a matrix on a fixed pattern.
+pub(crate) struct SparseLlt {
+    symbolic: SymbolicCholesky<usize>,
+    factor: Vec<f64>,
+    workspace: MemBuffer,
+}
+
+impl SparseLlt {
+    /// Symbolic analysis (AMD ordering) and workspace for factorising and solving.
+    pub(crate) fn try_new(pattern: SymbolicSparseColMatRef<'_, usize>) -> Result<Self, StepError> {
+        let symbolic = factorize_symbolic_cholesky(
+            pattern,
+            Side::Lower,
+            SymmetricOrdering::Amd,
+            Default::default(),
+        )
+        .map_err(|e| StepError::Setup(format!("{e:?}")))?;
+        let request = StackReq::any_of(&[
+            symbolic.factorize_numeric_llt_scratch::<f64>(Par::Seq, Default::default()),
+            symbolic.solve_in_place_scratch::<f64>(1, Par::Seq),
+        ]);
+        let workspace =
+            MemBuffer::try_new(request).map_err(|e| StepError::Setup(format!("{e:?}")))?;
+        Ok(Self {
+            factor: vec![0.0; symbolic.len_val()],
+            symbolic,
+            workspace,
+        })
+    }
+
+    /// Numeric factorisation of `values` on the analysed pattern.
+    pub(crate) fn factorize(
+        &mut self,
+        pattern: SymbolicSparseColMatRef<'_, usize>,
+        values: &[f64],
+        matrix: &'static str,
+        t: f64,
+    ) -> Result<(), StepError> {
+        let a = SparseColMatRef::new(pattern, values);
+        self.symbolic
+            .factorize_numeric_llt::<f64>(
+                &mut self.factor,
+                a,
+                Side::Lower,
+                Default::default(),
+                Par::Seq,
+                MemStack::new(&mut self.workspace),
+                Default::default(),
+            )
+            .map(|_| ())
+            .map_err(
+                |LltError::NonPositivePivot { index }| StepError::NotPositiveDefinite {
+                    matrix,
+                    index,
+                    t,
+                },
+            )
+    }
+
+    /// Solves $A x = b$ in place (`rhs` holds $b$ on entry, $x$ on exit).
+    pub(crate) fn solve_in_place(&mut self, rhs: &mut [f64]) {
+        let n = rhs.len();
+        LltRef::new(&self.symbolic, &self.factor).solve_in_place_with_conj(
+            Conj::No,
+            MatMut::from_column_major_slice_mut(rhs, n, 1),
+            Par::Seq,
+            MemStack::new(&mut self.workspace),
+        );
+    }
+}

@@ -1,0 +1,415 @@
+//! The machine that advances a [`DynamicSystem`]: factorisations, scratch and timers.
+
+use faer::sparse::SymbolicSparseColMat;
+
+use super::params::{Coefficients, NewtonMode};
+use super::report::timed;
+use super::sparse::{SparseLlt, checked_pattern, multiply};
+use super::{DynamicState, DynamicSystem, DynamicsParams, StageTimers, StepError, StepReport};
+
+/// Implicit Newmark / generalised-α stepper.
+///
+/// One call of [`Stepper::step`] runs, in order:
+/// 1. `check_input`: the state must be finite (chokepoint 1);
+/// 2. `predict`: $\tilde q = q_n + \Delta t v_n + \Delta t^2(\tfrac12-\beta)a_n$,
+///    $\tilde v = v_n + \Delta t(1-\gamma)a_n$, initial guess $a_{n+1} = a_n$;
+/// 3. `newton_iterations`: with $q = \tilde q + \beta\Delta t^2 a$, $v = \tilde v + \gamma\Delta t a$
+///    the exact residual
+///    $R = (1-\alpha_m)Ma + \alpha_m Ma_n + (1-\alpha_f)(Cv + f(t_{n+1}, q, v)) + \alpha_f(Cv_n + f_n)$
+///    is evaluated every iteration; the iteration matrix
+///    $J = (1-\alpha_m)M + (1-\alpha_f)(\gamma\Delta t\,C + \beta\Delta t^2 K)$ is refactorised
+///    per [`NewtonMode`], when the system's active set changes, or when convergence is slow;
+/// 4. `update_active_sets` after every correction ([`DynamicSystem::update_active_set`]);
+/// 5. `commit`: the new state is checked finite (chokepoint 2) and written.
+///
+/// Generalised-α averages the *forces* of the two time levels (Chung–Hulbert with
+/// $f_{n+1-\alpha_f} = (1-\alpha_f)f_{n+1} + \alpha_f f_n$), so with $\rho_\infty = 1$ it is
+/// exactly Newmark average acceleration, also for nonlinear systems.
+///
+/// `step` does not allocate: every buffer is sized in [`Stepper::try_new`].
+pub struct Stepper {
+    params: DynamicsParams,
+    coefficients: Coefficients,
+    pattern: SymbolicSparseColMat<usize>,
+    mass: Vec<f64>,
+    damping: Vec<f64>,
+    tangent: Vec<f64>,
+    jacobian: Vec<f64>,
+    llt: SparseLlt,
+    /// The factorisation matches the current active set (modified Newton may reuse it).
+    factor_is_current: bool,
+    q_predicted: Vec<f64>,
+    v_predicted: Vec<f64>,
+    a: Vec<f64>,
+    q: Vec<f64>,
+    v: Vec<f64>,
+    force: Vec<f64>,
+    mass_times_a: Vec<f64>,
+    mass_times_old_a: Vec<f64>,
+    damping_times_v: Vec<f64>,
+    residual: Vec<f64>,
+    timers: StageTimers,
+}
+
+impl Stepper {
+    /// Prepares a stepper for `system` starting from `state`.
+    ///
+    /// Builds the Rayleigh matrix from the tangent at `state` (constant afterwards), does the
+    /// symbolic factorisation, and (if `params.consistent_initial_acceleration`) solves
+    /// $M a_0 = -(C v_0 + f(t_0, q_0, v_0))$. Fills `state.force`.
+    ///
+    /// # Errors
+    /// [`StepError::InvalidParameter`], [`StepError::Size`] for a bad pattern or state size,
+    /// non-finite input, or a mass matrix that is not positive definite.
+    pub fn try_new(
+        system: &mut impl DynamicSystem,
+        params: DynamicsParams,
+        state: &mut DynamicState,
+    ) -> Result<Self, StepError> {
+        params.validate()?;
+        let n = system.dof_count();
+        for (name, len) in [
+            ("q", state.q.len()),
+            ("v", state.v.len()),
+            ("a", state.a.len()),
+            ("force", state.force.len()),
+        ] {
+            if len != n {
+                return Err(StepError::Size(format!(
+                    "state.{name} has {len} entries, system has {n} unknowns"
+                )));
+            }
+        }
+        if let Some((field, index)) = state.first_non_finite() {
+            return Err(StepError::NonFiniteInput {
+                field,
+                index,
+                t: state.t,
+            });
+        }
+        let pattern = checked_pattern(system.pattern(), n)?;
+        let nnz = pattern.row_idx().len();
+        let mut mass = vec![0.0; nnz];
+        system.mass_values(&mut mass);
+        let mut tangent = vec![0.0; nnz];
+        let mut force = vec![0.0; n];
+        system.force(state.t, &state.q, &state.v, &mut force, Some(&mut tangent));
+        if let Some(index) = force.iter().position(|x| !x.is_finite()) {
+            return Err(StepError::NonFiniteForce { index, t: state.t });
+        }
+        let rayleigh = params.rayleigh;
+        let damping: Vec<f64> = mass
+            .iter()
+            .zip(&tangent)
+            .map(|(m, k)| rayleigh.alpha * m + rayleigh.beta * k)
+            .collect();
+        system.update_active_set(&state.q);
+        let llt = SparseLlt::try_new(pattern.as_ref())?;
+        let mut stepper = Self {
+            params,
+            coefficients: params.coefficients(),
+            mass,
+            damping,
+            jacobian: vec![0.0; nnz],
+            tangent,
+            llt,
+            factor_is_current: false,
+            q_predicted: vec![0.0; n],
+            v_predicted: vec![0.0; n],
+            a: vec![0.0; n],
+            q: vec![0.0; n],
+            v: vec![0.0; n],
+            force,
+            mass_times_a: vec![0.0; n],
+            mass_times_old_a: vec![0.0; n],
+            damping_times_v: vec![0.0; n],
+            residual: vec![0.0; n],
+            pattern,
+            timers: StageTimers::default(),
+        };
+        multiply(
+            stepper.pattern.as_ref(),
+            &stepper.damping,
+            &state.v,
+            &mut stepper.damping_times_v,
+        );
+        for i in 0..n {
+            state.force[i] = stepper.damping_times_v[i] + stepper.force[i];
+        }
+        if params.consistent_initial_acceleration {
+            stepper
+                .llt
+                .factorize(stepper.pattern.as_ref(), &stepper.mass, "mass", state.t)?;
+            for i in 0..n {
+                state.a[i] = -state.force[i];
+            }
+            stepper.llt.solve_in_place(&mut state.a);
+        }
+        Ok(stepper)
+    }
+
+    /// The parameters in use.
+    pub fn params(&self) -> &DynamicsParams {
+        &self.params
+    }
+
+    /// Cumulative per-stage wall time since creation.
+    pub fn timers(&self) -> &StageTimers {
+        &self.timers
+    }
+
+    /// Kinetic energy $\tfrac12 v^\top M v$ (J) of `state`.
+    pub fn kinetic_energy(&mut self, state: &DynamicState) -> f64 {
+        multiply(
+            self.pattern.as_ref(),
+            &self.mass,
+            &state.v,
+            &mut self.residual,
+        );
+        0.5 * state
+            .v
+            .iter()
+            .zip(&self.residual)
+            .map(|(v, mv)| v * mv)
+            .sum::<f64>()
+    }
+
+    /// Forces a refactorisation at the next step (e.g. after the caller changed the system).
+    pub fn invalidate_factorization(&mut self) {
+        self.factor_is_current = false;
+    }
+
+    /// Advances `state` by one step `params.dt`.
+    ///
+    /// # Errors
+    /// [`StepError`] for non-finite input or output, no convergence, or an iteration matrix
+    /// that is not positive definite. On error `state` is left unchanged.
+    pub fn step(
+        &mut self,
+        system: &mut impl DynamicSystem,
+        state: &mut DynamicState,
+    ) -> Result<StepReport, StepError> {
+        let mut timers = StageTimers::default();
+        let result = self.step_inner(system, state, &mut timers);
+        self.timers.add(&timers);
+        result.map(|mut report| {
+            report.timers = timers;
+            report
+        })
+    }
+
+    fn step_inner(
+        &mut self,
+        system: &mut impl DynamicSystem,
+        state: &mut DynamicState,
+        timers: &mut StageTimers,
+    ) -> Result<StepReport, StepError> {
+        self.check_input(state)?;
+        timed(&mut timers.predict, || self.predict(state));
+        let report = self.newton_iterations(system, state, timers)?;
+        timed(&mut timers.commit, || self.commit(state))?;
+        Ok(report)
+    }
+
+    fn check_input(&self, state: &DynamicState) -> Result<(), StepError> {
+        let n = self.q.len();
+        if state.q.len() != n || state.v.len() != n || state.a.len() != n || state.force.len() != n
+        {
+            return Err(StepError::Size(format!(
+                "state sizes differ from the {n} unknowns of the stepper"
+            )));
+        }
+        match state.first_non_finite() {
+            Some((field, index)) => Err(StepError::NonFiniteInput {
+                field,
+                index,
+                t: state.t,
+            }),
+            None if !state.t.is_finite() => Err(StepError::NonFiniteInput {
+                field: "t",
+                index: 0,
+                t: state.t,
+            }),
+            None => Ok(()),
+        }
+    }
+
+    fn predict(&mut self, state: &DynamicState) {
+        let dt = self.params.dt;
+        let Coefficients { beta, gamma, .. } = self.coefficients;
+        for i in 0..self.q.len() {
+            self.q_predicted[i] =
+                state.q[i] + dt * state.v[i] + dt * dt * (0.5 - beta) * state.a[i];
+            self.v_predicted[i] = state.v[i] + dt * (1.0 - gamma) * state.a[i];
+            self.a[i] = state.a[i];
+        }
+        if self.coefficients.alpha_m != 0.0 {
+            multiply(
+                self.pattern.as_ref(),
+                &self.mass,
+                &state.a,
+                &mut self.mass_times_old_a,
+            );
+        }
+    }
+
+    fn update_iterate(&mut self) {
+        let dt = self.params.dt;
+        let Coefficients { beta, gamma, .. } = self.coefficients;
+        for i in 0..self.q.len() {
+            self.q[i] = self.q_predicted[i] + beta * dt * dt * self.a[i];
+            self.v[i] = self.v_predicted[i] + gamma * dt * self.a[i];
+        }
+    }
+
+    /// Residual into `self.residual`; returns ($\|R\|_\infty$, tolerance).
+    fn residual(&mut self, state: &DynamicState) -> (f64, f64) {
+        let Coefficients {
+            alpha_m, alpha_f, ..
+        } = self.coefficients;
+        let pattern = self.pattern.as_ref();
+        multiply(pattern, &self.mass, &self.a, &mut self.mass_times_a);
+        multiply(pattern, &self.damping, &self.v, &mut self.damping_times_v);
+        let mut norm: f64 = 0.0;
+        let mut scale: f64 = 0.0;
+        for i in 0..self.q.len() {
+            let new_level = self.damping_times_v[i] + self.force[i];
+            let r = (1.0 - alpha_m) * self.mass_times_a[i]
+                + alpha_m * self.mass_times_old_a[i]
+                + (1.0 - alpha_f) * new_level
+                + alpha_f * state.force[i];
+            self.residual[i] = r;
+            norm = norm.max(r.abs());
+            scale = scale
+                .max(self.mass_times_a[i].abs())
+                .max(self.force[i].abs())
+                .max(self.damping_times_v[i].abs());
+        }
+        let tolerance = self.params.residual_tolerance + self.params.relative_tolerance * scale;
+        (norm, tolerance)
+    }
+
+    fn assemble_jacobian(&mut self) {
+        let dt = self.params.dt;
+        let Coefficients {
+            alpha_m,
+            alpha_f,
+            beta,
+            gamma,
+        } = self.coefficients;
+        let c_m = 1.0 - alpha_m;
+        let c_c = (1.0 - alpha_f) * gamma * dt;
+        let c_k = (1.0 - alpha_f) * beta * dt * dt;
+        for (k, j) in self.jacobian.iter_mut().enumerate() {
+            *j = c_m * self.mass[k] + c_c * self.damping[k] + c_k * self.tangent[k];
+        }
+    }
+
+    fn newton_iterations(
+        &mut self,
+        system: &mut impl DynamicSystem,
+        state: &DynamicState,
+        timers: &mut StageTimers,
+    ) -> Result<StepReport, StepError> {
+        let t_new = state.t + self.params.dt;
+        let mode = self.params.newton;
+        let mut report = StepReport {
+            iterations: 0,
+            factorizations: 0,
+            active_set_changes: 0,
+            residual: f64::INFINITY,
+            timers: StageTimers::default(),
+        };
+        self.update_iterate();
+        if timed(&mut timers.commit, || system.update_active_set(&self.q)) {
+            report.active_set_changes += 1;
+            self.factor_is_current = false;
+        }
+        let mut need_factor = !self.factor_is_current || mode != NewtonMode::Modified;
+        let mut previous_norm = f64::INFINITY;
+        let mut last_tolerance;
+        loop {
+            let want_tangent = need_factor;
+            timed(&mut timers.force, || {
+                let tangent = want_tangent.then_some(&mut self.tangent[..]);
+                system.force(t_new, &self.q, &self.v, &mut self.force, tangent);
+            });
+            if let Some(index) = self.force.iter().position(|x| !x.is_finite()) {
+                return Err(StepError::NonFiniteForce { index, t: t_new });
+            }
+            let (norm, tolerance) = timed(&mut timers.assemble, || self.residual(state));
+            report.residual = norm;
+            last_tolerance = tolerance;
+            if norm <= tolerance {
+                return Ok(report);
+            }
+            if report.iterations >= self.params.max_iterations || !norm.is_finite() {
+                break;
+            }
+            if mode == NewtonMode::Modified
+                && !need_factor
+                && norm > self.params.slow_convergence_ratio * previous_norm
+            {
+                // Stale matrix and slow progress: take a fresh tangent at this iterate.
+                need_factor = true;
+                continue;
+            }
+            if need_factor {
+                timed(&mut timers.assemble, || self.assemble_jacobian());
+                let pattern = self.pattern.as_ref();
+                let jacobian = &self.jacobian;
+                let llt = &mut self.llt;
+                timed(&mut timers.factorize, || {
+                    llt.factorize(pattern, jacobian, "iteration", t_new)
+                })?;
+                report.factorizations += 1;
+                self.factor_is_current = true;
+                need_factor = mode == NewtonMode::Full;
+            }
+            for r in self.residual.iter_mut() {
+                *r = -*r;
+            }
+            let llt = &mut self.llt;
+            let delta = &mut self.residual;
+            timed(&mut timers.solve, || llt.solve_in_place(delta));
+            for (a, d) in self.a.iter_mut().zip(&self.residual) {
+                *a += d;
+            }
+            report.iterations += 1;
+            previous_norm = norm;
+            self.update_iterate();
+            if timed(&mut timers.commit, || system.update_active_set(&self.q)) {
+                report.active_set_changes += 1;
+                self.factor_is_current = false;
+                need_factor = true;
+            }
+        }
+        Err(StepError::NoConvergence {
+            iterations: report.iterations,
+            residual: report.residual,
+            tolerance: last_tolerance,
+            t: t_new,
+        })
+    }
+
+    fn commit(&mut self, state: &mut DynamicState) -> Result<(), StepError> {
+        let t_new = state.t + self.params.dt;
+        for (field, values) in [("q", &self.q), ("v", &self.v), ("a", &self.a)] {
+            if let Some(index) = values.iter().position(|x| !x.is_finite()) {
+                return Err(StepError::NonFiniteState {
+                    field,
+                    index,
+                    t: t_new,
+                });
+            }
+        }
+        state.t = t_new;
+        state.q.copy_from_slice(&self.q);
+        state.v.copy_from_slice(&self.v);
+        state.a.copy_from_slice(&self.a);
+        for i in 0..self.q.len() {
+            state.force[i] = self.damping_times_v[i] + self.force[i];
+        }
+        Ok(())
+    }
+}
