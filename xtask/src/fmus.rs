@@ -1,9 +1,11 @@
-//! The FMUs this workspace ships: one line per FMU. Append a line to add an FMU; everything
-//! else (`cargo xtask fmus`, `xml`, `test`, the integration tests) iterates over this table.
+// The FMUs this workspace ships: one line per FMU. Append a line to add an FMU; everything else
+// (`cargo xtask fmus`, `xml`, `test`, the integration tests in tests/ via `include!`) iterates
+// over this table. Plain comments only: this file is `include!`d.
 
 /// One FMU: its `modelIdentifier`, the crate whose cdylib is its binary, and the directories
 /// (relative to the workspace root) copied into `resources/` and `documentation/`.
 #[derive(Debug, Clone, Copy)]
+#[allow(dead_code)] // not every includer reads every field
 pub struct FmuSpec {
     /// `modelIdentifier` (library name inside the FMU, folder under `modelDescription/`).
     pub model_identifier: &'static str,
