@@ -27,9 +27,18 @@ pub struct CallbackFunctions {
 #[derive(Clone, Copy)]
 #[allow(missing_docs)]
 pub struct Api {
-    pub instantiate: unsafe extern "C" fn(*const c_char, c_int, *const c_char, *const c_char, *const CallbackFunctions, c_int, c_int) -> Component,
+    pub instantiate: unsafe extern "C" fn(
+        *const c_char,
+        c_int,
+        *const c_char,
+        *const c_char,
+        *const CallbackFunctions,
+        c_int,
+        c_int,
+    ) -> Component,
     pub free_instance: unsafe extern "C" fn(Component),
-    pub set_debug_logging: unsafe extern "C" fn(Component, c_int, usize, *const *const c_char) -> c_int,
+    pub set_debug_logging:
+        unsafe extern "C" fn(Component, c_int, usize, *const *const c_char) -> c_int,
     pub setup_experiment: unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> c_int,
     pub enter_initialization_mode: unsafe extern "C" fn(Component) -> c_int,
     pub exit_initialization_mode: unsafe extern "C" fn(Component) -> c_int,
@@ -42,10 +51,21 @@ pub struct Api {
     pub get_fmu_state: unsafe extern "C" fn(Component, *mut *mut c_void) -> c_int,
     pub set_fmu_state: unsafe extern "C" fn(Component, *mut c_void) -> c_int,
     pub free_fmu_state: unsafe extern "C" fn(Component, *mut *mut c_void) -> c_int,
-    pub serialized_fmu_state_size: unsafe extern "C" fn(Component, *mut c_void, *mut usize) -> c_int,
-    pub serialize_fmu_state: unsafe extern "C" fn(Component, *mut c_void, *mut c_char, usize) -> c_int,
-    pub deserialize_fmu_state: unsafe extern "C" fn(Component, *const c_char, usize, *mut *mut c_void) -> c_int,
-    pub get_directional_derivative: unsafe extern "C" fn(Component, *const u32, usize, *const u32, usize, *const f64, *mut f64) -> c_int,
+    pub serialized_fmu_state_size:
+        unsafe extern "C" fn(Component, *mut c_void, *mut usize) -> c_int,
+    pub serialize_fmu_state:
+        unsafe extern "C" fn(Component, *mut c_void, *mut c_char, usize) -> c_int,
+    pub deserialize_fmu_state:
+        unsafe extern "C" fn(Component, *const c_char, usize, *mut *mut c_void) -> c_int,
+    pub get_directional_derivative: unsafe extern "C" fn(
+        Component,
+        *const u32,
+        usize,
+        *const u32,
+        usize,
+        *const f64,
+        *mut f64,
+    ) -> c_int,
     pub get_real_status: unsafe extern "C" fn(Component, c_int, *mut f64) -> c_int,
 }
 
@@ -106,16 +126,39 @@ impl Instance {
         let location = CString::new("file:///nonexistent/resources").unwrap();
         // SAFETY: valid strings and callbacks that outlive the instance.
         let component = unsafe {
-            (api.instantiate)(name.as_ptr(), 1, token.as_ptr(), location.as_ptr(), &*callbacks, 0, 1)
+            (api.instantiate)(
+                name.as_ptr(),
+                1,
+                token.as_ptr(),
+                location.as_ptr(),
+                &*callbacks,
+                0,
+                1,
+            )
         };
-        (!component.is_null()).then_some(Instance { api, component, log, _callbacks: callbacks })
+        (!component.is_null()).then_some(Instance {
+            api,
+            component,
+            log,
+            _callbacks: callbacks,
+        })
     }
 
     /// Setup, enter and exit initialisation from t = 0 (stop time `stop` if given).
     pub fn initialize(&self, stop: Option<f64>) {
         // SAFETY: live component.
         unsafe {
-            assert_eq!((self.api.setup_experiment)(self.component, 0, 0.0, 0.0, c_int::from(stop.is_some()), stop.unwrap_or(0.0)), 0);
+            assert_eq!(
+                (self.api.setup_experiment)(
+                    self.component,
+                    0,
+                    0.0,
+                    0.0,
+                    c_int::from(stop.is_some()),
+                    stop.unwrap_or(0.0)
+                ),
+                0
+            );
             assert_eq!((self.api.enter_initialization_mode)(self.component), 0);
             assert_eq!((self.api.exit_initialization_mode)(self.component), 0);
         }
@@ -131,7 +174,9 @@ impl Instance {
     pub fn get_reals(&self, vrs: &[u32]) -> (i32, Vec<f64>) {
         let mut values = vec![f64::NAN; vrs.len()];
         // SAFETY: live component, arrays of vrs.len().
-        let status = unsafe { (self.api.get_real)(self.component, vrs.as_ptr(), vrs.len(), values.as_mut_ptr()) };
+        let status = unsafe {
+            (self.api.get_real)(self.component, vrs.as_ptr(), vrs.len(), values.as_mut_ptr())
+        };
         (status, values)
     }
 

@@ -12,24 +12,49 @@ type Logger = unsafe extern "C" fn(*mut c_void, c_int, *const c_char, *const c_c
 #[derive(Clone, Copy)]
 #[allow(missing_docs)]
 pub struct Api {
-    pub instantiate_co_simulation: unsafe extern "C" fn(*const c_char, *const c_char, *const c_char, bool, bool, bool, bool,
-        *const u32, usize, *mut c_void, Option<Logger>, *const c_void) -> Instance3,
+    pub instantiate_co_simulation: unsafe extern "C" fn(
+        *const c_char,
+        *const c_char,
+        *const c_char,
+        bool,
+        bool,
+        bool,
+        bool,
+        *const u32,
+        usize,
+        *mut c_void,
+        Option<Logger>,
+        *const c_void,
+    ) -> Instance3,
     pub free_instance: unsafe extern "C" fn(Instance3),
-    pub set_debug_logging: unsafe extern "C" fn(Instance3, bool, usize, *const *const c_char) -> c_int,
-    pub enter_initialization_mode: unsafe extern "C" fn(Instance3, bool, f64, f64, bool, f64) -> c_int,
+    pub set_debug_logging:
+        unsafe extern "C" fn(Instance3, bool, usize, *const *const c_char) -> c_int,
+    pub enter_initialization_mode:
+        unsafe extern "C" fn(Instance3, bool, f64, f64, bool, f64) -> c_int,
     pub exit_initialization_mode: unsafe extern "C" fn(Instance3) -> c_int,
     pub terminate: unsafe extern "C" fn(Instance3) -> c_int,
     pub reset: unsafe extern "C" fn(Instance3) -> c_int,
     pub get_float64: unsafe extern "C" fn(Instance3, *const u32, usize, *mut f64, usize) -> c_int,
     pub set_float64: unsafe extern "C" fn(Instance3, *const u32, usize, *const f64, usize) -> c_int,
     pub get_int8: unsafe extern "C" fn(Instance3, *const u32, usize, *mut i8, usize) -> c_int,
-    pub do_step: unsafe extern "C" fn(Instance3, f64, f64, bool, *mut bool, *mut bool, *mut bool, *mut f64) -> c_int,
+    pub do_step: unsafe extern "C" fn(
+        Instance3,
+        f64,
+        f64,
+        bool,
+        *mut bool,
+        *mut bool,
+        *mut bool,
+        *mut f64,
+    ) -> c_int,
     pub get_fmu_state: unsafe extern "C" fn(Instance3, *mut *mut c_void) -> c_int,
     pub set_fmu_state: unsafe extern "C" fn(Instance3, *mut c_void) -> c_int,
     pub free_fmu_state: unsafe extern "C" fn(Instance3, *mut *mut c_void) -> c_int,
-    pub serialized_fmu_state_size: unsafe extern "C" fn(Instance3, *mut c_void, *mut usize) -> c_int,
+    pub serialized_fmu_state_size:
+        unsafe extern "C" fn(Instance3, *mut c_void, *mut usize) -> c_int,
     pub serialize_fmu_state: unsafe extern "C" fn(Instance3, *mut c_void, *mut u8, usize) -> c_int,
-    pub deserialize_fmu_state: unsafe extern "C" fn(Instance3, *const u8, usize, *mut *mut c_void) -> c_int,
+    pub deserialize_fmu_state:
+        unsafe extern "C" fn(Instance3, *const u8, usize, *mut *mut c_void) -> c_int,
     pub enter_event_mode: unsafe extern "C" fn(Instance3) -> c_int,
 }
 
@@ -85,15 +110,34 @@ pub struct StepResult {
 
 impl Instance {
     /// `fmi3InstantiateCoSimulation` with `token` and `resource_path` (NULL if `None`).
-    pub fn try_new(api: Api, name: &str, token: &str, resource_path: Option<&str>, logging_on: bool, log: Arc<LogSink>) -> Option<Self> {
+    pub fn try_new(
+        api: Api,
+        name: &str,
+        token: &str,
+        resource_path: Option<&str>,
+        logging_on: bool,
+        log: Arc<LogSink>,
+    ) -> Option<Self> {
         let name = CString::new(name).unwrap();
         let token = CString::new(token).unwrap();
         let resources = resource_path.map(|p| CString::new(p).unwrap());
         let resources_ptr = resources.as_ref().map_or(std::ptr::null(), |c| c.as_ptr());
         // SAFETY: valid strings; the log sink outlives the instance.
         let instance = unsafe {
-            (api.instantiate_co_simulation)(name.as_ptr(), token.as_ptr(), resources_ptr, false, logging_on, false, false,
-                std::ptr::null(), 0, Arc::as_ptr(&log) as *mut c_void, Some(fmi3_logger), std::ptr::null())
+            (api.instantiate_co_simulation)(
+                name.as_ptr(),
+                token.as_ptr(),
+                resources_ptr,
+                false,
+                logging_on,
+                false,
+                false,
+                std::ptr::null(),
+                0,
+                Arc::as_ptr(&log) as *mut c_void,
+                Some(fmi3_logger),
+                std::ptr::null(),
+            )
         };
         (!instance.is_null()).then_some(Instance { api, instance, log })
     }
@@ -102,7 +146,17 @@ impl Instance {
     pub fn initialize(&self, stop: Option<f64>) {
         // SAFETY: live instance.
         unsafe {
-            assert_eq!((self.api.enter_initialization_mode)(self.instance, false, 0.0, 0.0, stop.is_some(), stop.unwrap_or(0.0)), 0);
+            assert_eq!(
+                (self.api.enter_initialization_mode)(
+                    self.instance,
+                    false,
+                    0.0,
+                    0.0,
+                    stop.is_some(),
+                    stop.unwrap_or(0.0)
+                ),
+                0
+            );
             assert_eq!((self.api.exit_initialization_mode)(self.instance), 0);
         }
     }
@@ -117,7 +171,15 @@ impl Instance {
     pub fn get_float64s(&self, vrs: &[u32]) -> (i32, Vec<f64>) {
         let mut values = vec![f64::NAN; vrs.len()];
         // SAFETY: live instance, arrays of vrs.len().
-        let status = unsafe { (self.api.get_float64)(self.instance, vrs.as_ptr(), vrs.len(), values.as_mut_ptr(), vrs.len()) };
+        let status = unsafe {
+            (self.api.get_float64)(
+                self.instance,
+                vrs.as_ptr(),
+                vrs.len(),
+                values.as_mut_ptr(),
+                vrs.len(),
+            )
+        };
         (status, values)
     }
 
@@ -125,11 +187,26 @@ impl Instance {
     pub fn do_step(&self, t: f64, h: f64) -> StepResult {
         let (mut event, mut terminate, mut early, mut last) = (true, true, true, f64::NAN);
         // SAFETY: live instance, valid out-pointers.
-        let status = unsafe { (self.api.do_step)(self.instance, t, h, true, &mut event, &mut terminate, &mut early, &mut last) };
+        let status = unsafe {
+            (self.api.do_step)(
+                self.instance,
+                t,
+                h,
+                true,
+                &mut event,
+                &mut terminate,
+                &mut early,
+                &mut last,
+            )
+        };
         if status == 0 {
             assert!(!event && !early, "no event handling, no early return");
         }
-        StepResult { status, terminate, last_successful_time: last }
+        StepResult {
+            status,
+            terminate,
+            last_successful_time: last,
+        }
     }
 }
 

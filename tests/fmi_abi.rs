@@ -9,13 +9,25 @@ use integration_tests::{LoadedFmu, LogSink, fmi2, fmi3, load, status};
 const MODEL: &str = "PantographLumped";
 
 fn fmi2_instance(fmu: &LoadedFmu) -> fmi2::Instance {
-    fmi2::Instance::try_new(fmi2::Api::load(fmu), "abi", &fmu.token(), Arc::new(LogSink::default()))
-        .expect("instantiate")
+    fmi2::Instance::try_new(
+        fmi2::Api::load(fmu),
+        "abi",
+        &fmu.token(),
+        Arc::new(LogSink::default()),
+    )
+    .expect("instantiate")
 }
 
 fn fmi3_instance(fmu: &LoadedFmu, logging_on: bool) -> fmi3::Instance {
-    fmi3::Instance::try_new(fmi3::Api::load(fmu), "abi", &fmu.token(), None, logging_on, Arc::new(LogSink::default()))
-        .expect("instantiate with a NULL resource path")
+    fmi3::Instance::try_new(
+        fmi3::Api::load(fmu),
+        "abi",
+        &fmu.token(),
+        None,
+        logging_on,
+        Arc::new(LogSink::default()),
+    )
+    .expect("instantiate with a NULL resource path")
 }
 
 /// The last log line is an error from `function` that mentions every word of `words`.
@@ -24,9 +36,16 @@ fn assert_logged(log: &LogSink, function: &str, words: &[&str]) {
     assert_eq!(record.status, status::ERROR, "{record:?}");
     assert_eq!(record.category, "logStatusError", "{record:?}");
     assert!(record.environment_ok);
-    assert!(record.message.starts_with(&format!("{function}: ")), "{record:?}");
+    assert!(
+        record.message.starts_with(&format!("{function}: ")),
+        "{record:?}"
+    );
     for word in words {
-        assert!(record.message.contains(word), "{word:?} not in {:?}", record.message);
+        assert!(
+            record.message.contains(word),
+            "{word:?} not in {:?}",
+            record.message
+        );
     }
 }
 
@@ -35,7 +54,11 @@ fn fmi2_do_step_before_initialization_is_an_error_and_the_instance_recovers() {
     let fmu = load(MODEL, 2);
     let instance = fmi2_instance(&fmu);
     assert_eq!(instance.do_step(0.0, 1e-3), status::ERROR);
-    assert_logged(&instance.log, "fmi2DoStep", &["illegal call sequence", "Instantiated"]);
+    assert_logged(
+        &instance.log,
+        "fmi2DoStep",
+        &["illegal call sequence", "Instantiated"],
+    );
     instance.initialize(None);
     assert_eq!(instance.do_step(0.0, 1e-3), status::OK);
 }
@@ -45,11 +68,23 @@ fn fmi2_fixed_parameter_after_initialization_is_rejected() {
     let fmu = load(MODEL, 2);
     let instance = fmi2_instance(&fmu);
     let m1 = fmu.value_reference("m1");
-    assert_eq!(instance.set_real(m1, 8.0), status::OK, "allowed before initialisation");
+    assert_eq!(
+        instance.set_real(m1, 8.0),
+        status::OK,
+        "allowed before initialisation"
+    );
     instance.initialize(None);
     assert_eq!(instance.set_real(m1, 9.0), status::ERROR);
-    assert_logged(&instance.log, "fmi2SetReal", &["m1", "fixed", "ExitInitializationMode"]);
-    assert_eq!(instance.get_reals(&[m1]), (status::OK, vec![8.0]), "value unchanged");
+    assert_logged(
+        &instance.log,
+        "fmi2SetReal",
+        &["m1", "fixed", "ExitInitializationMode"],
+    );
+    assert_eq!(
+        instance.get_reals(&[m1]),
+        (status::OK, vec![8.0]),
+        "value unchanged"
+    );
     let head = fmu.value_reference("head_position");
     assert_eq!(instance.set_real(head, 1.0), status::ERROR);
     assert_logged(&instance.log, "fmi2SetReal", &["head_position", "output"]);
@@ -61,19 +96,35 @@ fn fmi2_unknown_value_reference_nan_and_wrong_type() {
     let instance = fmi2_instance(&fmu);
     instance.initialize(None);
     assert_eq!(instance.set_real(999, 1.0), status::ERROR);
-    assert_logged(&instance.log, "fmi2SetReal", &["unknown value reference 999"]);
+    assert_logged(
+        &instance.log,
+        "fmi2SetReal",
+        &["unknown value reference 999"],
+    );
     assert_eq!(instance.get_reals(&[999]).0, status::ERROR);
-    assert_logged(&instance.log, "fmi2GetReal", &["unknown value reference 999"]);
+    assert_logged(
+        &instance.log,
+        "fmi2GetReal",
+        &["unknown value reference 999"],
+    );
     let force = fmu.value_reference("contact_force");
     assert_eq!(instance.set_real(force, f64::NAN), status::ERROR);
-    assert_logged(&instance.log, "fmi2SetReal", &["contact_force", "not finite"]);
+    assert_logged(
+        &instance.log,
+        "fmi2SetReal",
+        &["contact_force", "not finite"],
+    );
     let m1 = fmu.value_reference("m1");
     let mut integer = 0;
     // SAFETY: live component, one element.
     let code = unsafe { (instance.api.get_integer)(instance.component, &m1, 1, &mut integer) };
     assert_eq!(code, status::ERROR);
     assert_logged(&instance.log, "fmi2GetInteger", &["m1", "Float64", "Int32"]);
-    assert_eq!(instance.do_step(0.0, 1e-3), status::OK, "instance still usable");
+    assert_eq!(
+        instance.do_step(0.0, 1e-3),
+        status::OK,
+        "instance still usable"
+    );
 }
 
 #[test]
@@ -85,17 +136,40 @@ fn fmi2_null_pointers_are_errors_not_crashes() {
     // SAFETY: deliberately NULL arguments; the FMU must check them.
     unsafe {
         let mut value = 0.0;
-        assert_eq!((api.get_real)(instance.component, std::ptr::null(), 1, &mut value), status::ERROR);
+        assert_eq!(
+            (api.get_real)(instance.component, std::ptr::null(), 1, &mut value),
+            status::ERROR
+        );
         assert_logged(&instance.log, "fmi2GetReal", &["NULL"]);
-        assert_eq!((api.do_step)(std::ptr::null_mut(), 0.0, 1e-3, 1), status::ERROR);
-        assert_eq!((api.get_fmu_state)(instance.component, std::ptr::null_mut()), status::ERROR);
+        assert_eq!(
+            (api.do_step)(std::ptr::null_mut(), 0.0, 1e-3, 1),
+            status::ERROR
+        );
+        assert_eq!(
+            (api.get_fmu_state)(instance.component, std::ptr::null_mut()),
+            status::ERROR
+        );
         assert_logged(&instance.log, "fmi2GetFMUstate", &["NULL"]);
-        assert_eq!((api.set_fmu_state)(instance.component, std::ptr::null_mut()), status::ERROR);
-        assert_eq!((api.free_fmu_state)(instance.component, std::ptr::null_mut()), status::OK);
+        assert_eq!(
+            (api.set_fmu_state)(instance.component, std::ptr::null_mut()),
+            status::ERROR
+        );
+        assert_eq!(
+            (api.free_fmu_state)(instance.component, std::ptr::null_mut()),
+            status::OK
+        );
         (api.free_instance)(std::ptr::null_mut());
         let name = CString::new("x").unwrap();
         let token = CString::new(fmu.token()).unwrap();
-        let none = (api.instantiate)(name.as_ptr(), 1, token.as_ptr(), std::ptr::null(), std::ptr::null(), 0, 1);
+        let none = (api.instantiate)(
+            name.as_ptr(),
+            1,
+            token.as_ptr(),
+            std::ptr::null(),
+            std::ptr::null(),
+            0,
+            1,
+        );
         assert!(none.is_null(), "no callbacks: NULL");
     }
     assert_eq!(instance.do_step(0.0, 1e-3), status::OK);
@@ -106,10 +180,21 @@ fn fmi2_wrong_token_and_wrong_type_give_null_and_a_message() {
     let fmu = load(MODEL, 2);
     let api = fmi2::Api::load(&fmu);
     let log = Arc::new(LogSink::default());
-    assert!(fmi2::Instance::try_new(api, "bad", "{00000000-0000-0000-0000-000000000000}", log.clone()).is_none());
+    assert!(
+        fmi2::Instance::try_new(
+            api,
+            "bad",
+            "{00000000-0000-0000-0000-000000000000}",
+            log.clone()
+        )
+        .is_none()
+    );
     let record = log.last().expect("message");
     assert_eq!(record.status, status::ERROR);
-    assert!(record.message.contains("token") && record.message.contains("does not match"), "{record:?}");
+    assert!(
+        record.message.contains("token") && record.message.contains("does not match"),
+        "{record:?}"
+    );
 }
 
 #[test]
@@ -129,13 +214,24 @@ fn fmi2_percent_in_messages_is_escaped_for_printf() {
     let location = CString::new("file:///tmp/100%25/resources").unwrap();
     // SAFETY: valid arguments; the component is freed below.
     unsafe {
-        let c = (api.instantiate)(name.as_ptr(), 1, token.as_ptr(), location.as_ptr(), &callbacks, 0, 1);
+        let c = (api.instantiate)(
+            name.as_ptr(),
+            1,
+            token.as_ptr(),
+            location.as_ptr(),
+            &callbacks,
+            0,
+            1,
+        );
         assert!(!c.is_null());
         (api.free_instance)(c);
     }
     let record = log.last().expect("instantiation message");
     assert_eq!(record.status, status::OK);
-    assert!(record.message.contains("/tmp/100%%/resources"), "{record:?}");
+    assert!(
+        record.message.contains("/tmp/100%%/resources"),
+        "{record:?}"
+    );
 }
 
 #[test]
@@ -162,10 +258,22 @@ fn fmi2_unsupported_function_is_an_error_with_a_reason() {
     let (seed, mut out) = (1.0, 0.0);
     // SAFETY: valid arrays of one element.
     let code = unsafe {
-        (instance.api.get_directional_derivative)(instance.component, &vr, 1, &vr, 1, &seed, &mut out)
+        (instance.api.get_directional_derivative)(
+            instance.component,
+            &vr,
+            1,
+            &vr,
+            1,
+            &seed,
+            &mut out,
+        )
     };
     assert_eq!(code, status::ERROR);
-    assert_logged(&instance.log, "fmi2GetDirectionalDerivative", &["not supported"]);
+    assert_logged(
+        &instance.log,
+        "fmi2GetDirectionalDerivative",
+        &["not supported"],
+    );
 }
 
 #[test]
@@ -192,10 +300,18 @@ fn fmi3_unknown_value_reference_nan_counts_and_types() {
     let instance = fmi3_instance(&fmu, true);
     instance.initialize(None);
     assert_eq!(instance.set_float64(4242, 1.0), status::ERROR);
-    assert_logged(&instance.log, "fmi3SetFloat64", &["unknown value reference 4242"]);
+    assert_logged(
+        &instance.log,
+        "fmi3SetFloat64",
+        &["unknown value reference 4242"],
+    );
     let force = fmu.value_reference("contact_force");
     assert_eq!(instance.set_float64(force, f64::NAN), status::ERROR);
-    assert_logged(&instance.log, "fmi3SetFloat64", &["contact_force", "not finite"]);
+    assert_logged(
+        &instance.log,
+        "fmi3SetFloat64",
+        &["contact_force", "not finite"],
+    );
     assert_eq!(instance.set_float64(force, f64::INFINITY), status::ERROR);
     let m3 = fmu.value_reference("m3");
     assert_eq!(instance.get_float64s(&[m3]), (status::OK, vec![7.5]));
@@ -204,34 +320,81 @@ fn fmi3_unknown_value_reference_nan_counts_and_types() {
         let mut values = [0.0; 2];
         let code = (instance.api.get_float64)(instance.instance, &m3, 1, values.as_mut_ptr(), 2);
         assert_eq!(code, status::ERROR);
-        assert_logged(&instance.log, "fmi3GetFloat64", &["nValues = 2", "nValueReferences = 1"]);
+        assert_logged(
+            &instance.log,
+            "fmi3GetFloat64",
+            &["nValues = 2", "nValueReferences = 1"],
+        );
         let mut small = 0i8;
-        assert_eq!((instance.api.get_int8)(instance.instance, &m3, 1, &mut small, 1), status::ERROR);
+        assert_eq!(
+            (instance.api.get_int8)(instance.instance, &m3, 1, &mut small, 1),
+            status::ERROR
+        );
         assert_logged(&instance.log, "fmi3GetInt8", &["Int8"]);
-        assert_eq!((instance.api.get_int8)(instance.instance, std::ptr::null(), 0, &mut small, 0), status::OK);
-        assert_eq!((instance.api.enter_event_mode)(instance.instance), status::ERROR);
-        assert_logged(&instance.log, "fmi3EnterEventMode", &["not supported", "hasEventMode"]);
+        assert_eq!(
+            (instance.api.get_int8)(instance.instance, std::ptr::null(), 0, &mut small, 0),
+            status::OK
+        );
+        assert_eq!(
+            (instance.api.enter_event_mode)(instance.instance),
+            status::ERROR
+        );
+        assert_logged(
+            &instance.log,
+            "fmi3EnterEventMode",
+            &["not supported", "hasEventMode"],
+        );
         let mut value = 0.0;
-        assert_eq!((instance.api.get_float64)(instance.instance, &m3, 1, std::ptr::null_mut(), 1), status::ERROR);
+        assert_eq!(
+            (instance.api.get_float64)(instance.instance, &m3, 1, std::ptr::null_mut(), 1),
+            status::ERROR
+        );
         assert_logged(&instance.log, "fmi3GetFloat64", &["NULL"]);
-        assert_eq!((instance.api.get_float64)(std::ptr::null_mut(), &m3, 1, &mut value, 1), status::ERROR);
-        let code = (instance.api.do_step)(instance.instance, 0.0, 1e-3, true, std::ptr::null_mut(),
-            std::ptr::null_mut(), std::ptr::null_mut(), std::ptr::null_mut());
+        assert_eq!(
+            (instance.api.get_float64)(std::ptr::null_mut(), &m3, 1, &mut value, 1),
+            status::ERROR
+        );
+        let code = (instance.api.do_step)(
+            instance.instance,
+            0.0,
+            1e-3,
+            true,
+            std::ptr::null_mut(),
+            std::ptr::null_mut(),
+            std::ptr::null_mut(),
+            std::ptr::null_mut(),
+        );
         assert_eq!(code, status::ERROR);
         assert_logged(&instance.log, "fmi3DoStep", &["NULL"]);
     }
-    assert_eq!(instance.do_step(0.0, 1e-3).status, status::OK, "instance still usable");
+    assert_eq!(
+        instance.do_step(0.0, 1e-3).status,
+        status::OK,
+        "instance still usable"
+    );
 }
 
 #[test]
 fn fmi3_wrong_token_gives_null_and_a_message() {
     let fmu = load(MODEL, 3);
     let log = Arc::new(LogSink::default());
-    let bad = fmi3::Instance::try_new(fmi3::Api::load(&fmu), "bad", "{not-the-token}", Some("/tmp/"), true, log.clone());
+    let bad = fmi3::Instance::try_new(
+        fmi3::Api::load(&fmu),
+        "bad",
+        "{not-the-token}",
+        Some("/tmp/"),
+        true,
+        log.clone(),
+    );
     assert!(bad.is_none());
     let record = log.last().expect("message");
     assert_eq!(record.status, status::ERROR);
-    assert!(record.message.starts_with("fmi3InstantiateCoSimulation: token"), "{record:?}");
+    assert!(
+        record
+            .message
+            .starts_with("fmi3InstantiateCoSimulation: token"),
+        "{record:?}"
+    );
 }
 
 #[test]
@@ -240,19 +403,27 @@ fn fmi3_logging_off_means_no_callback_calls() {
     let instance = fmi3_instance(&fmu, false);
     assert_eq!(instance.do_step(0.0, 1e-3).status, status::ERROR);
     assert_eq!(instance.set_float64(999, 0.0), status::ERROR);
-    assert!(instance.log.records().is_empty(), "{:?}", instance.log.records());
+    assert!(
+        instance.log.records().is_empty(),
+        "{:?}",
+        instance.log.records()
+    );
     // Switching it on with one category enables exactly that category.
     let category = CString::new("logStatusError").unwrap();
     let categories: [*const c_char; 1] = [category.as_ptr()];
     // SAFETY: one valid category string.
-    let code = unsafe { (instance.api.set_debug_logging)(instance.instance, true, 1, categories.as_ptr()) };
+    let code = unsafe {
+        (instance.api.set_debug_logging)(instance.instance, true, 1, categories.as_ptr())
+    };
     assert_eq!(code, status::OK);
     assert_eq!(instance.set_float64(999, 0.0), status::ERROR);
     assert_logged(&instance.log, "fmi3SetFloat64", &["999"]);
     let unknown = CString::new("logNoSuchThing").unwrap();
     let categories: [*const c_char; 1] = [unknown.as_ptr()];
     // SAFETY: as above.
-    let code = unsafe { (instance.api.set_debug_logging)(instance.instance, true, 1, categories.as_ptr()) };
+    let code = unsafe {
+        (instance.api.set_debug_logging)(instance.instance, true, 1, categories.as_ptr())
+    };
     assert_eq!(code, status::ERROR);
     assert_logged(&instance.log, "fmi3SetDebugLogging", &["logNoSuchThing"]);
 }
@@ -273,5 +444,8 @@ fn fmi3_reset_returns_to_start_values() {
         assert_eq!((instance.api.reset)(instance.instance), status::OK);
     }
     instance.initialize(None);
-    assert_eq!(instance.get_float64s(&[head, force]), (status::OK, vec![0.0, 169.0]));
+    assert_eq!(
+        instance.get_float64s(&[head, force]),
+        (status::OK, vec![0.0, 169.0])
+    );
 }

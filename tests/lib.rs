@@ -63,7 +63,11 @@ pub fn load(model: &str, version: u32) -> LoadedFmu {
         .expect("modelDescription.xml in the FMU")
         .read_to_string(&mut model_description)
         .expect("read modelDescription.xml");
-    let platform = if version == 2 { "linux64" } else { "x86_64-linux" };
+    let platform = if version == 2 {
+        "linux64"
+    } else {
+        "x86_64-linux"
+    };
     let mut binary = Vec::new();
     archive
         .by_name(&format!("binaries/{platform}/{model}.so"))
@@ -75,14 +79,24 @@ pub fn load(model: &str, version: u32) -> LoadedFmu {
     std::fs::write(&library_path, binary).expect("write binary");
     // SAFETY: our own FMU library; loading it runs no initialisers with preconditions.
     let library = unsafe { libloading::Library::new(&library_path) }.expect("dlopen FMU binary");
-    LoadedFmu { _dir: dir, library_path, library, model_description }
+    LoadedFmu {
+        _dir: dir,
+        library_path,
+        library,
+        model_description,
+    }
 }
 
 impl LoadedFmu {
     /// A function pointer of type `T` named `name`.
     pub fn symbol<T: Copy>(&self, name: &str) -> T {
         // SAFETY: the caller names the C signature `T` of `name` (checked against the headers).
-        unsafe { *self.library.get::<T>(name).unwrap_or_else(|e| panic!("{name}: {e}")) }
+        unsafe {
+            *self
+                .library
+                .get::<T>(name)
+                .unwrap_or_else(|e| panic!("{name}: {e}"))
+        }
     }
 
     /// The `guid` (FMI 2) or `instantiationToken` (FMI 3) of the model description.
@@ -101,7 +115,9 @@ impl LoadedFmu {
             .unwrap_or_else(|| panic!("variable {name} not in the model description"))
             + key.len();
         let rest = &self.model_description[start..];
-        rest[..rest.find('"').expect("closing quote")].parse().expect("integer")
+        rest[..rest.find('"').expect("closing quote")]
+            .parse()
+            .expect("integer")
     }
 }
 

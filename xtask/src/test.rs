@@ -38,7 +38,15 @@ pub fn ensure_venv() -> Result<std::path::PathBuf> {
 fn pytest(python: &Path) -> Result<()> {
     let status = Command::new(python)
         .current_dir(root())
-        .args(["-m", "pytest", "tests/python", "-ra", "-v"])
+        .args([
+            "-m",
+            "pytest",
+            "-p",
+            "no:cacheprovider",
+            "tests/python",
+            "-ra",
+            "-v",
+        ])
         .status()
         .context("starting pytest")?;
     match status.code() {
