@@ -18,9 +18,17 @@ pub struct FmuSpec {
 }
 
 /// Every FMU, in build order.
-pub const FMUS: &[FmuSpec] = &[FmuSpec {
-    model_identifier: "PantographLumped",
-    crate_name: "pantograph-lumped",
-    resources: None,
-    documentation: "fmu/pantograph-lumped/documentation",
-}];
+pub const FMUS: &[FmuSpec] = &[
+    FmuSpec {
+        model_identifier: "PantographLumped",
+        crate_name: "pantograph-lumped",
+        resources: None,
+        documentation: "fmu/pantograph-lumped/documentation",
+    },
+    FmuSpec {
+        model_identifier: "PantographMultibody",
+        crate_name: "pantograph-multibody",
+        resources: None,
+        documentation: "fmu/pantograph-multibody/documentation",
+    },
+];
