@@ -41,6 +41,21 @@ pub fn fmu_path(model: &str, version: u32) -> PathBuf {
     path
 }
 
+/// The fmi-export self-test FMU `AllTypes` (`target/fmu-selftest`), packaged by `cargo xtask fmus`.
+pub fn selftest_path(version: u32) -> PathBuf {
+    let path = root()
+        .join("target")
+        .join("fmu-selftest")
+        .join(format!("fmi{version}"))
+        .join("AllTypes.fmu");
+    assert!(
+        path.is_file(),
+        "{} is missing: run `cargo xtask fmus` first",
+        path.display()
+    );
+    path
+}
+
 /// A packaged FMU opened like an importer opens it: binary extracted to a temporary directory.
 pub struct LoadedFmu {
     _dir: tempfile::TempDir,
@@ -54,8 +69,12 @@ pub struct LoadedFmu {
 
 /// Open `<model>.fmu` for FMI `version`.
 pub fn load(model: &str, version: u32) -> LoadedFmu {
-    let path = fmu_path(model, version);
-    let file = std::fs::File::open(&path).expect("open FMU");
+    load_path(&fmu_path(model, version), model, version)
+}
+
+/// Open the FMU at `path` whose model identifier is `model`.
+pub fn load_path(path: &std::path::Path, model: &str, version: u32) -> LoadedFmu {
+    let file = std::fs::File::open(path).expect("open FMU");
     let mut archive = zip::ZipArchive::new(file).expect("FMU is a zip archive");
     let mut model_description = String::new();
     archive

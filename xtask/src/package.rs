@@ -85,6 +85,51 @@ fn documentation_index(spec: &FmuSpec) -> Result<Vec<u8>> {
     .into_bytes())
 }
 
+/// What goes into one `.fmu` besides the XML and the binary.
+struct Contents<'a> {
+    documentation: Option<(&'a Path, Vec<u8>)>,
+    resources: Option<PathBuf>,
+    extra_resources: &'a [(&'a str, &'a [u8])],
+}
+
+fn write_fmu(
+    id: &str,
+    version: u32,
+    xml: &str,
+    library: &Path,
+    contents: &Contents<'_>,
+    out_dir: &Path,
+) -> Result<PathBuf> {
+    let (platform, entry) = match version {
+        2 => ("linux64", "_main.html"),
+        _ => ("x86_64-linux", "index.html"),
+    };
+    let dir = out_dir.join(format!("fmi{version}"));
+    std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
+    let path = dir.join(format!("{id}.fmu"));
+    let file = File::create(&path).with_context(|| format!("creating {}", path.display()))?;
+    let mut zip = zip::ZipWriter::new(file);
+    add_file(&mut zip, "modelDescription.xml", xml.as_bytes())?;
+    add_file(
+        &mut zip,
+        &format!("binaries/{platform}/{id}.so"),
+        &std::fs::read(library).with_context(|| format!("reading {}", library.display()))?,
+    )?;
+    if let Some((documentation, index)) = &contents.documentation {
+        add_tree(&mut zip, documentation, "documentation")?;
+        add_file(&mut zip, &format!("documentation/{entry}"), index)?;
+    }
+    if let Some(resources) = &contents.resources {
+        add_tree(&mut zip, resources, "resources")?;
+    }
+    for (name, bytes) in contents.extra_resources {
+        add_file(&mut zip, &format!("resources/{name}"), bytes)?;
+    }
+    zip.finish()
+        .with_context(|| format!("finishing {}", path.display()))?;
+    Ok(path)
+}
+
 /// Zip one FMU for FMI `version`; returns its path.
 ///
 /// # Errors
@@ -106,33 +151,50 @@ pub fn package(spec: &FmuSpec, version: u32) -> Result<PathBuf> {
             xml_path.display()
         );
     }
-    let (platform, entry) = match version {
-        2 => ("linux64", "_main.html"),
-        _ => ("x86_64-linux", "index.html"),
+    let documentation = root().join(spec.documentation);
+    let contents = Contents {
+        documentation: Some((&documentation, documentation_index(spec)?)),
+        resources: spec.resources.map(|r| root().join(r)),
+        extra_resources: &[],
     };
-    let dir = fmu_dir().join(format!("fmi{version}"));
-    std::fs::create_dir_all(&dir).with_context(|| format!("creating {}", dir.display()))?;
-    let path = dir.join(format!("{id}.fmu"));
-    let file = File::create(&path).with_context(|| format!("creating {}", path.display()))?;
-    let mut zip = zip::ZipWriter::new(file);
-    add_file(&mut zip, "modelDescription.xml", xml.as_bytes())?;
-    add_file(
-        &mut zip,
-        &format!("binaries/{platform}/{id}.so"),
-        &std::fs::read(&library).with_context(|| format!("reading {}", library.display()))?,
-    )?;
-    add_tree(&mut zip, &root().join(spec.documentation), "documentation")?;
-    add_file(
-        &mut zip,
-        &format!("documentation/{entry}"),
-        &documentation_index(spec)?,
-    )?;
-    if let Some(resources) = spec.resources {
-        add_tree(&mut zip, &root().join(resources), "resources")?;
-    }
-    zip.finish()
-        .with_context(|| format!("finishing {}", path.display()))?;
-    Ok(path)
+    write_fmu(id, version, &xml, &library, &contents, &fmu_dir())
+}
+
+/// The fmi-export self-test FMU (`fmu/fmi/examples/all_types.rs`): a test object with variables
+/// of every supported type, packaged into `target/fmu-selftest/fmi{2,3}/AllTypes.fmu` with the
+/// XML taken from its binary.
+///
+/// # Errors
+/// Build or packaging failures.
+pub fn package_selftest() -> Result<Vec<PathBuf>> {
+    run(cargo().args([
+        "build",
+        "--release",
+        "-p",
+        "fmi-export",
+        "--example",
+        "all_types",
+    ]))?;
+    let library = target_dir()?
+        .join("release")
+        .join("examples")
+        .join("liball_types.so");
+    let contents = Contents {
+        documentation: None,
+        resources: None,
+        extra_resources: &[(
+            "selftest.txt",
+            b"resource file of the fmi-export self-test FMU\n",
+        )],
+    };
+    let out_dir = root().join("target").join("fmu-selftest");
+    [2, 3]
+        .into_iter()
+        .map(|version| {
+            let xml = binary_description(&library, version)?;
+            write_fmu("AllTypes", version, &xml, &library, &contents, &out_dir)
+        })
+        .collect()
 }
 
 /// `cargo xtask fmus`.
@@ -148,6 +210,10 @@ pub fn build_and_package_all() -> Result<Vec<PathBuf>> {
             println!("packaged {}", path.display());
             written.push(path);
         }
+    }
+    for path in package_selftest()? {
+        println!("packaged {} (self-test object)", path.display());
+        written.push(path);
     }
     Ok(written)
 }
