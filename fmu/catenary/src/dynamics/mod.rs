@@ -42,8 +42,11 @@ mod report;
 mod sparse;
 mod state;
 mod stepper;
+mod structure_system;
 mod system;
 
+#[cfg(test)]
+mod structure_tests;
 #[cfg(test)]
 mod tests;
 
@@ -51,4 +54,5 @@ pub use params::{DynamicsParams, NewtonMode, Rayleigh, Scheme};
 pub use report::{StageTimers, StepError, StepReport};
 pub use state::DynamicState;
 pub use stepper::Stepper;
+pub use structure_system::{MovingLoad, StructureSystem};
 pub use system::DynamicSystem;

@@ -58,7 +58,10 @@ pub struct DynamicsParams {
     pub newton: NewtonMode,
     /// Maximum Newton iterations per step (default 25).
     pub max_iterations: usize,
-    /// Absolute residual tolerance on $\|R\|_\infty$ (N, default 1e-6).
+    /// Absolute residual tolerance on $\|R\|_\infty$ (N, default 1e-4, as the statics).
+    /// Not much lower: absolute coordinates carry a round-off of $\epsilon|x|$, which an
+    /// element stiffness $EA/l_0$ turns into a force floor of ~1e-6 N at x = 60 m and
+    /// ~1e-5 N at x = 1 km (0.25 m elements, EA = 1.44e7 N).
     pub residual_tolerance: f64,
     /// Relative residual tolerance, times the largest of $\|Ma\|_\infty$, $\|f\|_\infty$,
     /// $\|C v\|_\infty$ (default 1e-10).
@@ -82,7 +85,7 @@ impl Default for DynamicsParams {
             },
             newton: NewtonMode::Modified,
             max_iterations: 25,
-            residual_tolerance: 1e-6,
+            residual_tolerance: 1e-4,
             relative_tolerance: 1e-10,
             slow_convergence_ratio: 0.25,
             consistent_initial_acceleration: true,
