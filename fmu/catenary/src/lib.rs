@@ -13,3 +13,5 @@ pub mod mesh;
 pub mod assembly;
 pub mod linalg;
 pub mod statics;
+pub mod formfind;
+pub mod analysis;

@@ -270,12 +270,17 @@ fn mesh_section(b: &mut Builder, line: &Line, si: usize, section: &Section) -> R
             let hinge = b.add_node(1, p + Vector3::new(0.0, outward * arm.length, 0.0), Vector3::zeros());
             b.nodes[hinge].fixed_position = [true; 3];
             b.nodes[hinge].fixed_slope = true;
+            // Initial guess of the arm tension: the lateral zig-zag pull of the contact wire.
+            let pull = cw.tension
+                * ((stagger - at(sp - 1).stagger) / (support.x - sup[sp - 1].x)
+                    - (at(sp + 1).stagger - stagger) / (sup[sp + 1].x - support.x))
+                    .abs();
             let index = b.steady_arms.len();
             b.steady_arms.push(SteadyArmElement {
                 nodes: [NodeId(cw_node), NodeId(hinge)],
                 ea: arm.axial_stiffness,
                 rho_a: arm.mass / arm.length,
-                l0: arm.length,
+                l0: arm.length / (1.0 + pull / arm.axial_stiffness),
                 label: (si, sp),
             });
             b.targets.push((cw_node, cw_support_z(sp), FormUnknown::HingeHeight(index)));

@@ -40,7 +40,8 @@ pub fn elasticity_tangent(asm: &Assembly, q: &[f64], points: &[WirePoint]) -> Re
 pub fn elasticity_nonlinear(asm: &Assembly, q: &[f64], point: WirePoint, force: f64) -> Result<f64, StaticsError> {
     let extra = asm.point_load(point, Vector3::new(0.0, 0.0, force));
     let mut loaded = q.to_vec();
-    solve_equilibrium(asm, &mut loaded, LoadCase::default(), Some(&extra), NewtonOptions::default())?;
+    let options = NewtonOptions { max_iterations: 60, ..Default::default() };
+    solve_equilibrium(asm, &mut loaded, LoadCase::default(), Some(&extra), options)?;
     let du: Vec<f64> = {
         let mut d = vec![0.0; asm.dof_count()];
         for (c, dof) in asm.mesh.dof_of.iter().enumerate() {

@@ -7,7 +7,7 @@ use crate::linalg::SparseFactor;
 /// Newton parameters.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct NewtonOptions {
-    /// Converged when the largest residual is below this (N), default 1e-6 N.
+    /// Converged when the largest residual is below this (N), default 1e-4 N.
     pub residual_tolerance: f64,
     /// ... or when the largest increment is below this (m), default 1e-11 m.
     pub increment_tolerance: f64,
@@ -22,7 +22,7 @@ pub struct NewtonOptions {
 impl Default for NewtonOptions {
     fn default() -> Self {
         Self {
-            residual_tolerance: 1e-6,
+            residual_tolerance: 1e-4,
             increment_tolerance: 1e-11,
             max_iterations: 40,
             load_steps: 1,
@@ -63,6 +63,7 @@ pub fn solve_equilibrium(
     let n = asm.dof_count();
     let mut factor = SparseFactor::try_new(asm.pattern().symbolic())?;
     let mut residual = vec![0.0; n];
+    let mut trial = vec![0.0; n];
     let mut values = vec![0.0; asm.value_count()];
     let mut iterations = 0;
     let steps = options.load_steps.max(1);
@@ -91,8 +92,22 @@ pub fn solve_equilibrium(
             let mut du: Vec<f64> = residual.iter().map(|r| -r).collect();
             f.solve_in_place(&mut du, n);
             let (big, _) = max_abs(&du);
-            let scale = if big > options.max_increment { options.max_increment / big } else { 1.0 };
-            asm.add_to_unknowns(&du, q, scale);
+            let mut scale = if big > options.max_increment { options.max_increment / big } else { 1.0 };
+            // Backtracking on the residual norm: a dropper switching between slack and taut
+            // makes full Newton steps cycle.
+            let norm = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
+            let r_norm = norm(&residual);
+            let base = q.to_vec();
+            for attempt in 0..8 {
+                asm.add_to_unknowns(&du, q, scale);
+                asm.internal_force_into(q, &mut trial, None);
+                trial.iter_mut().zip(&external).for_each(|(t, e)| *t -= e);
+                if norm(&trial) < r_norm || attempt == 7 {
+                    break;
+                }
+                q.copy_from_slice(&base);
+                scale *= 0.5;
+            }
             iterations += 1;
             if big * scale < options.increment_tolerance {
                 converged = true;

@@ -17,3 +17,4 @@ fn oracle_wire_static_sag() {
     eprintln!("oracle sag {sag:.5} m (Exudyn 0.28556 m)");
     assert!((sag - 0.28556).abs() / 0.28556 < 0.005, "sag {sag} m");
 }
+

@@ -1,0 +1,220 @@
+//! Form-finding (TCUD): unstrained dropper lengths, steady-arm hinge heights and
+//! messenger-support rest heights are unknowns beside the coordinates, solved so that the
+//! contact wire sits at its design height (pre-sag) at every dropper and support and the
+//! messenger at its design height at every support, in static equilibrium under gravity.
+//! The wires carry their design tensions in the sagged state: balance weights apply them,
+//! and the mesher's unstrained element lengths $l_0 = l/(1 + T/EA)$ put the nodes at their
+//! design x.
+//!
+//! Entry point: [`form_find`]. Newton on the augmented system
+//! $\begin{bmatrix}K & B\\ G & 0\end{bmatrix}\begin{bmatrix}\delta u\\ \delta p\end{bmatrix}
+//! = -\begin{bmatrix}R\\ c\end{bmatrix}$, $B = \partial R/\partial p$, $G$ the selection of the
+//! targeted heights, $c$ the height errors, solved through the Schur complement
+//! $G K^{-1} B$ (one sparse factorisation and one solve per unknown $p$ per iteration).
+
+use crate::assembly::{Assembly, AssemblyError, LoadCase};
+use crate::linalg::{LinalgError, SparseFactor};
+use crate::mesh::FormUnknown;
+use faer::Mat;
+use faer::linalg::solvers::Solve;
+use nalgebra::SVector;
+
+/// Form-finding parameters.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FormFindOptions {
+    /// Largest height error accepted (m), default 1e-6 m.
+    pub height_tolerance: f64,
+    /// Largest residual accepted (N), default 1e-4 N (round-off floor ~2e-5 N at 22 kN).
+    pub residual_tolerance: f64,
+    /// Iteration limit, default 30.
+    pub max_iterations: usize,
+}
+
+impl Default for FormFindOptions {
+    fn default() -> Self {
+        Self { height_tolerance: 1e-6, residual_tolerance: 1e-4, max_iterations: 30 }
+    }
+}
+
+/// What the form-finding did.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FormFindReport {
+    /// Newton iterations.
+    pub iterations: usize,
+    /// Largest height error at the end (m).
+    pub height_error: f64,
+    /// Largest residual at the end (N).
+    pub residual: f64,
+}
+
+/// Form-finding failed.
+#[derive(Debug, thiserror::Error)]
+pub enum FormFindError {
+    /// Newton on the augmented system did not converge.
+    #[error(
+        "form-finding did not converge in {iterations} iterations: largest height error {height_error:.3e} m at {worst_target}, largest force residual {residual:.3e} N"
+    )]
+    NotConverged {
+        /// Iterations used.
+        iterations: usize,
+        /// Largest height error (m).
+        height_error: f64,
+        /// Which target it is.
+        worst_target: String,
+        /// Largest residual (N).
+        residual: f64,
+    },
+    /// The heights do not depend on the unknowns (e.g. a slack dropper or an unloaded arm).
+    #[error("form-finding: the {target} cannot be adjusted (singular sensitivity; a slack dropper or an unloaded steady arm?)")]
+    Singular {
+        /// Which target.
+        target: String,
+    },
+    /// A dropper became slack or its length non-positive.
+    #[error("form-finding: {0}")]
+    Element(#[from] AssemblyError),
+    /// A linear solve failed.
+    #[error("form-finding: {0}")]
+    Linalg(#[from] LinalgError),
+}
+
+fn unknown_label(asm: &Assembly, u: FormUnknown) -> String {
+    match u {
+        FormUnknown::DropperLength(i) => {
+            let (s, sp, n) = asm.mesh.droppers[i].label;
+            format!("contact wire at dropper {n} of span {sp} (section {s})")
+        }
+        FormUnknown::HingeHeight(i) => {
+            let (s, sp) = asm.mesh.steady_arms[i].label;
+            format!("contact wire at support {sp} (section {s})")
+        }
+        FormUnknown::SpringRest(i) => format!("messenger at the support of spring {i}"),
+    }
+}
+
+fn value_of(asm: &Assembly, q: &[f64], u: FormUnknown) -> f64 {
+    match u {
+        FormUnknown::DropperLength(i) => asm.mesh.droppers[i].l0,
+        FormUnknown::HingeHeight(i) => q[hinge_z(asm, i)],
+        FormUnknown::SpringRest(i) => asm.mesh.springs[i].rest,
+    }
+}
+
+fn hinge_z(asm: &Assembly, i: usize) -> usize {
+    let hinge = asm.mesh.steady_arms[i].nodes[1];
+    asm.mesh.nodes[hinge.0].position[2].0
+}
+
+fn set_value(asm: &mut Assembly, q: &mut [f64], u: FormUnknown, v: f64) -> Result<(), AssemblyError> {
+    match u {
+        FormUnknown::DropperLength(i) => asm.set_dropper_length(i, v)?,
+        FormUnknown::HingeHeight(i) => q[hinge_z(asm, i)] = v,
+        FormUnknown::SpringRest(i) => asm.mesh.springs[i].rest = v,
+    }
+    Ok(())
+}
+
+/// Column $\partial R/\partial p$ of one unknown, over the unknowns.
+fn sensitivity(asm: &Assembly, q: &[f64], u: FormUnknown, out: &mut [f64]) {
+    out.iter_mut().for_each(|x| *x = 0.0);
+    let mesh = &asm.mesh;
+    match u {
+        FormUnknown::DropperLength(i) => {
+            let ids = mesh.ancf_coordinates(mesh.droppers[i].nodes);
+            let e = SVector::<f64, 12>::from_fn(|k, _| q[ids[k].0]);
+            let kernel = &asm.dropper_kernels()[i];
+            let d = kernel.d_internal_force_d_l0(&e) - kernel.d_gravity_force_d_l0(mesh.gravity);
+            for k in 0..12 {
+                if let Some(dof) = mesh.dof(ids[k]) {
+                    out[dof.0] += d[k];
+                }
+            }
+        }
+        FormUnknown::HingeHeight(i) => {
+            let ids = mesh.truss_coordinates(mesh.steady_arms[i].nodes);
+            let e = SVector::<f64, 6>::from_fn(|k, _| q[ids[k].0]);
+            let (_, k) = asm.steady_arm_kernels()[i].internal_force_and_tangent(&e);
+            for r in 0..6 {
+                if let Some(dof) = mesh.dof(ids[r]) {
+                    out[dof.0] += k[(r, 5)];
+                }
+            }
+        }
+        FormUnknown::SpringRest(i) => {
+            let s = &mesh.springs[i];
+            if let Some(dof) = mesh.dof(s.coordinate) {
+                out[dof.0] -= s.stiffness;
+            }
+        }
+    }
+}
+
+/// Runs the form-finding on `asm` from configuration `q` (updated in place to the
+/// equilibrium; dropper lengths, hinge heights and spring rests are changed in `asm`).
+///
+/// # Errors
+/// [`FormFindError::NotConverged`] naming the worst height target.
+pub fn form_find(asm: &mut Assembly, q: &mut [f64], options: FormFindOptions) -> Result<FormFindReport, FormFindError> {
+    let n = asm.dof_count();
+    let targets = asm.mesh.height_targets.clone();
+    let np = targets.len();
+    let rows: Vec<usize> = targets
+        .iter()
+        .map(|t| asm.mesh.dof(t.coordinate).expect("targeted heights are unknowns").0)
+        .collect();
+    let mut factor = SparseFactor::try_new(asm.pattern().symbolic())?;
+    let mut residual = vec![0.0; n];
+    let mut values = vec![0.0; asm.value_count()];
+    let external = asm.external_force(LoadCase::default());
+    let mut columns = vec![0.0; n * (np + 1)];
+    let mut last = (f64::INFINITY, f64::INFINITY, 0usize);
+    for iteration in 0..=options.max_iterations {
+        asm.residual_and_tangent_into(q, &external, &mut residual, &mut values);
+        let r_max = residual.iter().fold(0.0_f64, |m, r| m.max(r.abs()));
+        let (c_max, worst) = targets
+            .iter()
+            .enumerate()
+            .map(|(i, t)| ((q[t.coordinate.0] - t.z).abs(), i))
+            .fold((0.0, 0), |a, b| if b.0 > a.0 { b } else { a });
+        last = (c_max, r_max, worst);
+        if c_max < options.height_tolerance && r_max < options.residual_tolerance {
+            return Ok(FormFindReport { iterations: iteration, height_error: c_max, residual: r_max });
+        }
+        if iteration == options.max_iterations {
+            break;
+        }
+        let k = asm.pattern().matrix(&values);
+        let f = factor.factorize(&k)?;
+        // Columns: y = K⁻¹R, X = K⁻¹B.
+        columns[..n].copy_from_slice(&residual);
+        for (j, t) in targets.iter().enumerate() {
+            sensitivity(asm, q, t.unknown, &mut columns[(j + 1) * n..(j + 2) * n]);
+        }
+        f.solve_in_place(&mut columns, n);
+        // (G X) δp = c − G y.
+        let s = Mat::from_fn(np, np, |i, j| columns[(j + 1) * n + rows[i]]);
+        let mut rhs = Mat::from_fn(np, 1, |i, _| (q[targets[i].coordinate.0] - targets[i].z) - columns[rows[i]]);
+        s.partial_piv_lu().solve_in_place(rhs.as_mut());
+        if let Some(j) = (0..np).find(|&j| !rhs[(j, 0)].is_finite()) {
+            return Err(FormFindError::Singular { target: unknown_label(asm, targets[j].unknown) });
+        }
+        // δu = −y − X δp.
+        let mut du: Vec<f64> = columns[..n].iter().map(|v| -v).collect();
+        for j in 0..np {
+            let dp = rhs[(j, 0)];
+            let col = &columns[(j + 1) * n..(j + 2) * n];
+            du.iter_mut().zip(col).for_each(|(d, x)| *d -= x * dp);
+        }
+        asm.add_to_unknowns(&du, q, 1.0);
+        for (j, t) in targets.iter().enumerate() {
+            let v = value_of(asm, q, t.unknown) + rhs[(j, 0)];
+            set_value(asm, q, t.unknown, v)?;
+        }
+    }
+    Err(FormFindError::NotConverged {
+        iterations: options.max_iterations,
+        height_error: last.0,
+        worst_target: targets.get(last.2).map_or_else(String::new, |t| unknown_label(asm, t.unknown)),
+        residual: last.1,
+    })
+}

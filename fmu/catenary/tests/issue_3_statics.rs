@@ -1,0 +1,101 @@
+//! Issue 3: catenary statics validated against the oracle wire and the EN 50318 reference
+//! catenary (seed Table 1). Reference numbers and their sources: `catenary::analysis`
+//! (seed Table 1) and `shared/reference` / `research/peers.md` §1.3 (oracle wire, Exudyn).
+
+use catenary::analysis::{EN50318_REFERENCE, StaticAnalysis};
+use catenary::assembly::Assembly;
+use catenary::line::builtin_line;
+use catenary::linalg::generalized_eigen;
+use catenary::mesh::mesh_line;
+
+#[test]
+fn oracle_wire_sag() {
+    let analysis = StaticAnalysis::run(&builtin_line("single-wire").unwrap()).unwrap();
+    let sag = -analysis.contact_wire_height(30.0).unwrap();
+    eprintln!("oracle sag {sag:.5} m (Exudyn 0.28556 m)");
+    assert!((sag / 0.28556 - 1.0).abs() < 0.005, "sag {sag}");
+}
+
+/// First five vertical eigenfrequencies of the pinned prestressed wire, no gravity:
+/// Exudyn ANCF and the tensioned-beam formula agree on 1.0143 … 5.0732 Hz.
+#[test]
+fn oracle_wire_vertical_eigenfrequencies() {
+    let line = builtin_line("single-wire").unwrap();
+    let asm = Assembly::try_new(mesh_line(&line).unwrap()).unwrap();
+    let q = asm.mesh.reference.clone(); // straight, prestressed: equilibrium without gravity
+    let k = asm.tangent(&q).to_dense();
+    let m = asm.mass_matrix().to_dense();
+    // At the straight configuration the vertical unknowns (z and ∂z/∂x) decouple from
+    // x and y: solve the vertical subproblem.
+    let mut z_dofs = Vec::new();
+    for node in &asm.mesh.nodes {
+        for c in [node.position[2], node.slope[2]] {
+            if let Some(d) = asm.mesh.dof(c) {
+                z_dofs.push(d.0);
+            }
+        }
+    }
+    let n = asm.dof_count();
+    for i in 0..n {
+        for &j in &z_dofs {
+            if !z_dofs.contains(&i) {
+                assert!(k[(i, j)].abs() < 1e-9 * k[(j, j)].abs(), "z couples to {i}");
+            }
+        }
+    }
+    let sub = |a: &faer::Mat<f64>| faer::Mat::from_fn(z_dofs.len(), z_dofs.len(), |i, j| a[(z_dofs[i], z_dofs[j])]);
+    let eig = generalized_eigen(&sub(&k), &sub(&m)).unwrap();
+    let vertical: Vec<f64> = eig.values[..5].iter().map(|w2| w2.sqrt() / (2.0 * std::f64::consts::PI)).collect();
+    let reference = [1.0143, 2.0287, 3.0433, 4.0581, 5.0732];
+    eprintln!("vertical eigenfrequencies {vertical:?} Hz (Exudyn {reference:?})");
+    for (f, r) in vertical.iter().zip(reference) {
+        assert!((f / r - 1.0).abs() < 0.005, "{f} Hz vs {r} Hz");
+    }
+}
+
+#[test]
+fn en50318_pre_sag_elasticity_and_dropper_forces() {
+    let line = builtin_line("en50318").unwrap();
+    let analysis = StaticAnalysis::run(&line).unwrap();
+    // Pre-sag at every dropper of every span within 1 mm of design.
+    let mesh = &analysis.assembly.mesh;
+    let mut worst_sag: f64 = 0.0;
+    for p in &mesh.contact_points {
+        let z = analysis.q[mesh.nodes[p.node.0].position[2].0];
+        worst_sag = worst_sag.max(((p.support_height - z) - p.pre_sag).abs());
+    }
+    assert!(worst_sag < 1e-3, "pre-sag error {worst_sag} m");
+    // All droppers tensile at rest.
+    let forces = analysis.dropper_forces();
+    let min = forces.iter().cloned().fold(f64::INFINITY, f64::min);
+    assert!(min > 0.0, "a dropper is slack at rest: {min} N");
+    // Elasticity of the central span within 5 % of seed Table 1.
+    let points = analysis.span_points(analysis.central_span).unwrap();
+    assert_eq!(points.len(), 10);
+    let mut worst: f64 = 0.0;
+    for (p, r) in points.iter().zip(EN50318_REFERENCE) {
+        assert_eq!(p.name, r.name);
+        let err = p.elasticity / r.elasticity - 1.0;
+        eprintln!(
+            "{:8} x {:6.2} m  pre-sag {:5.1} mm (ref {:4.1})  elasticity {:.4} mm/N (ref {:.3}) {:+.2} %",
+            p.name, p.x, p.pre_sag * 1e3, r.pre_sag * 1e3, p.elasticity * 1e3, r.elasticity * 1e3, err * 100.0
+        );
+        assert!((p.pre_sag - r.pre_sag).abs() < 1e-3, "{}", p.name);
+        worst = worst.max(err.abs());
+    }
+    eprintln!("worst elasticity error {:.2} %, dropper forces {min:.1}..{:.1} N", worst * 100.0, forces.iter().cloned().fold(0.0, f64::max));
+    assert!(worst < 0.05, "elasticity error {:.2} %", worst * 100.0);
+}
+
+/// The tangent elasticity is the small-force limit of a nonlinear static solve.
+#[test]
+fn en50318_tangent_elasticity_matches_a_nonlinear_solve() {
+    let line = builtin_line("en50318").unwrap();
+    let analysis = StaticAnalysis::run(&line).unwrap();
+    let x = line.supports[analysis.central_span].x + 27.5;
+    let at = analysis.assembly.mesh.contact_wire_at(x, &analysis.q).unwrap();
+    let tangent = catenary::statics::elasticity_tangent(&analysis.assembly, &analysis.q, &[at]).unwrap()[0];
+    let nonlinear = catenary::statics::elasticity_nonlinear(&analysis.assembly, &analysis.q, at, 1.0).map_err(|e| e.to_string()).unwrap();
+    eprintln!("midspan elasticity: tangent {:.4}, nonlinear with 1 N {:.4} mm/N", tangent * 1e3, nonlinear * 1e3);
+    assert!((nonlinear / tangent - 1.0).abs() < 1e-3);
+}
