@@ -198,6 +198,78 @@ fn fmi2_wrong_token_and_wrong_type_give_null_and_a_message() {
 }
 
 #[test]
+fn model_exchange_is_refused_with_a_message() {
+    let fmu = load(MODEL, 2);
+    let api = fmi2::Api::load(&fmu);
+    let log = Arc::new(LogSink::default());
+    let callbacks = fmi2::CallbackFunctions {
+        logger: Some(integration_tests::fmi2_logger),
+        allocate_memory: std::ptr::null(),
+        free_memory: std::ptr::null(),
+        step_finished: std::ptr::null(),
+        component_environment: Arc::as_ptr(&log) as *mut _,
+    };
+    let name = CString::new("me").unwrap();
+    let token = CString::new(fmu.token()).unwrap();
+    // SAFETY: valid arguments; fmi2ModelExchange = 0.
+    let c = unsafe {
+        (api.instantiate)(
+            name.as_ptr(),
+            0,
+            token.as_ptr(),
+            std::ptr::null(),
+            &callbacks,
+            0,
+            1,
+        )
+    };
+    assert!(c.is_null());
+    assert!(
+        log.last()
+            .unwrap()
+            .message
+            .contains("fmi2CoSimulation only"),
+        "{:?}",
+        log.last()
+    );
+
+    let fmu3 = load(MODEL, 3);
+    type InstantiateMe = unsafe extern "C" fn(
+        *const c_char,
+        *const c_char,
+        *const c_char,
+        bool,
+        bool,
+        *mut std::ffi::c_void,
+        Option<unsafe extern "C" fn(*mut std::ffi::c_void, i32, *const c_char, *const c_char)>,
+    ) -> *mut std::ffi::c_void;
+    let instantiate_me: InstantiateMe = fmu3.symbol("fmi3InstantiateModelExchange");
+    let log3 = Arc::new(LogSink::default());
+    let token3 = CString::new(fmu3.token()).unwrap();
+    // SAFETY: valid arguments.
+    let i = unsafe {
+        instantiate_me(
+            name.as_ptr(),
+            token3.as_ptr(),
+            std::ptr::null(),
+            false,
+            true,
+            Arc::as_ptr(&log3) as *mut _,
+            Some(integration_tests::fmi3_logger),
+        )
+    };
+    assert!(i.is_null());
+    assert!(
+        log3.last()
+            .unwrap()
+            .message
+            .contains("co-simulation FMU only"),
+        "{:?}",
+        log3.last()
+    );
+}
+
+#[test]
 fn fmi2_percent_in_messages_is_escaped_for_printf() {
     let fmu = load(MODEL, 2);
     let api = fmi2::Api::load(&fmu);

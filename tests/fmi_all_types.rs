@@ -258,3 +258,59 @@ fn fmi3_int32_boolean_string_resources_and_termination() {
     let (code, values) = instance.get_float64s(&[vr("integral")]);
     assert_eq!((code, values[0]), (status::OK, 1.0));
 }
+
+#[test]
+fn a_panicking_model_gives_fatal_and_the_process_survives() {
+    for version in [2u32, 3] {
+        let fmu = load_path(&selftest_path(version), "AllTypes", version);
+        let label = CString::new("panic").unwrap();
+        let vr = fmu.value_reference("label");
+        let check_log = |log: &LogSink| {
+            let record = log.last().expect("a message");
+            assert_eq!(record.status, status::FATAL, "{record:?}");
+            assert!(
+                record.message.contains("panic") && record.message.contains("deliberate"),
+                "{record:?}"
+            );
+        };
+        if version == 2 {
+            let set_string: Fmi2SetString = fmu.symbol("fmi2SetString");
+            let instance = fmi2::Instance::try_new(
+                fmi2::Api::load(&fmu),
+                "p",
+                &fmu.token(),
+                Arc::new(LogSink::default()),
+            )
+            .unwrap();
+            // SAFETY: one valid string.
+            assert_eq!(
+                unsafe { set_string(instance.component, &vr, 1, &label.as_ptr()) },
+                status::FATAL
+            );
+            check_log(&instance.log);
+            assert_eq!(
+                instance.do_step(0.0, 0.1),
+                status::ERROR,
+                "a Fatal instance accepts nothing"
+            );
+        } else {
+            let set_string: Fmi3SetString = fmu.symbol("fmi3SetString");
+            let instance = fmi3::Instance::try_new(
+                fmi3::Api::load(&fmu),
+                "p",
+                &fmu.token(),
+                None,
+                true,
+                Arc::new(LogSink::default()),
+            )
+            .unwrap();
+            // SAFETY: one valid string.
+            assert_eq!(
+                unsafe { set_string(instance.instance, &vr, 1, &label.as_ptr(), 1) },
+                status::FATAL
+            );
+            check_log(&instance.log);
+            assert_eq!(instance.do_step(0.0, 0.1).status, status::ERROR);
+        }
+    }
+}

@@ -1,7 +1,8 @@
 //! `AllTypes`: a self-test FMU with variables of every type the glue supports.
 //!
 //! `integral' = gain·u + offset` (exact for held inputs), counted steps, a Boolean switch, a
-//! String label whose length is a calculated parameter, the resource directory as a calculated
+//! String label whose length is a calculated parameter (the label `panic` panics, to test the
+//! glue's `catch_unwind`), the resource directory as a calculated
 //! String, and a termination request when `steps` reaches `limit`.
 
 use std::path::Path;
@@ -172,6 +173,10 @@ impl Model for AllTypes {
 
     fn set_string(&mut self, vr: ValueReference, value: &str) -> Result<(), ModelError> {
         match vr {
+            // Lets the tests check that a panic in a model never crosses the C ABI.
+            LABEL if value == "panic" => {
+                panic!("deliberate panic of the self-test (label = \"panic\")")
+            }
             LABEL if value.is_empty() => Err(ModelError::InvalidValue {
                 name: "label".to_owned(),
                 reason: "must not be empty".to_owned(),
