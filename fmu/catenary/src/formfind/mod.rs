@@ -165,10 +165,11 @@ pub fn form_find(asm: &mut Assembly, q: &mut [f64], options: FormFindOptions) ->
     let mut factor = SparseFactor::try_new(asm.pattern().symbolic())?;
     let mut residual = vec![0.0; n];
     let mut values = vec![0.0; asm.value_count()];
-    let external = asm.external_force(LoadCase::default());
     let mut columns = vec![0.0; n * (np + 1)];
     let mut last = (f64::INFINITY, f64::INFINITY, 0usize);
     for iteration in 0..=options.max_iterations {
+        // Dropper weights follow their unstrained lengths.
+        let external = asm.external_force(LoadCase::default());
         asm.residual_and_tangent_into(q, &external, &mut residual, &mut values);
         let r_max = residual.iter().fold(0.0_f64, |m, r| m.max(r.abs()));
         let (c_max, worst) = targets
