@@ -6,6 +6,8 @@
 //! [`stats`] (filters, EN 50318 statistics, EN 50367 verdicts), [`report`] (files in `--out`).
 #![warn(missing_docs)]
 
+pub mod coupling;
 pub mod fmi;
+pub mod master;
 pub mod scenario;
 pub mod stats;

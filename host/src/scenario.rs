@@ -120,19 +120,8 @@ fn default_step() -> f64 {
     5e-4
 }
 
-/// A parameter value: number, integer, boolean or string (e.g. the catenary `line`).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(untagged)]
-pub enum ParameterValue {
-    /// Boolean.
-    Bool(bool),
-    /// Integer.
-    Integer(i64),
-    /// Real number.
-    Real(f64),
-    /// Text.
-    Text(String),
-}
+/// A parameter value (number, integer, boolean or string such as the catenary `line`).
+pub use crate::fmi::Value as ParameterValue;
 
 /// Variable names of the catenary interface; `{i}` stands for the 1-based pantograph index.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]

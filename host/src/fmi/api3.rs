@@ -57,6 +57,14 @@ pub struct Api {
     pub terminate: unsafe extern "C" fn(Instance) -> Status,
     pub get_float64: unsafe extern "C" fn(Instance, *const u32, usize, *mut f64, usize) -> Status,
     pub set_float64: unsafe extern "C" fn(Instance, *const u32, usize, *const f64, usize) -> Status,
+    pub set_int32: unsafe extern "C" fn(Instance, *const u32, usize, *const i32, usize) -> Status,
+    pub set_int64: unsafe extern "C" fn(Instance, *const u32, usize, *const i64, usize) -> Status,
+    pub set_uint32: unsafe extern "C" fn(Instance, *const u32, usize, *const u32, usize) -> Status,
+    pub set_uint64: unsafe extern "C" fn(Instance, *const u32, usize, *const u64, usize) -> Status,
+    pub set_boolean:
+        unsafe extern "C" fn(Instance, *const u32, usize, *const bool, usize) -> Status,
+    pub set_string:
+        unsafe extern "C" fn(Instance, *const u32, usize, *const *const c_char, usize) -> Status,
     #[allow(clippy::type_complexity)]
     pub do_step: unsafe extern "C" fn(
         Instance,
@@ -93,6 +101,12 @@ impl Api {
             terminate: symbol!("fmi3Terminate"),
             get_float64: symbol!("fmi3GetFloat64"),
             set_float64: symbol!("fmi3SetFloat64"),
+            set_int32: symbol!("fmi3SetInt32"),
+            set_int64: symbol!("fmi3SetInt64"),
+            set_uint32: symbol!("fmi3SetUInt32"),
+            set_uint64: symbol!("fmi3SetUInt64"),
+            set_boolean: symbol!("fmi3SetBoolean"),
+            set_string: symbol!("fmi3SetString"),
             do_step: symbol!("fmi3DoStep"),
             get_fmu_state: symbol!("fmi3GetFMUState"),
             set_fmu_state: symbol!("fmi3SetFMUState"),

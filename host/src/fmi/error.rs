@@ -98,6 +98,18 @@ pub enum FmuError {
         /// The requested variable.
         name: String,
     },
+    /// A value does not fit the variable's type.
+    #[error("FMU {fmu}: cannot set '{name}' to {value}: expected {expected}")]
+    ValueType {
+        /// Instance name.
+        fmu: String,
+        /// Variable name.
+        name: String,
+        /// The value given.
+        value: String,
+        /// What the variable takes.
+        expected: String,
+    },
     /// The instance is used in the wrong phase (e.g. doStep before initialisation).
     #[error("FMU {fmu}: {function} called while the instance is {phase}")]
     Phase {

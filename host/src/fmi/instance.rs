@@ -152,6 +152,22 @@ impl FmuInstance {
         })
     }
 
+    pub(crate) fn loaded(&self) -> &Loaded {
+        &self.loaded
+    }
+
+    pub(crate) fn handle(&self) -> *mut c_void {
+        self.handle
+    }
+
+    pub(crate) fn check_status(
+        &mut self,
+        function: &'static str,
+        status: i32,
+    ) -> Result<(), FmuError> {
+        self.check(function, status)
+    }
+
     /// Instance name (used in every error).
     pub fn name(&self) -> &str {
         &self.name

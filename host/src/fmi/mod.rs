@@ -18,11 +18,13 @@ mod loaded;
 mod log;
 pub mod model_description;
 pub mod platform;
+mod value;
 
 pub use error::FmuError;
 pub use instance::FmuInstance;
 pub use loaded::{Fmu, LoadOptions};
 pub use log::LogSink;
+pub use value::Value;
 
 #[cfg(test)]
 mod tests;

@@ -1,0 +1,9 @@
+//! The coupled system a master steps: slaves (FMU instances), the connections between their
+//! variables, and the cache of output values at the last communication point.
+//!
+//! Entry points: [`interface`] checks that FMUs have the catenary / pantograph interface and
+//! resolves names to value references; [`system::CoupledSystem`] holds slaves and connections.
+
+pub mod interface;
+pub mod slave;
+pub mod system;

@@ -1,0 +1,176 @@
+//! `contactline statics LINE`: form-finding and static analysis of a line, the pre-sag /
+//! elasticity table of a central span beside seed Table 1, SVG plots, optional JSON.
+
+use anyhow::Context;
+use catenary::analysis::{EN50318_REFERENCE, StaticAnalysis, StaticTable};
+use catenary::line::resolve_line;
+use catenary::mesh::WireKind;
+use plotters::prelude::*;
+use std::path::{Path, PathBuf};
+
+/// Arguments of `contactline statics`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct StaticsArgs {
+    /// Line file (TOML) or built-in line name (`en50318`, `single-wire`).
+    pub line: String,
+    /// Print `{"points":[{"name","x","presag_mm","elasticity_mm_per_N"}, ...]}` on stdout
+    /// instead of the table.
+    #[arg(long)]
+    pub json: bool,
+    /// Directory for the SVG plots (static shape, elasticity along the span).
+    #[arg(long, default_value = "statics-out")]
+    pub out: PathBuf,
+    /// Span to tabulate (default: the central span).
+    #[arg(long)]
+    pub span: Option<usize>,
+}
+
+/// Runs the command.
+///
+/// # Errors
+/// Line file, form-finding, static solve or plot errors, with context.
+pub fn run(args: &StaticsArgs) -> anyhow::Result<()> {
+    let line = resolve_line(&args.line).with_context(|| format!("loading line `{}`", args.line))?;
+    let t = std::time::Instant::now();
+    let analysis = StaticAnalysis::run(&line).with_context(|| format!("static analysis of `{}`", line.name))?;
+    let solve_time = t.elapsed();
+    let span = args.span.unwrap_or(analysis.central_span);
+    anyhow::ensure!(span < line.spans.len(), "span {span} does not exist (the line has {} spans)", line.spans.len());
+    let table = analysis.table(span, &EN50318_REFERENCE)?;
+    let x0 = line.supports[span].x;
+    let x1 = line.supports[span + 1].x;
+    let along = analysis.elasticity_along(x0, x1, 221)?;
+    std::fs::create_dir_all(&args.out).with_context(|| format!("creating {}", args.out.display()))?;
+    let shape_path = args.out.join("static_shape.svg");
+    plot_shape(&analysis, &shape_path).with_context(|| format!("writing {}", shape_path.display()))?;
+    let elasticity_path = args.out.join("elasticity.svg");
+    plot_elasticity(&along, &table, &elasticity_path).with_context(|| format!("writing {}", elasticity_path.display()))?;
+    if args.json {
+        println!("{}", json(&table));
+    } else {
+        println!("{} — span {span} ({x0:.2} .. {x1:.2} m)", line.name);
+        match (&analysis.form_finding, &analysis.newton) {
+            (Some(ff), _) => println!(
+                "form-finding: {} iterations, height error {:.1e} m, residual {:.1e} N, {:.2} s",
+                ff.iterations, ff.height_error, ff.residual, solve_time.as_secs_f64()
+            ),
+            (None, Some(n)) => println!("static solve: {} Newton iterations, residual {:.1e} N", n.iterations, n.residual),
+            _ => {}
+        }
+        println!("elasticity: tangent stiffness at the static equilibrium (limit of a small static force)");
+        print!("{}", table.render());
+        if let Some(w) = table.worst_elasticity_error() {
+            println!("largest elasticity error {:.2} % (seed Table 1, benchmark column)", w * 100.0);
+        }
+        let forces = analysis.dropper_forces();
+        if !forces.is_empty() {
+            let min = forces.iter().cloned().fold(f64::INFINITY, f64::min);
+            let max = forces.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+            println!("dropper forces at rest {min:.1} .. {max:.1} N ({})", if min > 0.0 { "all tensile" } else { "SLACK DROPPERS" });
+        }
+        println!("plots: {}, {}", shape_path.display(), elasticity_path.display());
+    }
+    Ok(())
+}
+
+/// The `--json` document.
+pub fn json(table: &StaticTable) -> serde_json::Value {
+    let points: Vec<serde_json::Value> = table
+        .rows
+        .iter()
+        .map(|r| {
+            serde_json::json!({
+                "name": r.point.name,
+                "x": r.point.x,
+                "presag_mm": r.point.pre_sag * 1e3,
+                "elasticity_mm_per_N": r.point.elasticity * 1e3,
+            })
+        })
+        .collect();
+    serde_json::json!({ "points": points })
+}
+
+fn range(values: impl Iterator<Item = f64> + Clone) -> (f64, f64) {
+    let lo = values.clone().fold(f64::INFINITY, f64::min);
+    let hi = values.fold(f64::NEG_INFINITY, f64::max);
+    let pad = 0.05 * (hi - lo).max(1e-6);
+    (lo - pad, hi + pad)
+}
+
+fn plot_shape(analysis: &StaticAnalysis, path: &Path) -> anyhow::Result<()> {
+    let profiles = analysis.wire_profiles();
+    let root = SVGBackend::new(path, (1200, 500)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let xs = profiles.iter().flat_map(|(_, p)| p.iter().map(|v| v.0));
+    let zs = profiles.iter().flat_map(|(_, p)| p.iter().map(|v| v.1));
+    let (x0, x1) = range(xs);
+    let (z0, z1) = range(zs);
+    let mut chart = ChartBuilder::on(&root)
+        .margin(20)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .caption("static shape (form-found, gravity)", ("sans-serif", 20))
+        .build_cartesian_2d(x0..x1, z0..z1)?;
+    chart.configure_mesh().x_desc("x [m]").y_desc("z [m]").draw()?;
+    for (kind, p) in &profiles {
+        let color = match kind {
+            WireKind::Contact => RED,
+            WireKind::Messenger => BLUE,
+        };
+        chart.draw_series(LineSeries::new(p.iter().copied(), &color))?;
+    }
+    root.present()?;
+    Ok(())
+}
+
+fn plot_elasticity(along: &[(f64, f64)], table: &StaticTable, path: &Path) -> anyhow::Result<()> {
+    let root = SVGBackend::new(path, (900, 500)).into_drawing_area();
+    root.fill(&WHITE)?;
+    let mm: Vec<(f64, f64)> = along.iter().map(|&(x, e)| (x, e * 1e3)).collect();
+    let refs: Vec<(f64, f64)> = table
+        .rows
+        .iter()
+        .filter_map(|r| r.reference.map(|rf| (r.point.x, rf.elasticity * 1e3)))
+        .collect();
+    let (x0, x1) = range(mm.iter().map(|v| v.0));
+    let (_, e1) = range(mm.iter().map(|v| v.1).chain(refs.iter().map(|v| v.1)));
+    let mut chart = ChartBuilder::on(&root)
+        .margin(20)
+        .x_label_area_size(40)
+        .y_label_area_size(60)
+        .caption("elasticity along the span (line: model, dots: seed Table 1)", ("sans-serif", 20))
+        .build_cartesian_2d(x0..x1, 0.0..e1)?;
+    chart.configure_mesh().x_desc("x [m]").y_desc("elasticity [mm/N]").draw()?;
+    chart.draw_series(LineSeries::new(mm.iter().copied(), &RED))?;
+    chart.draw_series(refs.iter().map(|&p| Circle::new(p, 4, BLACK.filled())))?;
+    root.present()?;
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Runs the command on the shipped EN 50318 line and checks its output numbers.
+    #[test]
+    fn statics_command_on_en50318() {
+        let dir = std::env::temp_dir().join(format!("contactline-statics-{}", std::process::id()));
+        let line = concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/lines/en50318.toml");
+        let args = StaticsArgs { line: line.into(), json: true, out: dir.clone(), span: None };
+        run(&args).unwrap();
+        assert!(dir.join("static_shape.svg").is_file());
+        assert!(dir.join("elasticity.svg").is_file());
+        let analysis = StaticAnalysis::run(&resolve_line(line).unwrap()).unwrap();
+        let table = analysis.table(analysis.central_span, &EN50318_REFERENCE).unwrap();
+        let doc = json(&table);
+        let points = doc["points"].as_array().unwrap();
+        assert_eq!(points.len(), 10);
+        assert_eq!(points[0]["name"], "support");
+        for (p, r) in points.iter().zip(EN50318_REFERENCE) {
+            let e = p["elasticity_mm_per_N"].as_f64().unwrap();
+            assert!((e / (r.elasticity * 1e3) - 1.0).abs() < 0.05, "{p}");
+            assert!((p["presag_mm"].as_f64().unwrap() - r.pre_sag * 1e3).abs() < 1.0, "{p}");
+        }
+        let _ = std::fs::remove_dir_all(dir);
+    }
+}
