@@ -32,19 +32,27 @@ pub struct StaticsArgs {
 pub fn run(args: &StaticsArgs) -> anyhow::Result<()> {
     let line = resolve_line(&args.line).with_context(|| format!("loading line `{}`", args.line))?;
     let t = std::time::Instant::now();
-    let analysis = StaticAnalysis::run(&line).with_context(|| format!("static analysis of `{}`", line.name))?;
+    let analysis = StaticAnalysis::run(&line)
+        .with_context(|| format!("static analysis of `{}`", line.name))?;
     let solve_time = t.elapsed();
     let span = args.span.unwrap_or(analysis.central_span);
-    anyhow::ensure!(span < line.spans.len(), "span {span} does not exist (the line has {} spans)", line.spans.len());
+    anyhow::ensure!(
+        span < line.spans.len(),
+        "span {span} does not exist (the line has {} spans)",
+        line.spans.len()
+    );
     let table = analysis.table(span, &EN50318_REFERENCE)?;
     let x0 = line.supports[span].x;
     let x1 = line.supports[span + 1].x;
     let along = analysis.elasticity_along(x0, x1, 221)?;
-    std::fs::create_dir_all(&args.out).with_context(|| format!("creating {}", args.out.display()))?;
+    std::fs::create_dir_all(&args.out)
+        .with_context(|| format!("creating {}", args.out.display()))?;
     let shape_path = args.out.join("static_shape.svg");
-    plot_shape(&analysis, &shape_path).with_context(|| format!("writing {}", shape_path.display()))?;
+    plot_shape(&analysis, &shape_path)
+        .with_context(|| format!("writing {}", shape_path.display()))?;
     let elasticity_path = args.out.join("elasticity.svg");
-    plot_elasticity(&along, &table, &elasticity_path).with_context(|| format!("writing {}", elasticity_path.display()))?;
+    plot_elasticity(&along, &table, &elasticity_path)
+        .with_context(|| format!("writing {}", elasticity_path.display()))?;
     if args.json {
         println!("{}", json(&table));
     } else {
@@ -52,23 +60,45 @@ pub fn run(args: &StaticsArgs) -> anyhow::Result<()> {
         match (&analysis.form_finding, &analysis.newton) {
             (Some(ff), _) => println!(
                 "form-finding: {} iterations, height error {:.1e} m, residual {:.1e} N, {:.2} s",
-                ff.iterations, ff.height_error, ff.residual, solve_time.as_secs_f64()
+                ff.iterations,
+                ff.height_error,
+                ff.residual,
+                solve_time.as_secs_f64()
             ),
-            (None, Some(n)) => println!("static solve: {} Newton iterations, residual {:.1e} N", n.iterations, n.residual),
+            (None, Some(n)) => println!(
+                "static solve: {} Newton iterations, residual {:.1e} N",
+                n.iterations, n.residual
+            ),
             _ => {}
         }
-        println!("elasticity: tangent stiffness at the static equilibrium (limit of a small static force)");
+        println!(
+            "elasticity: tangent stiffness at the static equilibrium (limit of a small static force)"
+        );
         print!("{}", table.render());
         if let Some(w) = table.worst_elasticity_error() {
-            println!("largest elasticity error {:.2} % (seed Table 1, benchmark column)", w * 100.0);
+            println!(
+                "largest elasticity error {:.2} % (seed Table 1, benchmark column)",
+                w * 100.0
+            );
         }
         let forces = analysis.dropper_forces();
         if !forces.is_empty() {
             let min = forces.iter().cloned().fold(f64::INFINITY, f64::min);
             let max = forces.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
-            println!("dropper forces at rest {min:.1} .. {max:.1} N ({})", if min > 0.0 { "all tensile" } else { "SLACK DROPPERS" });
+            println!(
+                "dropper forces at rest {min:.1} .. {max:.1} N ({})",
+                if min > 0.0 {
+                    "all tensile"
+                } else {
+                    "SLACK DROPPERS"
+                }
+            );
         }
-        println!("plots: {}, {}", shape_path.display(), elasticity_path.display());
+        println!(
+            "plots: {}, {}",
+            shape_path.display(),
+            elasticity_path.display()
+        );
     }
     Ok(())
 }
@@ -111,7 +141,11 @@ fn plot_shape(analysis: &StaticAnalysis, path: &Path) -> anyhow::Result<()> {
         .y_label_area_size(60)
         .caption("static shape (form-found, gravity)", ("sans-serif", 20))
         .build_cartesian_2d(x0..x1, z0..z1)?;
-    chart.configure_mesh().x_desc("x [m]").y_desc("z [m]").draw()?;
+    chart
+        .configure_mesh()
+        .x_desc("x [m]")
+        .y_desc("z [m]")
+        .draw()?;
     for (kind, p) in &profiles {
         let color = match kind {
             WireKind::Contact => RED,
@@ -138,9 +172,16 @@ fn plot_elasticity(along: &[(f64, f64)], table: &StaticTable, path: &Path) -> an
         .margin(20)
         .x_label_area_size(40)
         .y_label_area_size(60)
-        .caption("elasticity along the span (line: model, dots: seed Table 1)", ("sans-serif", 20))
+        .caption(
+            "elasticity along the span (line: model, dots: seed Table 1)",
+            ("sans-serif", 20),
+        )
         .build_cartesian_2d(x0..x1, 0.0..e1)?;
-    chart.configure_mesh().x_desc("x [m]").y_desc("elasticity [mm/N]").draw()?;
+    chart
+        .configure_mesh()
+        .x_desc("x [m]")
+        .y_desc("elasticity [mm/N]")
+        .draw()?;
     chart.draw_series(LineSeries::new(mm.iter().copied(), &RED))?;
     chart.draw_series(refs.iter().map(|&p| Circle::new(p, 4, BLACK.filled())))?;
     root.present()?;
@@ -155,13 +196,23 @@ mod tests {
     #[test]
     fn statics_command_on_en50318() {
         let dir = std::env::temp_dir().join(format!("contactline-statics-{}", std::process::id()));
-        let line = concat!(env!("CARGO_MANIFEST_DIR"), "/../examples/lines/en50318.toml");
-        let args = StaticsArgs { line: line.into(), json: true, out: dir.clone(), span: None };
+        let line = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../examples/lines/en50318.toml"
+        );
+        let args = StaticsArgs {
+            line: line.into(),
+            json: true,
+            out: dir.clone(),
+            span: None,
+        };
         run(&args).unwrap();
         assert!(dir.join("static_shape.svg").is_file());
         assert!(dir.join("elasticity.svg").is_file());
         let analysis = StaticAnalysis::run(&resolve_line(line).unwrap()).unwrap();
-        let table = analysis.table(analysis.central_span, &EN50318_REFERENCE).unwrap();
+        let table = analysis
+            .table(analysis.central_span, &EN50318_REFERENCE)
+            .unwrap();
         let doc = json(&table);
         let points = doc["points"].as_array().unwrap();
         assert_eq!(points.len(), 10);
@@ -169,7 +220,10 @@ mod tests {
         for (p, r) in points.iter().zip(EN50318_REFERENCE) {
             let e = p["elasticity_mm_per_N"].as_f64().unwrap();
             assert!((e / (r.elasticity * 1e3) - 1.0).abs() < 0.05, "{p}");
-            assert!((p["presag_mm"].as_f64().unwrap() - r.pre_sag * 1e3).abs() < 1.0, "{p}");
+            assert!(
+                (p["presag_mm"].as_f64().unwrap() - r.pre_sag * 1e3).abs() < 1.0,
+                "{p}"
+            );
         }
         let _ = std::fs::remove_dir_all(dir);
     }

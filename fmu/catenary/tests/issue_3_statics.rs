@@ -4,8 +4,8 @@
 
 use catenary::analysis::{EN50318_REFERENCE, StaticAnalysis};
 use catenary::assembly::Assembly;
-use catenary::line::builtin_line;
 use catenary::linalg::generalized_eigen;
+use catenary::line::builtin_line;
 use catenary::mesh::mesh_line;
 
 #[test]
@@ -43,9 +43,14 @@ fn oracle_wire_vertical_eigenfrequencies() {
             }
         }
     }
-    let sub = |a: &faer::Mat<f64>| faer::Mat::from_fn(z_dofs.len(), z_dofs.len(), |i, j| a[(z_dofs[i], z_dofs[j])]);
+    let sub = |a: &faer::Mat<f64>| {
+        faer::Mat::from_fn(z_dofs.len(), z_dofs.len(), |i, j| a[(z_dofs[i], z_dofs[j])])
+    };
     let eig = generalized_eigen(&sub(&k), &sub(&m)).unwrap();
-    let vertical: Vec<f64> = eig.values[..5].iter().map(|w2| w2.sqrt() / (2.0 * std::f64::consts::PI)).collect();
+    let vertical: Vec<f64> = eig.values[..5]
+        .iter()
+        .map(|w2| w2.sqrt() / (2.0 * std::f64::consts::PI))
+        .collect();
     let reference = [1.0143, 2.0287, 3.0433, 4.0581, 5.0732];
     eprintln!("vertical eigenfrequencies {vertical:?} Hz (Exudyn {reference:?})");
     for (f, r) in vertical.iter().zip(reference) {
@@ -78,12 +83,22 @@ fn en50318_pre_sag_elasticity_and_dropper_forces() {
         let err = p.elasticity / r.elasticity - 1.0;
         eprintln!(
             "{:8} x {:6.2} m  pre-sag {:5.1} mm (ref {:4.1})  elasticity {:.4} mm/N (ref {:.3}) {:+.2} %",
-            p.name, p.x, p.pre_sag * 1e3, r.pre_sag * 1e3, p.elasticity * 1e3, r.elasticity * 1e3, err * 100.0
+            p.name,
+            p.x,
+            p.pre_sag * 1e3,
+            r.pre_sag * 1e3,
+            p.elasticity * 1e3,
+            r.elasticity * 1e3,
+            err * 100.0
         );
         assert!((p.pre_sag - r.pre_sag).abs() < 1e-3, "{}", p.name);
         worst = worst.max(err.abs());
     }
-    eprintln!("worst elasticity error {:.2} %, dropper forces {min:.1}..{:.1} N", worst * 100.0, forces.iter().cloned().fold(0.0, f64::max));
+    eprintln!(
+        "worst elasticity error {:.2} %, dropper forces {min:.1}..{:.1} N",
+        worst * 100.0,
+        forces.iter().cloned().fold(0.0, f64::max)
+    );
     assert!(worst < 0.05, "elasticity error {:.2} %", worst * 100.0);
 }
 
@@ -93,9 +108,21 @@ fn en50318_tangent_elasticity_matches_a_nonlinear_solve() {
     let line = builtin_line("en50318").unwrap();
     let analysis = StaticAnalysis::run(&line).unwrap();
     let x = line.supports[analysis.central_span].x + 27.5;
-    let at = analysis.assembly.mesh.contact_wire_at(x, &analysis.q).unwrap();
-    let tangent = catenary::statics::elasticity_tangent(&analysis.assembly, &analysis.q, &[at]).unwrap()[0];
-    let nonlinear = catenary::statics::elasticity_nonlinear(&analysis.assembly, &analysis.q, at, 1.0).map_err(|e| e.to_string()).unwrap();
-    eprintln!("midspan elasticity: tangent {:.4}, nonlinear with 1 N {:.4} mm/N", tangent * 1e3, nonlinear * 1e3);
+    let at = analysis
+        .assembly
+        .mesh
+        .contact_wire_at(x, &analysis.q)
+        .unwrap();
+    let tangent =
+        catenary::statics::elasticity_tangent(&analysis.assembly, &analysis.q, &[at]).unwrap()[0];
+    let nonlinear =
+        catenary::statics::elasticity_nonlinear(&analysis.assembly, &analysis.q, at, 1.0)
+            .map_err(|e| e.to_string())
+            .unwrap();
+    eprintln!(
+        "midspan elasticity: tangent {:.4}, nonlinear with 1 N {:.4} mm/N",
+        tangent * 1e3,
+        nonlinear * 1e3
+    );
     assert!((nonlinear / tangent - 1.0).abs() < 1e-3);
 }

@@ -11,15 +11,18 @@
 //! ```
 
 mod reference;
+mod table;
 
 pub use reference::{EN50318_REFERENCE, ReferencePoint};
+pub use table::{StaticTable, TableRow};
 
-use crate::assembly::{Assembly, AssemblyError};
+use crate::assembly::{Assembly, AssemblyError, LoadCase};
 use crate::formfind::{FormFindError, FormFindOptions, FormFindReport, form_find};
 use crate::line::Line;
 use crate::mesh::{MeshError, WireKind, mesh_line};
-use crate::statics::{NewtonOptions, NewtonReport, StaticsError, elasticity_tangent, solve_equilibrium};
-use crate::assembly::LoadCase;
+use crate::statics::{
+    NewtonOptions, NewtonReport, StaticsError, elasticity_tangent, solve_equilibrium,
+};
 
 /// The static analysis failed.
 #[derive(Debug, thiserror::Error)]
@@ -90,23 +93,41 @@ impl StaticAnalysis {
         let (mut form_finding, mut newton) = (None, None);
         if line.form_finding && !assembly.mesh.height_targets.is_empty() {
             form_finding = Some(
-                form_find(&mut assembly, &mut q, FormFindOptions::default())
-                    .map_err(|source| AnalysisError::FormFind { origin: line.origin.clone(), source })?,
+                form_find(&mut assembly, &mut q, FormFindOptions::default()).map_err(|source| {
+                    AnalysisError::FormFind {
+                        origin: line.origin.clone(),
+                        source,
+                    }
+                })?,
             );
         } else {
-            let options = NewtonOptions { load_steps: 5, ..Default::default() };
+            let options = NewtonOptions {
+                load_steps: 5,
+                ..Default::default()
+            };
             newton = Some(
-                solve_equilibrium(&assembly, &mut q, LoadCase::default(), None, options)
-                    .map_err(|source| AnalysisError::Statics { origin: line.origin.clone(), source })?,
+                solve_equilibrium(&assembly, &mut q, LoadCase::default(), None, options).map_err(
+                    |source| AnalysisError::Statics {
+                        origin: line.origin.clone(),
+                        source,
+                    },
+                )?,
             );
         }
-        Ok(Self { assembly, q, form_finding, newton, central_span: line.central_span() })
+        Ok(Self {
+            assembly,
+            q,
+            form_finding,
+            newton,
+            central_span: line.central_span(),
+        })
     }
 
     /// Height of the (running) contact wire at design x (m).
     pub fn contact_wire_height(&self, x: f64) -> Option<f64> {
         let mesh = &self.assembly.mesh;
-        mesh.contact_wire_at(x, &self.q).map(|p| mesh.position_of(p, &self.q).z)
+        mesh.contact_wire_at(x, &self.q)
+            .map(|p| mesh.position_of(p, &self.q).z)
     }
 
     /// Support and dropper points of span `span` with pre-sag and elasticity.
@@ -115,13 +136,26 @@ impl StaticAnalysis {
     /// [`AnalysisError::Statics`] if the tangent is singular.
     pub fn span_points(&self, span: usize) -> Result<Vec<PointResult>, AnalysisError> {
         let mesh = &self.assembly.mesh;
-        let points: Vec<_> = mesh.contact_points.iter().filter(|p| p.span == span).collect();
+        let points: Vec<_> = mesh
+            .contact_points
+            .iter()
+            .filter(|p| p.span == span)
+            .collect();
         let at: Vec<_> = points
             .iter()
-            .map(|p| mesh.contact_wire_points_at(p.x).into_iter().find(|w| mesh.wires[mesh.beams[w.element.0].wire].section == p.section).expect("point on its wire"))
+            .map(|p| {
+                mesh.contact_wire_points_at(p.x)
+                    .into_iter()
+                    .find(|w| mesh.wires[mesh.beams[w.element.0].wire].section == p.section)
+                    .expect("point on its wire")
+            })
             .collect();
-        let e = elasticity_tangent(&self.assembly, &self.q, &at)
-            .map_err(|source| AnalysisError::Statics { origin: "elasticity".into(), source })?;
+        let e = elasticity_tangent(&self.assembly, &self.q, &at).map_err(|source| {
+            AnalysisError::Statics {
+                origin: "elasticity".into(),
+                source,
+            }
+        })?;
         Ok(points
             .iter()
             .zip(e)
@@ -139,12 +173,26 @@ impl StaticAnalysis {
     ///
     /// # Errors
     /// [`AnalysisError::Statics`] if the tangent is singular.
-    pub fn elasticity_along(&self, x0: f64, x1: f64, n: usize) -> Result<Vec<(f64, f64)>, AnalysisError> {
+    pub fn elasticity_along(
+        &self,
+        x0: f64,
+        x1: f64,
+        n: usize,
+    ) -> Result<Vec<(f64, f64)>, AnalysisError> {
         let mesh = &self.assembly.mesh;
-        let xs: Vec<f64> = (0..n).map(|i| x0 + (x1 - x0) * i as f64 / (n - 1).max(1) as f64).collect();
-        let at: Vec<_> = xs.iter().filter_map(|&x| mesh.contact_wire_at(x, &self.q)).collect();
-        let e = elasticity_tangent(&self.assembly, &self.q, &at)
-            .map_err(|source| AnalysisError::Statics { origin: "elasticity".into(), source })?;
+        let xs: Vec<f64> = (0..n)
+            .map(|i| x0 + (x1 - x0) * i as f64 / (n - 1).max(1) as f64)
+            .collect();
+        let at: Vec<_> = xs
+            .iter()
+            .filter_map(|&x| mesh.contact_wire_at(x, &self.q))
+            .collect();
+        let e = elasticity_tangent(&self.assembly, &self.q, &at).map_err(|source| {
+            AnalysisError::Statics {
+                origin: "elasticity".into(),
+                source,
+            }
+        })?;
         Ok(xs.into_iter().zip(e).collect())
     }
 

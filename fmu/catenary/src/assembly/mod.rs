@@ -18,7 +18,7 @@ pub use pattern::Pattern;
 use crate::element::{AncfBeam, AncfCable, ElementError, Matrix12, Truss, Vector12, shape};
 use crate::mesh::{CoordId, Mesh, WirePoint};
 use faer::sparse::SparseColMat;
-use nalgebra::{Vector3, SVector};
+use nalgebra::{SVector, Vector3};
 
 /// Elements of the mesh could not be built.
 #[derive(Debug, thiserror::Error)]
@@ -58,7 +58,9 @@ pub struct LoadCase {
 
 impl Default for LoadCase {
     fn default() -> Self {
-        Self { gravity_factor: 1.0 }
+        Self {
+            gravity_factor: 1.0,
+        }
     }
 }
 
@@ -77,7 +79,11 @@ impl Assembly {
             .iter()
             .enumerate()
             .map(|(index, b)| {
-                AncfBeam::try_new(b.section, b.l0).map_err(|source| AssemblyError::Element { what: "wire element", index, source })
+                AncfBeam::try_new(b.section, b.l0).map_err(|source| AssemblyError::Element {
+                    what: "wire element",
+                    index,
+                    source,
+                })
             })
             .collect::<Result<Vec<_>, _>>()?;
         let droppers = mesh
@@ -85,7 +91,11 @@ impl Assembly {
             .iter()
             .enumerate()
             .map(|(index, d)| {
-                AncfCable::try_new(d.section, d.l0).map_err(|source| AssemblyError::Element { what: "dropper", index, source })
+                AncfCable::try_new(d.section, d.l0).map_err(|source| AssemblyError::Element {
+                    what: "dropper",
+                    index,
+                    source,
+                })
             })
             .collect::<Result<Vec<_>, _>>()?;
         let steady_arms = mesh
@@ -93,11 +103,21 @@ impl Assembly {
             .iter()
             .enumerate()
             .map(|(index, s)| {
-                Truss::try_new(s.ea, s.rho_a, s.l0).map_err(|source| AssemblyError::Element { what: "steady arm", index, source })
+                Truss::try_new(s.ea, s.rho_a, s.l0).map_err(|source| AssemblyError::Element {
+                    what: "steady arm",
+                    index,
+                    source,
+                })
             })
             .collect::<Result<Vec<_>, _>>()?;
         let pattern = Pattern::try_new(&mesh)?;
-        Ok(Self { mesh, beams, droppers, steady_arms, pattern })
+        Ok(Self {
+            mesh,
+            beams,
+            droppers,
+            steady_arms,
+            pattern,
+        })
     }
 
     /// Number of unknowns.
@@ -115,8 +135,14 @@ impl Assembly {
     /// # Errors
     /// [`AssemblyError::Element`] if the length is not positive.
     pub fn set_dropper_length(&mut self, i: usize, l0: f64) -> Result<(), AssemblyError> {
-        self.droppers[i] = AncfCable::try_new(self.mesh.droppers[i].section, l0)
-            .map_err(|source| AssemblyError::Element { what: "dropper", index: i, source })?;
+        self.droppers[i] =
+            AncfCable::try_new(self.mesh.droppers[i].section, l0).map_err(|source| {
+                AssemblyError::Element {
+                    what: "dropper",
+                    index: i,
+                    source,
+                }
+            })?;
         self.mesh.droppers[i].l0 = l0;
         Ok(())
     }
@@ -132,7 +158,13 @@ impl Assembly {
     }
 
     /// Scatters a vector over coordinates `ids` into the unknowns.
-    fn scatter_vector<const N: usize>(&self, ids: &[CoordId; N], v: &SVector<f64, N>, out: &mut [f64], sign: f64) {
+    fn scatter_vector<const N: usize>(
+        &self,
+        ids: &[CoordId; N],
+        v: &SVector<f64, N>,
+        out: &mut [f64],
+        sign: f64,
+    ) {
         for i in 0..N {
             if let Some(d) = self.mesh.dof(ids[i]) {
                 out[d.0] += sign * v[i];
@@ -146,13 +178,28 @@ impl Assembly {
         let mut f = vec![0.0; self.dof_count()];
         let g = self.mesh.gravity * load.gravity_factor;
         for (b, k) in self.mesh.beams.iter().zip(&self.beams) {
-            self.scatter_vector(&self.mesh.ancf_coordinates(b.nodes), &k.gravity_force(g), &mut f, 1.0);
+            self.scatter_vector(
+                &self.mesh.ancf_coordinates(b.nodes),
+                &k.gravity_force(g),
+                &mut f,
+                1.0,
+            );
         }
         for (d, k) in self.mesh.droppers.iter().zip(&self.droppers) {
-            self.scatter_vector(&self.mesh.ancf_coordinates(d.nodes), &k.gravity_force(g), &mut f, 1.0);
+            self.scatter_vector(
+                &self.mesh.ancf_coordinates(d.nodes),
+                &k.gravity_force(g),
+                &mut f,
+                1.0,
+            );
         }
         for (s, k) in self.mesh.steady_arms.iter().zip(&self.steady_arms) {
-            self.scatter_vector(&self.mesh.truss_coordinates(s.nodes), &k.gravity_force(g), &mut f, 1.0);
+            self.scatter_vector(
+                &self.mesh.truss_coordinates(s.nodes),
+                &k.gravity_force(g),
+                &mut f,
+                1.0,
+            );
         }
         for &(n, m) in &self.mesh.point_masses {
             if let Some(d) = self.mesh.dof(self.mesh.nodes[n.0].position[2]) {
@@ -171,13 +218,22 @@ impl Assembly {
     /// given, the tangent values in pattern order (see [`Pattern::matrix`]).
     ///
     /// `q` holds every coordinate (fixed ones at their prescribed values).
-    pub fn internal_force_into(&self, q: &[f64], force: &mut [f64], mut values: Option<&mut [f64]>) {
+    pub fn internal_force_into(
+        &self,
+        q: &[f64],
+        force: &mut [f64],
+        mut values: Option<&mut [f64]>,
+    ) {
         force.iter_mut().for_each(|f| *f = 0.0);
         if let Some(v) = values.as_deref_mut() {
             v.iter_mut().for_each(|x| *x = 0.0);
         }
         let mut slot = 0;
-        let mut add12 = |ids: &[CoordId; 12], f: &Vector12, k: Option<&Matrix12>, force: &mut [f64], values: &mut Option<&mut [f64]>| {
+        let mut add12 = |ids: &[CoordId; 12],
+                         f: &Vector12,
+                         k: Option<&Matrix12>,
+                         force: &mut [f64],
+                         values: &mut Option<&mut [f64]>| {
             self.scatter_vector(ids, f, force, 1.0);
             if let (Some(v), Some(k)) = (values.as_deref_mut(), k) {
                 for (a, b, s) in self.pattern.element_slots(slot) {
@@ -207,8 +263,15 @@ impl Assembly {
                 add12(&ids, &kernel.internal_force(&e), None, force, &mut values);
             }
         }
-        let mut slot = self.pattern.truss_slot_start();
-        for (s, kernel) in self.mesh.steady_arms.iter().zip(&self.steady_arms) {
+        let first_truss = self.pattern.truss_slot_start();
+        for (i, (s, kernel)) in self
+            .mesh
+            .steady_arms
+            .iter()
+            .zip(&self.steady_arms)
+            .enumerate()
+        {
+            let slot = first_truss + i;
             let ids = self.mesh.truss_coordinates(s.nodes);
             let e = gather(q, &ids);
             let (f, k) = kernel.internal_force_and_tangent(&e);
@@ -218,7 +281,6 @@ impl Assembly {
                     v[sl] += k[(a, b)];
                 }
             }
-            slot += 1;
         }
         for (i, s) in self.mesh.springs.iter().enumerate() {
             if let Some(d) = self.mesh.dof(s.coordinate) {
@@ -231,7 +293,13 @@ impl Assembly {
     }
 
     /// Static residual $R = Q_\text{int} - Q_\text{ext}$ and tangent values.
-    pub fn residual_and_tangent_into(&self, q: &[f64], external: &[f64], residual: &mut [f64], values: &mut [f64]) {
+    pub fn residual_and_tangent_into(
+        &self,
+        q: &[f64],
+        external: &[f64],
+        residual: &mut [f64],
+        values: &mut [f64],
+    ) {
         self.internal_force_into(q, residual, Some(values));
         for (r, f) in residual.iter_mut().zip(external) {
             *r -= f;

@@ -29,17 +29,21 @@ impl Pattern {
         let mut pairs: Vec<Pair<usize, usize>> = Vec::new();
         let mut local = Vec::new();
         let mut element_start = Vec::new();
-        let mut add = |ids: &[CoordId], pairs: &mut Vec<Pair<usize, usize>>, local: &mut Vec<(u8, u8)>| {
-            element_start.push(local.len());
-            for (a, ca) in ids.iter().enumerate() {
-                let Some(da) = mesh.dof(*ca) else { continue };
-                for (b, cb) in ids.iter().enumerate() {
-                    let Some(db) = mesh.dof(*cb) else { continue };
-                    pairs.push(Pair { row: da.0, col: db.0 });
-                    local.push((a as u8, b as u8));
+        let mut add =
+            |ids: &[CoordId], pairs: &mut Vec<Pair<usize, usize>>, local: &mut Vec<(u8, u8)>| {
+                element_start.push(local.len());
+                for (a, ca) in ids.iter().enumerate() {
+                    let Some(da) = mesh.dof(*ca) else { continue };
+                    for (b, cb) in ids.iter().enumerate() {
+                        let Some(db) = mesh.dof(*cb) else { continue };
+                        pairs.push(Pair {
+                            row: da.0,
+                            col: db.0,
+                        });
+                        local.push((a as u8, b as u8));
+                    }
                 }
-            }
-        };
+            };
         for b in &mesh.beams {
             add(&mesh.ancf_coordinates(b.nodes), &mut pairs, &mut local);
         }
@@ -67,7 +71,11 @@ impl Pattern {
             .iter()
             .map(|(n, _)| {
                 let p = mesh.nodes[n.0].position;
-                [diagonal(p[0], &mut pairs), diagonal(p[1], &mut pairs), diagonal(p[2], &mut pairs)]
+                [
+                    diagonal(p[0], &mut pairs),
+                    diagonal(p[1], &mut pairs),
+                    diagonal(p[2], &mut pairs),
+                ]
             })
             .collect();
         // Every unknown gets a diagonal entry so the structure is never singular.

@@ -25,7 +25,12 @@ fn tangent_matches_finite_differences_of_the_residual() {
         let h = 1e-7;
         let mut qp = q.clone();
         let mut qm = q.clone();
-        let c = asm.mesh.dof_of.iter().position(|d| d.map(|d| d.0) == Some(col)).unwrap();
+        let c = asm
+            .mesh
+            .dof_of
+            .iter()
+            .position(|d| d.map(|d| d.0) == Some(col))
+            .unwrap();
         qp[c] += h;
         qm[c] -= h;
         asm.internal_force_into(&qp, &mut r0, None);
@@ -48,5 +53,8 @@ fn mass_matrix_carries_the_line_mass() {
     let f = asm.external_force(LoadCase::default());
     let total: f64 = f.iter().sum();
     let expected = -1.35 * 9.81 * 60.0 * (1.0 - 1.0 / 240.0);
-    assert!((total - expected).abs() < 1e-6 * expected.abs(), "{total} vs {expected}");
+    assert!(
+        (total - expected).abs() < 1e-6 * expected.abs(),
+        "{total} vs {expected}"
+    );
 }

@@ -32,7 +32,11 @@ pub struct FormFindOptions {
 
 impl Default for FormFindOptions {
     fn default() -> Self {
-        Self { height_tolerance: 1e-6, residual_tolerance: 1e-4, max_iterations: 30 }
+        Self {
+            height_tolerance: 1e-6,
+            residual_tolerance: 1e-4,
+            max_iterations: 30,
+        }
     }
 }
 
@@ -65,7 +69,9 @@ pub enum FormFindError {
         residual: f64,
     },
     /// The heights do not depend on the unknowns (e.g. a slack dropper or an unloaded arm).
-    #[error("form-finding: the {target} cannot be adjusted (singular sensitivity; a slack dropper or an unloaded steady arm?)")]
+    #[error(
+        "form-finding: the {target} cannot be adjusted (singular sensitivity; a slack dropper or an unloaded steady arm?)"
+    )]
     Singular {
         /// Which target.
         target: String,
@@ -105,7 +111,12 @@ fn hinge_z(asm: &Assembly, i: usize) -> usize {
     asm.mesh.nodes[hinge.0].position[2].0
 }
 
-fn set_value(asm: &mut Assembly, q: &mut [f64], u: FormUnknown, v: f64) -> Result<(), AssemblyError> {
+fn set_value(
+    asm: &mut Assembly,
+    q: &mut [f64],
+    u: FormUnknown,
+    v: f64,
+) -> Result<(), AssemblyError> {
     match u {
         FormUnknown::DropperLength(i) => asm.set_dropper_length(i, v)?,
         FormUnknown::HingeHeight(i) => q[hinge_z(asm, i)] = v,
@@ -154,13 +165,22 @@ fn sensitivity(asm: &Assembly, q: &[f64], u: FormUnknown, out: &mut [f64]) {
 ///
 /// # Errors
 /// [`FormFindError::NotConverged`] naming the worst height target.
-pub fn form_find(asm: &mut Assembly, q: &mut [f64], options: FormFindOptions) -> Result<FormFindReport, FormFindError> {
+pub fn form_find(
+    asm: &mut Assembly,
+    q: &mut [f64],
+    options: FormFindOptions,
+) -> Result<FormFindReport, FormFindError> {
     let n = asm.dof_count();
     let targets = asm.mesh.height_targets.clone();
     let np = targets.len();
     let rows: Vec<usize> = targets
         .iter()
-        .map(|t| asm.mesh.dof(t.coordinate).expect("targeted heights are unknowns").0)
+        .map(|t| {
+            asm.mesh
+                .dof(t.coordinate)
+                .expect("targeted heights are unknowns")
+                .0
+        })
         .collect();
     let mut factor = SparseFactor::try_new(asm.pattern().symbolic())?;
     let mut residual = vec![0.0; n];
@@ -179,7 +199,11 @@ pub fn form_find(asm: &mut Assembly, q: &mut [f64], options: FormFindOptions) ->
             .fold((0.0, 0), |a, b| if b.0 > a.0 { b } else { a });
         last = (c_max, r_max, worst);
         if c_max < options.height_tolerance && r_max < options.residual_tolerance {
-            return Ok(FormFindReport { iterations: iteration, height_error: c_max, residual: r_max });
+            return Ok(FormFindReport {
+                iterations: iteration,
+                height_error: c_max,
+                residual: r_max,
+            });
         }
         if iteration == options.max_iterations {
             break;
@@ -194,10 +218,14 @@ pub fn form_find(asm: &mut Assembly, q: &mut [f64], options: FormFindOptions) ->
         f.solve_in_place(&mut columns, n);
         // (G X) δp = c − G y.
         let s = Mat::from_fn(np, np, |i, j| columns[(j + 1) * n + rows[i]]);
-        let mut rhs = Mat::from_fn(np, 1, |i, _| (q[targets[i].coordinate.0] - targets[i].z) - columns[rows[i]]);
+        let mut rhs = Mat::from_fn(np, 1, |i, _| {
+            (q[targets[i].coordinate.0] - targets[i].z) - columns[rows[i]]
+        });
         s.partial_piv_lu().solve_in_place(rhs.as_mut());
         if let Some(j) = (0..np).find(|&j| !rhs[(j, 0)].is_finite()) {
-            return Err(FormFindError::Singular { target: unknown_label(asm, targets[j].unknown) });
+            return Err(FormFindError::Singular {
+                target: unknown_label(asm, targets[j].unknown),
+            });
         }
         // δu = −y − X δp.
         let mut du: Vec<f64> = columns[..n].iter().map(|v| -v).collect();
@@ -215,7 +243,9 @@ pub fn form_find(asm: &mut Assembly, q: &mut [f64], options: FormFindOptions) ->
     Err(FormFindError::NotConverged {
         iterations: options.max_iterations,
         height_error: last.0,
-        worst_target: targets.get(last.2).map_or_else(String::new, |t| unknown_label(asm, t.unknown)),
+        worst_target: targets
+            .get(last.2)
+            .map_or_else(String::new, |t| unknown_label(asm, t.unknown)),
         residual: last.1,
     })
 }

@@ -17,6 +17,7 @@ pub struct SparseFactor {
 
 /// A numeric factorisation.
 #[derive(Debug, Clone)]
+#[allow(clippy::large_enum_variant)] // one per solve, never stored in bulk
 pub enum Factorization {
     /// Positive definite.
     Cholesky(Llt<usize, f64>),
@@ -32,14 +33,21 @@ impl SparseFactor {
     pub fn try_new(pattern: &SymbolicSparseColMat<usize>) -> Result<Self, LinalgError> {
         let llt = SymbolicLlt::try_new(pattern.as_ref(), Side::Lower)
             .map_err(|e| LinalgError::Symbolic(format!("{e:?}")))?;
-        Ok(Self { llt, lu: None, pattern: pattern.clone() })
+        Ok(Self {
+            llt,
+            lu: None,
+            pattern: pattern.clone(),
+        })
     }
 
     /// Factorises `matrix` (same pattern): Cholesky, or LU if it is not positive definite.
     ///
     /// # Errors
     /// [`LinalgError::Singular`] if both fail.
-    pub fn factorize(&mut self, matrix: &SparseColMat<usize, f64>) -> Result<Factorization, LinalgError> {
+    pub fn factorize(
+        &mut self,
+        matrix: &SparseColMat<usize, f64>,
+    ) -> Result<Factorization, LinalgError> {
         match Llt::try_new_with_symbolic(self.llt.clone(), matrix.as_ref(), Side::Lower) {
             Ok(llt) => Ok(Factorization::Cholesky(llt)),
             Err(_) => {
@@ -49,8 +57,9 @@ impl SparseFactor {
                             .map_err(|e| LinalgError::Symbolic(format!("{e:?}")))?,
                     );
                 }
-                let lu = Lu::try_new_with_symbolic(self.lu.clone().expect("set above"), matrix.as_ref())
-                    .map_err(|e| LinalgError::Singular(format!("{e:?}")))?;
+                let lu =
+                    Lu::try_new_with_symbolic(self.lu.clone().expect("set above"), matrix.as_ref())
+                        .map_err(|e| LinalgError::Singular(format!("{e:?}")))?;
                 Ok(Factorization::Lu(lu))
             }
         }

@@ -475,8 +475,13 @@ pub fn validate(raw: LineFile, file: &str) -> Result<Line, LineError> {
         }
     }
     for (i, s) in sections.iter().enumerate() {
-        for j in s.first_support + 1..s.last_support {
-            if supports[j].steady_arm.is_none() {
+        for (j, support) in supports
+            .iter()
+            .enumerate()
+            .take(s.last_support)
+            .skip(s.first_support + 1)
+        {
+            if support.steady_arm.is_none() {
                 return Err(c.err(
                     format!("sections[{i}]"),
                     format!("support {j} inside section `{}` has no steady arm (set supports.steady_arm)", s.name),

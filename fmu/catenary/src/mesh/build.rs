@@ -80,7 +80,11 @@ struct HardPoint {
 }
 
 fn interp(x: f64, x0: f64, x1: f64, v0: f64, v1: f64) -> f64 {
-    if x1 == x0 { v0 } else { v0 + (v1 - v0) * (x - x0) / (x1 - x0) }
+    if x1 == x0 {
+        v0
+    } else {
+        v0 + (v1 - v0) * (x - x0) / (x1 - x0)
+    }
 }
 
 /// Meshes a wire through its hard points; returns the node index at each hard point.
@@ -161,7 +165,12 @@ fn anchor_wire(b: &mut Builder, node: usize, anchor: Anchor, tension: f64, outwa
     }
 }
 
-fn mesh_section(b: &mut Builder, line: &Line, si: usize, section: &Section) -> Result<(), MeshError> {
+fn mesh_section(
+    b: &mut Builder,
+    line: &Line,
+    si: usize,
+    section: &Section,
+) -> Result<(), MeshError> {
     if section.stitch_wire.is_some() {
         return Err(MeshError::Unsupported {
             origin: line.origin.clone(),
@@ -195,25 +204,52 @@ fn mesh_section(b: &mut Builder, line: &Line, si: usize, section: &Section) -> R
         }
         xs.push(x1);
         sags.push(0.0);
-        let k = (1..xs.len()).find(|&k| x <= xs[k] + 1e-12).unwrap_or(xs.len() - 1);
+        let k = (1..xs.len())
+            .find(|&k| x <= xs[k] + 1e-12)
+            .unwrap_or(xs.len() - 1);
         base - interp(x, xs[k - 1], xs[k], sags[k - 1], sags[k])
     };
     let stagger_at = |x: f64| -> f64 {
         let sp = span_of(x);
-        interp(x, sup[sp].x, sup[sp + 1].x, at(sp).stagger, at(sp + 1).stagger)
+        interp(
+            x,
+            sup[sp].x,
+            sup[sp + 1].x,
+            at(sp).stagger,
+            at(sp + 1).stagger,
+        )
     };
     let mut cw_points = Vec::new();
+    #[allow(clippy::needless_range_loop)] // sp indexes supports, spans and the section
     for sp in first..last {
-        cw_points.push(HardPoint { x: sup[sp].x, y: at(sp).stagger, z: cw_support_z(sp) });
+        cw_points.push(HardPoint {
+            x: sup[sp].x,
+            y: at(sp).stagger,
+            z: cw_support_z(sp),
+        });
         for d in &line.spans[sp].droppers {
             let x = sup[sp].x + d.x_in_span;
-            cw_points.push(HardPoint { x, y: stagger_at(x), z: cw_design_z(x) });
+            cw_points.push(HardPoint {
+                x,
+                y: stagger_at(x),
+                z: cw_design_z(x),
+            });
         }
     }
-    cw_points.push(HardPoint { x: sup[last].x, y: at(last).stagger, z: cw_support_z(last) });
+    cw_points.push(HardPoint {
+        x: sup[last].x,
+        y: at(last).stagger,
+        z: cw_support_z(last),
+    });
     let cw_nodes = mesh_wire(b, cw, WireKind::Contact, si, &cw_points, &cw_design_z);
     anchor_wire(b, cw_nodes[0], section.start_anchor, cw.tension, -1.0);
-    anchor_wire(b, *cw_nodes.last().unwrap(), section.end_anchor, cw.tension, 1.0);
+    anchor_wire(
+        b,
+        *cw_nodes.last().unwrap(),
+        section.end_anchor,
+        cw.tension,
+        1.0,
+    );
 
     // Messenger: design height at supports, string-sag estimate between (initial guess).
     let mw_nodes = if let Some(mw) = &section.messenger_wire {
@@ -235,11 +271,21 @@ fn mesh_section(b: &mut Builder, line: &Line, si: usize, section: &Section) -> R
         };
         let points: Vec<HardPoint> = cw_points
             .iter()
-            .map(|p| HardPoint { x: p.x, y: p.y, z: mw_z(p.x) })
+            .map(|p| HardPoint {
+                x: p.x,
+                y: p.y,
+                z: mw_z(p.x),
+            })
             .collect();
         let nodes = mesh_wire(b, mw, WireKind::Messenger, si, &points, &mw_z);
         anchor_wire(b, nodes[0], section.start_anchor, mw.tension, -1.0);
-        anchor_wire(b, *nodes.last().unwrap(), section.end_anchor, mw.tension, 1.0);
+        anchor_wire(
+            b,
+            *nodes.last().unwrap(),
+            section.end_anchor,
+            mw.tension,
+            1.0,
+        );
         Some(nodes)
     } else {
         None
@@ -263,11 +309,18 @@ fn mesh_section(b: &mut Builder, line: &Line, si: usize, section: &Section) -> R
         }
         let intermediate = sp > first && sp < last;
         if intermediate {
-            let arm = support.steady_arm.as_ref().expect("validated: steady arm at intermediate support");
+            let arm = support
+                .steady_arm
+                .as_ref()
+                .expect("validated: steady arm at intermediate support");
             let stagger = at(sp).stagger;
             let outward = if stagger < 0.0 { -1.0 } else { 1.0 };
             let p = b.nodes[cw_node].position;
-            let hinge = b.add_node(1, p + Vector3::new(0.0, outward * arm.length, 0.0), Vector3::zeros());
+            let hinge = b.add_node(
+                1,
+                p + Vector3::new(0.0, outward * arm.length, 0.0),
+                Vector3::zeros(),
+            );
             b.nodes[hinge].fixed_position = [true; 3];
             b.nodes[hinge].fixed_slope = true;
             // Initial guess of the arm tension: the lateral zig-zag pull of the contact wire.
@@ -283,15 +336,29 @@ fn mesh_section(b: &mut Builder, line: &Line, si: usize, section: &Section) -> R
                 l0: arm.length / (1.0 + pull / arm.axial_stiffness),
                 label: (si, sp),
             });
-            b.targets.push((cw_node, cw_support_z(sp), FormUnknown::HingeHeight(index)));
+            b.targets
+                .push((cw_node, cw_support_z(sp), FormUnknown::HingeHeight(index)));
             if let Some(mw_nodes) = &mw_nodes {
                 let mw_node = mw_nodes[k];
                 match &support.messenger_support {
                     Some(spring) => {
                         let p = b.nodes[mw_node].position;
-                        b.springs.push((mw_node, 1, spring.lateral_stiffness, spring.lateral_damping, p.y));
-                        b.targets.push((mw_node, p.z, FormUnknown::SpringRest(b.springs.len())));
-                        b.springs.push((mw_node, 2, spring.vertical_stiffness, spring.vertical_damping, p.z));
+                        b.springs.push((
+                            mw_node,
+                            1,
+                            spring.lateral_stiffness,
+                            spring.lateral_damping,
+                            p.y,
+                        ));
+                        b.targets
+                            .push((mw_node, p.z, FormUnknown::SpringRest(b.springs.len())));
+                        b.springs.push((
+                            mw_node,
+                            2,
+                            spring.vertical_stiffness,
+                            spring.vertical_damping,
+                            p.z,
+                        ));
                     }
                     None => {
                         b.nodes[mw_node].fixed_position[1] = true;
@@ -316,12 +383,15 @@ fn mesh_section(b: &mut Builder, line: &Line, si: usize, section: &Section) -> R
                 pre_sag: d.pre_sag,
                 support_height: cw_support_z(sp),
             });
-            let mw_node = mw_nodes.as_ref().expect("validated: droppers need a messenger")[k];
+            let mw_node = mw_nodes
+                .as_ref()
+                .expect("validated: droppers need a messenger")[k];
             let pa = b.nodes[cw_node].position;
             let pb = b.nodes[mw_node].position;
             let length = (pb - pa).norm();
             // Initial guess of the dropper tension: the contact-wire weight it carries.
-            let spacing = 5.0_f64.min(line.spans[sp].length / (line.spans[sp].droppers.len() as f64 + 1.0));
+            let spacing =
+                5.0_f64.min(line.spans[sp].length / (line.spans[sp].droppers.len() as f64 + 1.0));
             let tension = g * (cw.mass_per_length * spacing + d.kind.clamp_mass_contact);
             let l0 = length / (1.0 + tension / d.kind.axial_stiffness);
             let slope = (pb - pa) / l0;
@@ -340,10 +410,13 @@ fn mesh_section(b: &mut Builder, line: &Line, si: usize, section: &Section) -> R
                 l0,
                 label: (si, sp, n + 1),
             });
-            b.point_masses.push((NodeId(cw_node), d.kind.clamp_mass_contact));
-            b.point_masses.push((NodeId(mw_node), d.kind.clamp_mass_messenger));
+            b.point_masses
+                .push((NodeId(cw_node), d.kind.clamp_mass_contact));
+            b.point_masses
+                .push((NodeId(mw_node), d.kind.clamp_mass_messenger));
             if line.form_finding {
-                b.targets.push((cw_node, pa.z, FormUnknown::DropperLength(index)));
+                b.targets
+                    .push((cw_node, pa.z, FormUnknown::DropperLength(index)));
             }
             k += 1;
         }
@@ -370,7 +443,9 @@ pub fn mesh_line(line: &Line) -> Result<Mesh, MeshError> {
     let mut order: Vec<usize> = (0..b.nodes.len()).collect();
     order.sort_by(|&i, &j| {
         let (a, c) = (&b.nodes[i], &b.nodes[j]);
-        a.x.total_cmp(&c.x).then(a.rank.cmp(&c.rank)).then(i.cmp(&j))
+        a.x.total_cmp(&c.x)
+            .then(a.rank.cmp(&c.rank))
+            .then(i.cmp(&j))
     });
     let mut nodes = vec![
         Node {
@@ -394,7 +469,12 @@ pub fn mesh_line(line: &Line) -> Result<Mesh, MeshError> {
         let owner = d.shares_position_of;
         if owner.is_none() {
             for a in 0..3 {
-                nodes[i].position[a] = alloc(d.position[a], d.fixed_position[a], &mut reference, &mut fixed);
+                nodes[i].position[a] = alloc(
+                    d.position[a],
+                    d.fixed_position[a],
+                    &mut reference,
+                    &mut fixed,
+                );
             }
             assigned[i] = true;
         }
@@ -438,7 +518,11 @@ pub fn mesh_line(line: &Line) -> Result<Mesh, MeshError> {
     let height_targets = b
         .targets
         .iter()
-        .map(|&(n, z, unknown)| HeightTarget { coordinate: z_of(n), z, unknown })
+        .map(|&(n, z, unknown)| HeightTarget {
+            coordinate: z_of(n),
+            z,
+            unknown,
+        })
         .collect();
     Ok(Mesh {
         nodes,

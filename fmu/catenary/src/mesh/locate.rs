@@ -33,7 +33,10 @@ impl Mesh {
             let e = wire.elements[k];
             let [a, b] = self.beams[e.0].nodes;
             let (xa, xb) = (self.nodes[a.0].x, self.nodes[b.0].x);
-            out.push(WirePoint { element: e, xi: ((x - xa) / (xb - xa)).clamp(0.0, 1.0) });
+            out.push(WirePoint {
+                element: e,
+                xi: ((x - xa) / (xb - xa)).clamp(0.0, 1.0),
+            });
         }
         out
     }
@@ -41,9 +44,11 @@ impl Mesh {
     /// The running contact wire at design position `x`: the lowest one in configuration
     /// `q` (all coordinates) when two run side by side.
     pub fn contact_wire_at(&self, x: f64, q: &[f64]) -> Option<WirePoint> {
-        self.contact_wire_points_at(x)
-            .into_iter()
-            .min_by(|a, b| self.position_of(*a, q).z.total_cmp(&self.position_of(*b, q).z))
+        self.contact_wire_points_at(x).into_iter().min_by(|a, b| {
+            self.position_of(*a, q)
+                .z
+                .total_cmp(&self.position_of(*b, q).z)
+        })
     }
 
     /// Element coordinates $e$ of a beam in configuration `q`.

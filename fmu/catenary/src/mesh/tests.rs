@@ -19,7 +19,12 @@ fn en50318_mesh_has_nodes_at_droppers_and_supports() {
     // Narrow band: an element's unknowns are close together.
     let mut band = 0;
     for b in &mesh.beams {
-        let dofs: Vec<usize> = mesh.ancf_coordinates(b.nodes).iter().filter_map(|c| mesh.dof(*c)).map(|d| d.0).collect();
+        let dofs: Vec<usize> = mesh
+            .ancf_coordinates(b.nodes)
+            .iter()
+            .filter_map(|c| mesh.dof(*c))
+            .map(|d| d.0)
+            .collect();
         band = band.max(dofs.iter().max().unwrap() - dofs.iter().min().unwrap());
     }
     // A 1.5 m messenger element spans six 0.25 m contact-wire nodes (~36 unknowns).

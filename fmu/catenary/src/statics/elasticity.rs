@@ -15,7 +15,11 @@ use nalgebra::Vector3;
 ///
 /// # Errors
 /// [`StaticsError::Linalg`] if the tangent is singular.
-pub fn elasticity_tangent(asm: &Assembly, q: &[f64], points: &[WirePoint]) -> Result<Vec<f64>, StaticsError> {
+pub fn elasticity_tangent(
+    asm: &Assembly,
+    q: &[f64],
+    points: &[WirePoint],
+) -> Result<Vec<f64>, StaticsError> {
     let n = asm.dof_count();
     let k = asm.tangent(q);
     let mut factor = SparseFactor::try_new(asm.pattern().symbolic())?;
@@ -37,10 +41,18 @@ pub fn elasticity_tangent(asm: &Assembly, q: &[f64], points: &[WirePoint]) -> Re
 ///
 /// # Errors
 /// As [`solve_equilibrium`].
-pub fn elasticity_nonlinear(asm: &Assembly, q: &[f64], point: WirePoint, force: f64) -> Result<f64, StaticsError> {
+pub fn elasticity_nonlinear(
+    asm: &Assembly,
+    q: &[f64],
+    point: WirePoint,
+    force: f64,
+) -> Result<f64, StaticsError> {
     let extra = asm.point_load(point, Vector3::new(0.0, 0.0, force));
     let mut loaded = q.to_vec();
-    let options = NewtonOptions { max_iterations: 60, ..Default::default() };
+    let options = NewtonOptions {
+        max_iterations: 60,
+        ..Default::default()
+    };
     solve_equilibrium(asm, &mut loaded, LoadCase::default(), Some(&extra), options)?;
     let du: Vec<f64> = {
         let mut d = vec![0.0; asm.dof_count()];

@@ -41,9 +41,10 @@ pub struct NewtonReport {
 }
 
 fn max_abs(v: &[f64]) -> (f64, usize) {
-    v.iter()
-        .enumerate()
-        .fold((0.0, 0), |(m, i), (j, x)| if x.abs() > m { (x.abs(), j) } else { (m, i) })
+    v.iter().enumerate().fold(
+        (0.0, 0),
+        |(m, i), (j, x)| if x.abs() > m { (x.abs(), j) } else { (m, i) },
+    )
 }
 
 /// Solves static equilibrium from configuration `q` (all coordinates; updated in place)
@@ -70,10 +71,15 @@ pub fn solve_equilibrium(
     let mut last = 0.0;
     for step in 1..=steps {
         let factor_now = load.gravity_factor * step as f64 / steps as f64;
-        let mut external = asm.external_force(LoadCase { gravity_factor: factor_now });
+        let mut external = asm.external_force(LoadCase {
+            gravity_factor: factor_now,
+        });
         if let Some(f) = extra {
             let scale = step as f64 / steps as f64;
-            external.iter_mut().zip(f).for_each(|(e, f)| *e += scale * f);
+            external
+                .iter_mut()
+                .zip(f)
+                .for_each(|(e, f)| *e += scale * f);
         }
         let mut converged = false;
         for _ in 0..options.max_iterations {
@@ -81,7 +87,9 @@ pub fn solve_equilibrium(
             let (r, worst) = max_abs(&residual);
             last = r;
             if !r.is_finite() {
-                return Err(StaticsError::NonFinite { iteration: iterations });
+                return Err(StaticsError::NonFinite {
+                    iteration: iterations,
+                });
             }
             if r < options.residual_tolerance {
                 converged = true;
@@ -92,7 +100,11 @@ pub fn solve_equilibrium(
             let mut du: Vec<f64> = residual.iter().map(|r| -r).collect();
             f.solve_in_place(&mut du, n);
             let (big, _) = max_abs(&du);
-            let mut scale = if big > options.max_increment { options.max_increment / big } else { 1.0 };
+            let mut scale = if big > options.max_increment {
+                options.max_increment / big
+            } else {
+                1.0
+            };
             // Backtracking on the residual norm: a dropper switching between slack and taut
             // makes full Newton steps cycle.
             let norm = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
@@ -126,5 +138,8 @@ pub fn solve_equilibrium(
             });
         }
     }
-    Ok(NewtonReport { iterations, residual: last })
+    Ok(NewtonReport {
+        iterations,
+        residual: last,
+    })
 }

@@ -10,11 +10,13 @@ fn oracle_wire_static_sag() {
     let line = builtin_line("single-wire").unwrap();
     let asm = Assembly::try_new(mesh_line(&line).unwrap()).unwrap();
     let mut q = asm.mesh.reference.clone();
-    let opts = NewtonOptions { load_steps: 5, ..Default::default() };
+    let opts = NewtonOptions {
+        load_steps: 5,
+        ..Default::default()
+    };
     solve_equilibrium(&asm, &mut q, LoadCase::default(), None, opts).unwrap();
     let mid = asm.mesh.contact_wire_points_at(30.0)[0];
     let sag = -asm.mesh.position_of(mid, &q).z;
     eprintln!("oracle sag {sag:.5} m (Exudyn 0.28556 m)");
     assert!((sag - 0.28556).abs() / 0.28556 < 0.005, "sag {sag} m");
 }
-
