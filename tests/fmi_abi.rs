@@ -521,3 +521,60 @@ fn fmi3_reset_returns_to_start_values() {
         (status::OK, vec![0.0, 169.0])
     );
 }
+
+#[test]
+fn fmi3_null_log_callback_is_allowed() {
+    let fmu = load(MODEL, 3);
+    let api = fmi3::Api::load(&fmu);
+    let name = CString::new("silent").unwrap();
+    let token = CString::new(fmu.token()).unwrap();
+    // SAFETY: valid strings; logMessage and instanceEnvironment NULL as FMI 3 allows.
+    unsafe {
+        let instance = (api.instantiate_co_simulation)(
+            name.as_ptr(),
+            token.as_ptr(),
+            std::ptr::null(),
+            false,
+            true,
+            false,
+            false,
+            std::ptr::null(),
+            0,
+            std::ptr::null_mut(),
+            None,
+            std::ptr::null(),
+        );
+        assert!(!instance.is_null());
+        assert_eq!(
+            (api.do_step)(
+                instance,
+                0.0,
+                1e-3,
+                true,
+                std::ptr::null_mut(),
+                std::ptr::null_mut(),
+                std::ptr::null_mut(),
+                std::ptr::null_mut()
+            ),
+            status::ERROR,
+            "an error with nobody to tell"
+        );
+        let wrong = CString::new("{wrong}").unwrap();
+        let none = (api.instantiate_co_simulation)(
+            name.as_ptr(),
+            wrong.as_ptr(),
+            std::ptr::null(),
+            false,
+            true,
+            false,
+            false,
+            std::ptr::null(),
+            0,
+            std::ptr::null_mut(),
+            None,
+            std::ptr::null(),
+        );
+        assert!(none.is_null());
+        (api.free_instance)(instance);
+    }
+}

@@ -2,7 +2,7 @@
 //!
 //! [`crate::export_fmu!`] emits `#[no_mangle] extern "C"` wrappers that forward to the functions
 //! in [`fmi2`] and [`fmi3`] with the model type filled in. This module holds what both versions
-//! share: the entry wrapper [`entry`] (NULL and tag check, `catch_unwind`, status mapping) and the
+//! share: the entry wrapper `entry` (NULL and tag check, `catch_unwind`, status mapping) and the
 //! get/set and FMU-state bodies.
 
 pub mod fmi2;
@@ -619,7 +619,7 @@ pub(crate) unsafe fn deserialize_fmu_state<M: Model>(
 /// Body of every function that has no meaning for this FMU: Error and one log line.
 ///
 /// # Safety
-/// As [`instance_mut`].
+/// `c` must be NULL or a live instance of this library.
 pub unsafe fn unsupported<M: Model>(c: *mut c_void, function: &'static str, why: &str) -> c_int {
     // SAFETY: forwarded.
     unsafe {
