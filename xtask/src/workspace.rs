@@ -6,8 +6,14 @@ use std::process::Command;
 use anyhow::{Context, Result, bail};
 
 /// The workspace root (parent of `xtask/`).
+///
+/// Taken from `CARGO_MANIFEST_DIR` as `cargo run` sets it at run time, so a binary built from
+/// another checkout into a shared target directory still works on the checkout that runs it;
+/// the compile-time value is the fallback.
 pub fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
+    let manifest_dir = std::env::var_os("CARGO_MANIFEST_DIR")
+        .map_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")), PathBuf::from);
+    manifest_dir
         .parent()
         .map_or_else(|| PathBuf::from("."), Path::to_path_buf)
 }
