@@ -126,3 +126,38 @@ fn en50318_tangent_elasticity_matches_a_nonlinear_solve() {
     );
     assert!((nonlinear / tangent - 1.0).abs() < 1e-3);
 }
+
+/// Two sections with an overlap: both form-find to their pre-sag, the running wire of
+/// each span is the lowest, and its elasticity is that of the single-section line within
+/// 5 % of the reference (the overlap changes the stiffness near the lifted supports).
+#[test]
+fn two_sections_with_overlap() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/lines/two-sections.toml"
+    );
+    let line = catenary::line::load_line(std::path::Path::new(path)).unwrap();
+    assert_eq!(line.sections.len(), 2);
+    let analysis = StaticAnalysis::run(&line).unwrap();
+    let mesh = &analysis.assembly.mesh;
+    for p in &mesh.contact_points {
+        let z = analysis.q[mesh.nodes[p.node.0].position[2].0];
+        assert!(
+            ((p.support_height - z) - p.pre_sag).abs() < 1e-3,
+            "{} of span {}",
+            p.name,
+            p.span
+        );
+    }
+    assert!(analysis.dropper_forces().iter().all(|&f| f > 0.0));
+    // Span 5 runs on section 2 (section 1 rises towards its anchor).
+    let table = analysis.table(5, &EN50318_REFERENCE).unwrap();
+    assert_eq!(table.rows.len(), 10);
+    let running = mesh.contact_wire_at(302.5, &analysis.q).unwrap();
+    assert_eq!(mesh.wires[mesh.beams[running.element.0].wire].section, 1);
+    assert!(
+        table.worst_elasticity_error().unwrap() < 0.05,
+        "{}",
+        table.render()
+    );
+}

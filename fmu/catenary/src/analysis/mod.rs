@@ -79,6 +79,8 @@ pub struct StaticAnalysis {
     pub newton: Option<NewtonReport>,
     /// Index of the central span.
     pub central_span: usize,
+    /// x of every support (m).
+    pub support_x: Vec<f64>,
 }
 
 impl StaticAnalysis {
@@ -120,6 +122,7 @@ impl StaticAnalysis {
             form_finding,
             newton,
             central_span: line.central_span(),
+            support_x: line.supports.iter().map(|s| s.x).collect(),
         })
     }
 
@@ -136,10 +139,15 @@ impl StaticAnalysis {
     /// [`AnalysisError::Statics`] if the tangent is singular.
     pub fn span_points(&self, span: usize) -> Result<Vec<PointResult>, AnalysisError> {
         let mesh = &self.assembly.mesh;
+        // The running contact wire of the span (an overlap span has two): lowest at midspan.
+        let midspan = 0.5 * (self.support_x[span] + self.support_x[span + 1]);
+        let running = mesh
+            .contact_wire_at(midspan, &self.q)
+            .map(|w| mesh.wires[mesh.beams[w.element.0].wire].section);
         let points: Vec<_> = mesh
             .contact_points
             .iter()
-            .filter(|p| p.span == span)
+            .filter(|p| p.span == span && Some(p.section) == running)
             .collect();
         let at: Vec<_> = points
             .iter()

@@ -381,7 +381,13 @@ fn mesh_section(
                 node: NodeId(cw_node),
                 x,
                 pre_sag: d.pre_sag,
-                support_height: cw_support_z(sp),
+                support_height: interp(
+                    x,
+                    support.x,
+                    sup[sp + 1].x,
+                    cw_support_z(sp),
+                    cw_support_z(sp + 1),
+                ),
             });
             let mw_node = mw_nodes
                 .as_ref()

@@ -130,7 +130,8 @@ pub struct ContactPoint {
     pub x: f64,
     /// Design pre-sag (m, downward positive).
     pub pre_sag: f64,
-    /// Design height of the contact wire at the left support of the span (m).
+    /// Height of the straight line between the contact wire's design heights at the two
+    /// supports of the span, at x (m): pre-sag is measured from it.
     pub support_height: f64,
 }
 
