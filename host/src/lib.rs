@@ -6,8 +6,12 @@
 //! [`stats`] (filters, EN 50318 statistics, EN 50367 verdicts), [`report`] (files in `--out`).
 #![warn(missing_docs)]
 
+pub mod analysis;
+pub mod cosim;
 pub mod coupling;
 pub mod fmi;
 pub mod master;
+pub mod record;
+pub mod report;
 pub mod scenario;
 pub mod stats;

@@ -1,0 +1,399 @@
+//! One co-simulation run of a scenario: load the FMUs, check their interfaces, set parameters,
+//! initialise in static equilibrium, step with the chosen master and record the time series.
+//!
+//! The entry point is [`run`]. Loading and set-up problems are errors; a failure during
+//! stepping is returned inside [`RunOutcome::failure`] together with everything recorded up to
+//! that point, so the caller can still write (incomplete) results.
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use crate::coupling::interface::{self, CatenaryPorts, InterfaceError, PantographPorts};
+use crate::coupling::system::{Connection, CoupledSystem, Port, Role};
+use crate::fmi::{Fmu, FmuError, FmuInstance, LoadOptions, Value};
+use crate::master::{self, Master, MasterError};
+use crate::record::TimeSeries;
+use crate::scenario::{MasterKind, Scenario};
+
+/// Set-up failures (before the first step).
+#[derive(Debug, thiserror::Error)]
+pub enum RunError {
+    /// An FMU file named in the scenario does not exist.
+    #[error("{role} FMU not found: {path}{hint}")]
+    MissingFmu {
+        /// "catenary" or "pantograph 'name'".
+        role: String,
+        /// The path looked at.
+        path: PathBuf,
+        /// How to get it.
+        hint: String,
+    },
+    /// Loading or calling an FMU failed.
+    #[error(transparent)]
+    Fmu(#[from] FmuError),
+    /// An FMU lacks the interface it is used for.
+    #[error(transparent)]
+    Interface(#[from] InterfaceError),
+    /// Initialisation exchange failed.
+    #[error("initialisation: {0}")]
+    Initialization(MasterError),
+}
+
+/// Progress reports during stepping.
+pub trait Progress {
+    /// Called after step `n` of `total` at simulated time `time` (s).
+    fn step(&mut self, n: usize, total: usize, time: f64);
+}
+
+impl<F: FnMut(usize, usize, f64)> Progress for F {
+    fn step(&mut self, n: usize, total: usize, time: f64) {
+        self(n, total, time)
+    }
+}
+
+/// Where each pantograph's columns are in the time series.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PantographColumns {
+    /// Pantograph name.
+    pub name: String,
+    /// Contact force column, N.
+    pub contact_force: usize,
+    /// Position along the track column, m.
+    pub position: usize,
+    /// Head position column, m.
+    pub head_position: usize,
+    /// Wire height column if the catenary provides it, m.
+    pub wire_height: Option<usize>,
+}
+
+/// The recorded run.
+#[derive(Debug)]
+pub struct RunOutcome {
+    /// Time series at every communication point reached (t0 included).
+    pub series: TimeSeries,
+    /// Column layout per pantograph.
+    pub pantographs: Vec<PantographColumns>,
+    /// Support uplift columns (m) with the support position if known (m).
+    pub supports: Vec<(usize, Option<f64>)>,
+    /// Steps completed.
+    pub completed_steps: usize,
+    /// Steps requested.
+    pub total_steps: usize,
+    /// Wall-clock time of the stepping, s.
+    pub wall_time_s: f64,
+    /// The error that ended the run early, if any.
+    pub failure: Option<String>,
+}
+
+/// Options not in the scenario file.
+#[derive(Debug, Clone, Default)]
+pub struct RunOptions {
+    /// Print the FMUs' log messages.
+    pub echo_fmu_log: bool,
+    /// Unpack FMUs below this directory (default: the system temp dir).
+    pub temp_parent: Option<PathBuf>,
+}
+
+fn hint_for(path: &Path) -> String {
+    let is_ours = path.components().any(|c| c.as_os_str() == "fmu")
+        && path.components().any(|c| c.as_os_str() == "target");
+    if is_ours {
+        let catenary = path
+            .file_name()
+            .is_some_and(|n| n.to_string_lossy().starts_with("Catenary"));
+        if catenary {
+            " (build the FMUs with `cargo xtask fmus`; the Catenary FMU comes with issue 4 and \
+             is not packaged yet)"
+                .to_string()
+        } else {
+            " (build the FMUs with `cargo xtask fmus`)".to_string()
+        }
+    } else {
+        String::new()
+    }
+}
+
+fn load(
+    cache: &mut HashMap<PathBuf, Fmu>,
+    path: &Path,
+    role: String,
+    options: &LoadOptions,
+) -> Result<Fmu, RunError> {
+    if let Some(fmu) = cache.get(path) {
+        return Ok(fmu.clone());
+    }
+    if !path.is_file() {
+        return Err(RunError::MissingFmu {
+            role,
+            path: path.to_path_buf(),
+            hint: hint_for(path),
+        });
+    }
+    let fmu = Fmu::load(path, options)?;
+    cache.insert(path.to_path_buf(), fmu.clone());
+    Ok(fmu)
+}
+
+/// Sets `name` to `value` if the FMU has such a variable.
+fn set_if_present(
+    instance: &mut FmuInstance,
+    name: Option<&str>,
+    value: Value,
+) -> Result<(), FmuError> {
+    match name {
+        Some(name) if instance.description().variable(name).is_some() => {
+            instance.set_value(name, &value)
+        }
+        _ => Ok(()),
+    }
+}
+
+fn port(slave: usize, (name, reference): &(String, u32)) -> Port {
+    Port {
+        slave,
+        reference: *reference,
+        name: name.clone(),
+    }
+}
+
+/// Runs `scenario`; see the module doc for what is an error and what a failure.
+///
+/// # Errors
+/// [`RunError`] for problems before the first step.
+pub fn run(
+    scenario: &Scenario,
+    options: &RunOptions,
+    progress: &mut dyn Progress,
+) -> Result<RunOutcome, RunError> {
+    let load_options = LoadOptions {
+        temp_parent: options.temp_parent.clone(),
+        ..LoadOptions::default()
+    };
+    let mut cache = HashMap::new();
+    let catenary_fmu = load(
+        &mut cache,
+        &scenario.catenary.fmu,
+        "catenary".into(),
+        &load_options,
+    )?;
+    let mut pantograph_fmus = Vec::new();
+    for p in &scenario.pantographs {
+        pantograph_fmus.push(load(
+            &mut cache,
+            &p.fmu,
+            format!("pantograph '{}'", p.name),
+            &load_options,
+        )?);
+    }
+    let catenary_label = scenario.catenary.fmu.display().to_string();
+    let catenary_ports: CatenaryPorts = interface::resolve_catenary(
+        catenary_fmu.description(),
+        &catenary_label,
+        &scenario.catenary.variables,
+        scenario.pantographs.len(),
+    )?;
+    let mut pantograph_ports: Vec<PantographPorts> = Vec::new();
+    for (p, fmu) in scenario.pantographs.iter().zip(&pantograph_fmus) {
+        pantograph_ports.push(interface::resolve_pantograph(
+            fmu.description(),
+            &p.fmu.display().to_string(),
+            &p.variables,
+        )?);
+    }
+
+    // Instantiate and parameterise (before initialisation mode).
+    let speed = scenario.speed_m_s();
+    let mut catenary = catenary_fmu.instantiate("catenary", options.echo_fmu_log)?;
+    set_if_present(
+        &mut catenary,
+        catenary_ports.speed.as_deref(),
+        Value::Real(speed),
+    )?;
+    set_if_present(
+        &mut catenary,
+        catenary_ports.pantograph_count.as_deref(),
+        Value::Integer(scenario.pantographs.len() as i64),
+    )?;
+    for (slot, p) in catenary_ports.slots.iter().zip(&scenario.pantographs) {
+        set_if_present(
+            &mut catenary,
+            slot.offset.as_deref(),
+            Value::Real(p.offset_m),
+        )?;
+    }
+    for (name, value) in &scenario.catenary.parameters {
+        catenary.set_value(name, value)?;
+    }
+    let mut slaves = vec![catenary];
+    for (p, fmu) in scenario.pantographs.iter().zip(&pantograph_fmus) {
+        let mut instance = fmu.instantiate(&p.name, options.echo_fmu_log)?;
+        set_if_present(&mut instance, Some("speed"), Value::Real(speed))?;
+        for (name, value) in &p.parameters {
+            instance.set_value(name, value)?;
+        }
+        slaves.push(instance);
+    }
+    let sim = &scenario.simulation;
+    for slave in &mut slaves {
+        slave.enter_initialization(sim.start_time_s, Some(sim.stop_time_s))?;
+    }
+
+    // Connections and probes.
+    let mut connections = Vec::new();
+    let mut probes = Vec::new();
+    let mut names = vec!["time_s".to_string()];
+    let mut columns = Vec::new();
+    let mut probe_columns: Vec<usize> = Vec::new();
+    for (i, (p, ports)) in scenario
+        .pantographs
+        .iter()
+        .zip(&pantograph_ports)
+        .enumerate()
+    {
+        let slave = i + 1;
+        let slot = &catenary_ports.slots[i];
+        let force_connection = connections.len();
+        connections.push(Connection {
+            from: port(0, &slot.contact_force),
+            to: port(
+                slave,
+                &(p.variables.contact_force.clone(), ports.contact_force),
+            ),
+            role: Role::Force,
+        });
+        let position_connection = connections.len();
+        connections.push(Connection {
+            from: port(
+                slave,
+                &(p.variables.head_position.clone(), ports.head_position),
+            ),
+            to: port(0, &slot.head_position),
+            role: Role::Position,
+        });
+        connections.push(Connection {
+            from: port(
+                slave,
+                &(p.variables.head_velocity.clone(), ports.head_velocity),
+            ),
+            to: port(0, &slot.head_velocity),
+            role: Role::Velocity {
+                position: position_connection,
+            },
+        });
+        let base = names.len();
+        names.push(format!("{}.contact_force_N", p.name));
+        names.push(format!("{}.head_position_m", p.name));
+        names.push(format!("{}.head_velocity_m_s", p.name));
+        names.push(format!("{}.x_m", p.name));
+        if let Some(wire) = &slot.wire_height {
+            probe_columns.push(names.len());
+            names.push(format!("{}.wire_height_m", p.name));
+            probes.push(port(0, wire));
+        }
+        if let Some(position) = &slot.position {
+            probes.push(port(0, position));
+            probe_columns.push(base + 3);
+        }
+        columns.push((
+            force_connection,
+            position_connection,
+            base,
+            p.offset_m,
+            slot.position.is_some(),
+        ));
+    }
+    let mut support_columns = Vec::new();
+    for (j, uplift) in catenary_ports.support_uplifts.iter().enumerate() {
+        let column = names.len();
+        names.push(format!("support[{}].uplift_m", j + 1));
+        probes.push(port(0, uplift));
+        probe_columns.push(column);
+        support_columns.push(column);
+    }
+    let mut system = CoupledSystem::new(slaves, connections, probes);
+    let order: Vec<usize> = (0..system.slaves.len()).collect();
+    master::initialize(&mut system, &order, sim.start_time_s).map_err(RunError::Initialization)?;
+    for slave in &mut system.slaves {
+        slave.exit_initialization()?;
+    }
+    system.refresh_all(sim.start_time_s).map_err(|source| {
+        RunError::Initialization(MasterError::System {
+            time: sim.start_time_s,
+            source,
+        })
+    })?;
+    let mut support_positions = Vec::new();
+    for name in &catenary_ports.support_positions {
+        support_positions.push(system.slaves[0].get_f64_by_name(name).ok());
+    }
+    support_positions.resize(support_columns.len(), None);
+
+    let mut series = TimeSeries::with_columns(names);
+    let row_width = series.names.len();
+    let record = |system: &CoupledSystem<FmuInstance>, time: f64, series: &mut TimeSeries| {
+        let mut row = vec![0.0; row_width];
+        row[0] = time;
+        for &(force, position, base, offset, has_position) in &columns {
+            row[base] = system.connection_value(force);
+            row[base + 1] = system.connection_value(position);
+            row[base + 2] = system.connection_value(position + 1);
+            if !has_position {
+                row[base + 3] = offset + speed * (time - sim.start_time_s);
+            }
+        }
+        for (probe, &column) in probe_columns.iter().enumerate() {
+            row[column] = system.probe_value(probe);
+        }
+        series.push(&row);
+    };
+    record(&system, sim.start_time_s, &mut series);
+
+    let master = match sim.master {
+        MasterKind::Jacobi => Master::Jacobi,
+        MasterKind::GaussSeidel => Master::GaussSeidel { order },
+        MasterKind::Iterative => Master::Iterative(sim.iteration.clone()),
+    };
+    let total_steps = scenario.step_count();
+    let mut completed_steps = 0;
+    let started = Instant::now();
+    let result = master::run_steps(
+        &master,
+        &mut system,
+        sim.start_time_s,
+        sim.step_s,
+        total_steps,
+        |system, n, time, _| {
+            record(system, time, &mut series);
+            completed_steps = n;
+            progress.step(n, total_steps, time);
+            true
+        },
+    );
+    let wall_time_s = started.elapsed().as_secs_f64();
+    let pantographs = scenario
+        .pantographs
+        .iter()
+        .zip(&columns)
+        .enumerate()
+        .map(|(i, (p, &(_, _, base, _, _)))| PantographColumns {
+            name: p.name.clone(),
+            contact_force: base,
+            head_position: base + 1,
+            position: base + 3,
+            wire_height: catenary_ports.slots[i]
+                .wire_height
+                .as_ref()
+                .map(|_| base + 4),
+        })
+        .collect();
+    Ok(RunOutcome {
+        series,
+        pantographs,
+        supports: support_columns.into_iter().zip(support_positions).collect(),
+        completed_steps,
+        total_steps,
+        wall_time_s,
+        failure: result.err().map(|e| e.to_string()),
+    })
+}

@@ -1,0 +1,254 @@
+//! `report.md`: run summary, conventions, statistics, seed Table 2 beside ours, EN 50367
+//! verdicts and the plots.
+
+use std::fmt::Write;
+
+use crate::analysis::PantographResult;
+use crate::cosim::RunOutcome;
+use crate::stats::band::FilterKind;
+use crate::stats::en50367::{Outcome, RULE_SET};
+
+use super::RunInfo;
+
+/// Seed Table 2 "Benchmark" column, 320 km/h, lumped-mass pantograph
+/// (reference/en50318.toml `[benchmark.dynamic_320]`, status "seed"): (label, value N).
+pub const SEED_TABLE_2: [(&str, f64); 7] = [
+    ("Fm", 169.0),
+    ("σ 0–20 Hz", 53.91),
+    ("σ 0–2 Hz", 38.27),
+    ("σ 0–5 Hz", 41.04),
+    ("σ 5–20 Hz", 34.80),
+    ("Fmax (actual)", 313.22),
+    ("Fmin (actual)", 60.40),
+];
+
+/// Formats one statistics-table cell.
+type RowFormat = fn(&PantographResult) -> String;
+
+fn ours(r: &PantographResult) -> [f64; 7] {
+    let s = &r.stats;
+    [
+        s.mean, s.std, s.std_0_2, s.std_0_5, s.std_5_20, s.max, s.min,
+    ]
+}
+
+fn outcome_text(outcome: Outcome) -> &'static str {
+    match outcome {
+        Outcome::Pass => "pass",
+        Outcome::Fail => "**FAIL**",
+        Outcome::NotEvaluated => "not evaluated",
+    }
+}
+
+/// The report text; `plots` are the SVG file names written next to it.
+pub fn report(
+    info: &RunInfo<'_>,
+    outcome: &RunOutcome,
+    results: &[PantographResult],
+    plots: &[String],
+) -> String {
+    let scenario = info.scenario;
+    let sim = &scenario.simulation;
+    let mut md = String::new();
+    let _ = writeln!(md, "# {}\n", scenario.title);
+    if let Some(failure) = &info.failure {
+        let _ = writeln!(
+            md,
+            "> **INCOMPLETE RUN** — {} of {} steps completed. The run or its analysis failed:\n>\n> ```\n> {}\n> ```\n",
+            outcome.completed_steps,
+            outcome.total_steps,
+            failure.replace('\n', "\n> ")
+        );
+    }
+    let simulated = outcome.completed_steps as f64 * sim.step_s;
+    let rtf = if outcome.wall_time_s > 0.0 {
+        simulated / outcome.wall_time_s
+    } else {
+        f64::NAN
+    };
+    let _ = writeln!(md, "## Run\n");
+    let _ = writeln!(md, "| | |\n|---|---|");
+    let _ = writeln!(md, "| speed | {} km/h |", sim.speed_kmh);
+    let _ = writeln!(md, "| master | {} |", info.master);
+    let _ = writeln!(md, "| communication step | {} s |", sim.step_s);
+    let _ = writeln!(
+        md,
+        "| time | {} s to {} s; {} of {} steps done |",
+        sim.start_time_s, sim.stop_time_s, outcome.completed_steps, outcome.total_steps
+    );
+    let _ = writeln!(
+        md,
+        "| wall time | {:.2} s (real-time factor {:.3}) |",
+        outcome.wall_time_s, rtf
+    );
+    let _ = writeln!(
+        md,
+        "| catenary FMU | `{}` |",
+        scenario.catenary.fmu.display()
+    );
+    for p in &scenario.pantographs {
+        let _ = writeln!(
+            md,
+            "| pantograph `{}` | `{}`, offset {} m |",
+            p.name,
+            p.fmu.display(),
+            p.offset_m
+        );
+    }
+    let a = &scenario.analysis;
+    let _ = writeln!(md, "\n## Conventions\n");
+    let _ = writeln!(
+        md,
+        "- analysis section: pantograph position {} m to {} m{}",
+        a.start_m,
+        a.end_m,
+        results
+            .first()
+            .map(|r| format!(" ({} samples)", r.window.len()))
+            .unwrap_or_default()
+    );
+    let _ = writeln!(
+        md,
+        "- filter: {}; the whole record is filtered, then the section is cut",
+        a.filter.describe()
+    );
+    let _ = writeln!(
+        md,
+        "- bands: 0–20 Hz (Fm, σ, max, min), 0–2, 0–5 and 5–20 Hz (band σ)"
+    );
+    let _ = writeln!(
+        md,
+        "- σ: population standard deviation (divide by N) over the section"
+    );
+    let _ = writeln!(
+        md,
+        "- statistical max/min: Fm ± 3σ; actual max/min: extremes of the 0–20 Hz force"
+    );
+    let _ = writeln!(
+        md,
+        "- loss of contact: share of samples with unfiltered force ≤ 0"
+    );
+    let _ = writeln!(
+        md,
+        "- support uplift: maximum over time of the catenary's support uplift outputs inside the section"
+    );
+    let _ = writeln!(md, "- EN 50367 rule set: {RULE_SET}");
+    if a.filter == FilterKind::BrickWall {
+        let _ = writeln!(
+            md,
+            "- note: the brick-wall filter treats the record as periodic"
+        );
+    }
+
+    if !results.is_empty() {
+        let _ = writeln!(md, "\n## Statistics\n");
+        let mut header = String::from("| quantity |");
+        let mut rule = String::from("|---|");
+        for r in results {
+            let _ = write!(header, " {} |", r.name);
+            rule.push_str("---:|");
+        }
+        let _ = writeln!(md, "{header}\n{rule}");
+        let rows: [(&str, RowFormat); 12] = [
+            ("Fm (N)", |r| format!("{:.2}", r.stats.mean)),
+            ("σ 0–20 Hz (N)", |r| format!("{:.2}", r.stats.std)),
+            ("σ 0–2 Hz (N)", |r| format!("{:.2}", r.stats.std_0_2)),
+            ("σ 0–5 Hz (N)", |r| format!("{:.2}", r.stats.std_0_5)),
+            ("σ 5–20 Hz (N)", |r| format!("{:.2}", r.stats.std_5_20)),
+            ("Fm + 3σ (N)", |r| format!("{:.2}", r.stats.stat_max)),
+            ("Fm − 3σ (N)", |r| format!("{:.2}", r.stats.stat_min)),
+            ("max (N)", |r| format!("{:.2}", r.stats.max)),
+            ("min (N)", |r| format!("{:.2}", r.stats.min)),
+            ("loss of contact (%)", |r| {
+                format!("{:.3}", r.stats.loss_of_contact * 100.0)
+            }),
+            ("max support uplift (mm)", |r| {
+                r.stats
+                    .max_support_uplift
+                    .map_or("n/a".to_string(), |u| format!("{:.1}", u * 1e3))
+            }),
+            ("EN 50367", |r| {
+                if r.verdict.pass {
+                    "pass".into()
+                } else {
+                    "**not passed**".into()
+                }
+            }),
+        ];
+        for (label, value) in rows {
+            let mut line = format!("| {label} |");
+            for r in results {
+                let _ = write!(line, " {} |", value(r));
+            }
+            let _ = writeln!(md, "{line}");
+        }
+
+        let leading = &results[0];
+        let _ = writeln!(
+            md,
+            "\n## Seed Table 2 (EN 50318 benchmark, 320 km/h) beside ours\n"
+        );
+        if (sim.speed_kmh - 320.0).abs() > 1e-9 {
+            let _ = writeln!(
+                md,
+                "*This run is at {} km/h: the benchmark values are for 320 km/h and are shown for orientation only.*\n",
+                sim.speed_kmh
+            );
+        }
+        let _ = writeln!(
+            md,
+            "| quantity | seed Table 2 benchmark (N) | ours, `{}` (N) | deviation |\n|---|---:|---:|---:|",
+            leading.name
+        );
+        for ((label, seed), value) in SEED_TABLE_2.iter().zip(ours(leading)) {
+            let _ = writeln!(
+                md,
+                "| {label} | {seed:.2} | {value:.2} | {:+.1} % |",
+                (value - seed) / seed * 100.0
+            );
+        }
+        let _ = writeln!(
+            md,
+            "\nSource: seed paper Table 2, as recorded in `reference/en50318.toml` `[benchmark.dynamic_320]` (status \"seed\"; filter and σ convention of the benchmark not stated)."
+        );
+
+        let _ = writeln!(md, "\n## EN 50367 verdicts\n");
+        for r in results {
+            let _ = writeln!(
+                md,
+                "### `{}`: {}\n",
+                r.name,
+                if r.verdict.pass { "pass" } else { "not passed" }
+            );
+            let _ = writeln!(
+                md,
+                "| check | criterion | value | outcome |\n|---|---|---:|---|"
+            );
+            for c in &r.verdict.checks {
+                let value = c.value.map_or("n/a".to_string(), |v| format!("{v:.2}"));
+                let _ = writeln!(
+                    md,
+                    "| {} | {} | {} | {} |",
+                    c.id,
+                    c.criterion,
+                    value,
+                    outcome_text(c.outcome)
+                );
+            }
+            let _ = writeln!(md);
+        }
+    } else {
+        let _ = writeln!(
+            md,
+            "\n## Statistics\n\nNo statistics: the analysis section was not covered (see above)."
+        );
+    }
+
+    if !plots.is_empty() {
+        let _ = writeln!(md, "\n## Plots\n");
+        for plot in plots {
+            let _ = writeln!(md, "![{plot}]({plot})\n");
+        }
+    }
+    md
+}

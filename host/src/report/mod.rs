@@ -1,0 +1,116 @@
+//! Result files in the output directory: `timeseries.csv`, `stats.json`, `report.md` and the
+//! SVG plots it shows. A failed run still writes what it has and is marked incomplete
+//! (`report.md` starts with the failure, and an `INCOMPLETE` file holds the error).
+//!
+//! The entry point is [`write_results`].
+
+mod json;
+mod markdown;
+mod plots;
+
+use std::path::{Path, PathBuf};
+
+use crate::analysis::PantographResult;
+use crate::cosim::RunOutcome;
+use crate::scenario::Scenario;
+
+pub use json::stats_json;
+
+/// Writing results failed.
+#[derive(Debug, thiserror::Error)]
+pub enum ReportError {
+    /// A file could not be written.
+    #[error("cannot write {path}: {source}")]
+    Write {
+        /// The file.
+        path: PathBuf,
+        /// The I/O error.
+        source: std::io::Error,
+    },
+    /// A plot could not be drawn.
+    #[error("cannot draw {path}: {message}")]
+    Plot {
+        /// The SVG file.
+        path: PathBuf,
+        /// The plotting error.
+        message: String,
+    },
+}
+
+/// What the report knows about the run besides the time series.
+#[derive(Debug, Clone)]
+pub struct RunInfo<'a> {
+    /// The scenario as run.
+    pub scenario: &'a Scenario,
+    /// Name of the master.
+    pub master: &'a str,
+    /// The failure that stopped the run or its analysis, if any.
+    pub failure: Option<String>,
+}
+
+fn write(path: &Path, text: &str) -> Result<(), ReportError> {
+    std::fs::write(path, text).map_err(|source| ReportError::Write {
+        path: path.to_path_buf(),
+        source,
+    })
+}
+
+/// Writes every result file into `dir` (created if needed). Returns the files written.
+///
+/// # Errors
+/// [`ReportError`] for the first file that cannot be written.
+pub fn write_results(
+    dir: &Path,
+    info: &RunInfo<'_>,
+    outcome: &RunOutcome,
+    results: &[PantographResult],
+) -> Result<Vec<PathBuf>, ReportError> {
+    std::fs::create_dir_all(dir).map_err(|source| ReportError::Write {
+        path: dir.to_path_buf(),
+        source,
+    })?;
+    let mut written = Vec::new();
+    let csv = dir.join("timeseries.csv");
+    outcome
+        .series
+        .write_csv(&csv)
+        .map_err(|source| ReportError::Write {
+            path: csv.clone(),
+            source,
+        })?;
+    written.push(csv);
+    let marker = dir.join("INCOMPLETE");
+    match &info.failure {
+        Some(failure) => {
+            write(&marker, &format!("{failure}\n"))?;
+            written.push(marker);
+        }
+        None => {
+            if marker.exists() {
+                std::fs::remove_file(&marker).map_err(|source| ReportError::Write {
+                    path: marker.clone(),
+                    source,
+                })?;
+            }
+        }
+    }
+    if !results.is_empty() {
+        let json_path = dir.join("stats.json");
+        let text = serde_json::to_string_pretty(&stats_json(info, outcome, results))
+            .expect("stats are plain numbers and strings");
+        write(&json_path, &text)?;
+        written.push(json_path);
+    }
+    let plot_files = plots::draw_all(dir, info, outcome, results)?;
+    let report = dir.join("report.md");
+    write(
+        &report,
+        &markdown::report(info, outcome, results, &plot_files),
+    )?;
+    written.push(report);
+    written.extend(plot_files.into_iter().map(|f| dir.join(f)));
+    Ok(written)
+}
+
+#[cfg(test)]
+mod tests;

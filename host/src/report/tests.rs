@@ -1,0 +1,155 @@
+//! Report files from a synthetic run with known statistics.
+
+use std::f64::consts::PI;
+
+use crate::analysis::analyse;
+use crate::cosim::{PantographColumns, RunOutcome};
+use crate::record::TimeSeries;
+use crate::scenario::Scenario;
+
+use super::{RunInfo, write_results};
+
+/// A run of the default scenario whose force is 169 N + 40 N sin(2π·1.6 t) + 20 N sin(2π·8 t)
+/// and whose single support uplift rises to 60 mm.
+fn synthetic(steps: usize) -> (Scenario, RunOutcome) {
+    let scenario = Scenario::builtin_default().unwrap();
+    let h = scenario.simulation.step_s;
+    let v = scenario.speed_m_s();
+    let names = [
+        "time_s",
+        "leading.contact_force_N",
+        "leading.head_position_m",
+        "leading.head_velocity_m_s",
+        "leading.x_m",
+        "support[1].uplift_m",
+    ];
+    let mut series = TimeSeries::with_columns(names.iter().map(|s| s.to_string()).collect());
+    for n in 0..=steps {
+        let t = n as f64 * h;
+        let force = 169.0 + 40.0 * (2.0 * PI * 1.6 * t).sin() + 20.0 * (2.0 * PI * 8.0 * t).sin();
+        series.push(&[t, force, 0.0, 0.0, v * t, 0.06 * (t / 4.0).min(1.0)]);
+    }
+    let outcome = RunOutcome {
+        series,
+        pantographs: vec![PantographColumns {
+            name: "leading".into(),
+            contact_force: 1,
+            head_position: 2,
+            position: 4,
+            wire_height: None,
+        }],
+        supports: vec![(5, Some(275.0))],
+        completed_steps: steps,
+        total_steps: scenario.step_count(),
+        wall_time_s: 2.0,
+        failure: None,
+    };
+    (scenario, outcome)
+}
+
+#[test]
+fn complete_run_writes_every_file_with_the_issue_json_shape() {
+    let (scenario, outcome) = synthetic(8000);
+    let results = analyse(&scenario, &outcome).unwrap();
+    let dir = tempfile::tempdir().unwrap();
+    let info = RunInfo {
+        scenario: &scenario,
+        master: "gauss-seidel",
+        failure: None,
+    };
+    let files = write_results(dir.path(), &info, &outcome, &results).unwrap();
+    for name in [
+        "timeseries.csv",
+        "stats.json",
+        "report.md",
+        "force_vs_position.svg",
+        "spectrum.svg",
+        "support_uplift.svg",
+    ] {
+        assert!(dir.path().join(name).is_file(), "{name} missing");
+    }
+    assert!(!dir.path().join("INCOMPLETE").exists());
+    assert_eq!(files.len(), 6);
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.path().join("stats.json")).unwrap())
+            .unwrap();
+    let keys: Vec<&str> = json
+        .as_object()
+        .unwrap()
+        .keys()
+        .map(String::as_str)
+        .collect();
+    assert_eq!(
+        keys,
+        [
+            "master",
+            "pantographs",
+            "simulated_time_s",
+            "speed_kmh",
+            "step_s",
+            "wall_time_s"
+        ]
+    );
+    assert_eq!(json["speed_kmh"], 320.0);
+    assert_eq!(json["simulated_time_s"], 4.0);
+    let p = &json["pantographs"][0];
+    let mut keys: Vec<&str> = p.as_object().unwrap().keys().map(String::as_str).collect();
+    keys.sort();
+    let mut expected = vec![
+        "name",
+        "mean_N",
+        "std_N",
+        "std_0_2_N",
+        "std_0_5_N",
+        "std_5_20_N",
+        "stat_max_N",
+        "stat_min_N",
+        "max_N",
+        "min_N",
+        "loss_of_contact_pct",
+        "max_support_uplift_mm",
+        "en50367",
+    ];
+    expected.sort();
+    assert_eq!(keys, expected);
+    // σ of the two sines ≈ sqrt(40²/2 + 20²/2) = 31.62 N (filters barely touch 1.6 and 8 Hz)
+    let std = p["std_N"].as_f64().unwrap();
+    assert!((std - 31.62).abs() < 0.2, "σ {std}");
+    assert!((p["max_support_uplift_mm"].as_f64().unwrap() - 60.0).abs() < 1e-9);
+    assert_eq!(p["en50367"]["pass"], true);
+    assert_eq!(p["en50367"]["checks"].as_array().unwrap().len(), 5);
+    let report = std::fs::read_to_string(dir.path().join("report.md")).unwrap();
+    assert!(report.contains("Seed Table 2"));
+    assert!(report.contains("| σ 0–20 Hz | 53.91 |"));
+    assert!(report.contains("population standard deviation"));
+    assert!(report.contains("![spectrum.svg](spectrum.svg)"));
+    let csv = std::fs::read_to_string(dir.path().join("timeseries.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 8002);
+    assert!(csv.starts_with("time_s,leading.contact_force_N,"));
+}
+
+#[test]
+fn failed_run_keeps_its_data_and_is_marked_incomplete() {
+    let (scenario, outcome) = synthetic(1000);
+    let err = analyse(&scenario, &outcome).unwrap_err().to_string();
+    assert!(err.contains("did not cover the analysis section"), "{err}");
+    let dir = tempfile::tempdir().unwrap();
+    let info = RunInfo {
+        scenario: &scenario,
+        master: "jacobi",
+        failure: Some(format!(
+            "at t = 0.5 s: FMU catenary: fmi3DoStep returned Error; {err}"
+        )),
+    };
+    write_results(dir.path(), &info, &outcome, &[]).unwrap();
+    assert!(dir.path().join("INCOMPLETE").is_file());
+    assert!(!dir.path().join("stats.json").exists());
+    let report = std::fs::read_to_string(dir.path().join("report.md")).unwrap();
+    assert!(
+        report.contains("**INCOMPLETE RUN** — 1000 of 8000 steps completed"),
+        "{report}"
+    );
+    assert!(report.contains("fmi3DoStep returned Error"));
+    let csv = std::fs::read_to_string(dir.path().join("timeseries.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 1002);
+}
