@@ -3,6 +3,7 @@
 //!
 //! The FMUs must be packaged first (`cargo xtask fmus`; `cargo xtask test` does it); a missing
 //! FMU fails the test with that instruction.
+#![warn(missing_docs)]
 #![allow(clippy::missing_safety_doc)]
 
 pub mod fmi2;

@@ -45,13 +45,23 @@ pub fn committed_path(model: &str, version: u32) -> std::path::PathBuf {
         .join(format!("FMI{version}.xml"))
 }
 
-/// `cargo xtask xml`: build the libraries and write both XML files of every FMU.
+/// `cargo xtask xml [Model …]`: build the libraries and write both XML files of the named FMUs
+/// (all of them when none is named).
 ///
 /// # Errors
-/// Build, load or write failures.
-pub fn write_all() -> Result<()> {
+/// An unknown model name; build, load or write failures.
+pub fn write_all(models: &[String]) -> Result<()> {
+    if let Some(unknown) = models
+        .iter()
+        .find(|m| !FMUS.iter().any(|spec| spec.model_identifier == m.as_str()))
+    {
+        bail!("unknown FMU {unknown:?} (see xtask/src/fmus.rs)");
+    }
     build_libraries()?;
-    for spec in FMUS {
+    for spec in FMUS
+        .iter()
+        .filter(|spec| models.is_empty() || models.iter().any(|m| m == spec.model_identifier))
+    {
         let library = library_path(spec)?;
         for version in [2, 3] {
             let xml = binary_description(&library, version)?;

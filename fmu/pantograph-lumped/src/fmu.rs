@@ -42,14 +42,7 @@ pub mod vr {
     pub const STATIC_CONTACT_FORCE: u32 = 23;
 }
 
-const DEFAULTS: PantographParameters = PantographParameters {
-    masses: [6.0, 9.0, 7.5],
-    stiffnesses: [160.0, 15_500.0, 7_000.0],
-    dampings: [100.0, 0.0, 0.0],
-    static_force: 169.0,
-    aero_coefficient: 0.0,
-    speed: 320.0 / 3.6,
-};
+const DEFAULTS: PantographParameters = PantographParameters::REFERENCE;
 
 const VARIABLES: &[Variable] = &[
     Variable::float64(
@@ -286,7 +279,7 @@ impl Model for PantographLumpedFmu {
     fn instantiate(_resources: Option<&Path>) -> Result<Self, ModelError> {
         Ok(PantographLumpedFmu {
             parameters: DEFAULTS,
-            contact_force: 169.0,
+            contact_force: DEFAULTS.static_contact_force(),
             pantograph: None,
         })
     }

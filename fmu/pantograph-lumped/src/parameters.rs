@@ -35,16 +35,22 @@ pub struct PantographParameters {
     pub speed: f64,
 }
 
+impl PantographParameters {
+    /// The EN 50318 reference values with the project's choices for the unknowns (see the
+    /// field docs): the defaults of the model and of the FMU's variable table.
+    pub const REFERENCE: PantographParameters = PantographParameters {
+        masses: [6.0, 9.0, 7.5],
+        stiffnesses: [160.0, 15_500.0, 7_000.0],
+        dampings: [100.0, 0.0, 0.0],
+        static_force: 169.0,
+        aero_coefficient: 0.0,
+        speed: 320.0 / 3.6,
+    };
+}
+
 impl Default for PantographParameters {
     fn default() -> Self {
-        PantographParameters {
-            masses: [6.0, 9.0, 7.5],
-            stiffnesses: [160.0, 15_500.0, 7_000.0],
-            dampings: [100.0, 0.0, 0.0],
-            static_force: 169.0,
-            aero_coefficient: 0.0,
-            speed: 320.0 / 3.6,
-        }
+        Self::REFERENCE
     }
 }
 

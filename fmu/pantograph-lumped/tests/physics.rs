@@ -54,7 +54,10 @@ fn natural_frequencies_match_the_characteristic_cubic() {
     let model = natural_frequencies(&p);
     println!("natural frequencies: analytic {analytic:?} Hz, model {model:?} Hz");
     for (a, m) in analytic.iter().zip(model) {
-        assert!((a - m).abs() <= 1e-10 * a, "analytic {a} Hz vs model {m} Hz");
+        assert!(
+            (a - m).abs() <= 1e-10 * a,
+            "analytic {a} Hz vs model {m} Hz"
+        );
     }
     // Hand check of the lowest: roughly the whole pantograph on k1, sqrt(160/22.5)/2π = 0.424 Hz.
     assert!((analytic[0] - 0.4244).abs() < 0.01, "{}", analytic[0]);
@@ -71,7 +74,11 @@ fn exact_step_rotates_each_mode_by_omega_h() {
         .iter()
         .filter(|z| z.im > 0.0)
         .map(|z| {
-            assert!((z.norm() - 1.0).abs() < 1e-12, "undamped step must not dissipate: |λ| = {}", z.norm());
+            assert!(
+                (z.norm() - 1.0).abs() < 1e-12,
+                "undamped step must not dissipate: |λ| = {}",
+                z.norm()
+            );
             z.arg()
         })
         .collect();
@@ -79,7 +86,10 @@ fn exact_step_rotates_each_mode_by_omega_h() {
     let expected = analytic_frequencies_hz(&p).map(|f| 2.0 * PI * f * h);
     assert_eq!(angles.len(), 3);
     for (got, want) in angles.iter().zip(expected) {
-        assert!((got - want).abs() < 1e-10 * want, "arg λ = {got}, ω h = {want}");
+        assert!(
+            (got - want).abs() < 1e-10 * want,
+            "arg λ = {got}, ω h = {want}"
+        );
     }
 }
 
@@ -120,7 +130,10 @@ fn undamped_step_response_matches_modal_superposition() {
         }
     }
     println!("undamped step response over 3 s: max error {worst:e} m, peak {peak:e} m");
-    assert!(peak > 0.2, "a 20 N step on k1 = 160 N/m moves the frame ~0.25 m: {peak}");
+    assert!(
+        peak > 0.2,
+        "a 20 N step on k1 = 160 N/m moves the frame ~0.25 m: {peak}"
+    );
     assert!(worst <= 1e-9 * peak, "max error {worst} m vs peak {peak} m");
 }
 
@@ -138,10 +151,18 @@ fn damped_chain_settles_to_the_static_deflection_of_the_springs_in_series() {
     }
     let [k1, k2, k3] = p.stiffnesses;
     let z1 = -step_force / k1;
-    let expected = [z1, z1 - step_force / k2, z1 - step_force / k2 - step_force / k3];
+    let expected = [
+        z1,
+        z1 - step_force / k2,
+        z1 - step_force / k2 - step_force / k3,
+    ];
     for (i, want) in expected.iter().enumerate() {
         let got = pantograph.position(i);
-        assert!((got - want).abs() < 1e-9 * want.abs(), "z{} = {got}, static {want}", i + 1);
+        assert!(
+            (got - want).abs() < 1e-9 * want.abs(),
+            "z{} = {got}, static {want}",
+            i + 1
+        );
     }
 }
 
@@ -189,8 +210,15 @@ fn results_do_not_depend_on_the_communication_step() {
         }
         worst = worst.max((coarse.head_velocity() - fine.head_velocity()).abs() * 1e-2);
     }
-    println!("0.1 ms vs 1 ms steps: max difference {worst:e} m, peak {peak:e} m, ratio {:e}", worst / peak);
-    assert!(worst <= 1e-6 * peak, "relative difference {} exceeds 1e-6", worst / peak);
+    println!(
+        "0.1 ms vs 1 ms steps: max difference {worst:e} m, peak {peak:e} m, ratio {:e}",
+        worst / peak
+    );
+    assert!(
+        worst <= 1e-6 * peak,
+        "relative difference {} exceeds 1e-6",
+        worst / peak
+    );
 }
 
 #[test]
@@ -200,9 +228,16 @@ fn invalid_parameters_are_rejected_with_their_name() {
         ..PantographParameters::default()
     };
     let error = ThreeMassPantograph::try_new(bad).unwrap_err();
-    assert_eq!(error.to_string(), "mass m2 must be finite and > 0 kg, got -1");
+    assert_eq!(
+        error.to_string(),
+        "mass m2 must be finite and > 0 kg, got -1"
+    );
     let mut pantograph = ThreeMassPantograph::try_new(PantographParameters::default()).unwrap();
     pantograph.set_contact_force(f64::NAN);
     assert!(pantograph.step(1e-3).is_err());
-    assert_eq!(pantograph.head_position(), 0.0, "a rejected step leaves the state unchanged");
+    assert_eq!(
+        pantograph.head_position(),
+        0.0,
+        "a rejected step leaves the state unchanged"
+    );
 }
