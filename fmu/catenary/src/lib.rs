@@ -15,3 +15,6 @@ pub mod linalg;
 pub mod statics;
 pub mod formfind;
 pub mod analysis;
+pub mod contact;
+pub mod coupling;
+pub mod simulation;

@@ -1,0 +1,213 @@
+//! What a simulation is set up from, its defaults and its checks.
+
+use crate::analysis::AnalysisError;
+use crate::dynamics::{DynamicsParams, Rayleigh, StepError};
+use crate::line::{Line, LineError};
+use crate::mesh::MeshError;
+use crate::statics::StaticsError;
+
+/// One pantograph on the line.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PantographPlacement {
+    /// Design x of the contact point at t = 0 (m); must lie on the contact wire.
+    pub x0: f64,
+    /// Static contact force (N, ≥ 0): the catenary starts in equilibrium under it.
+    pub static_force: f64,
+}
+
+/// Everything a [`super::CatenarySimulation`] is built from.
+#[derive(Debug, Clone)]
+pub struct SimulationConfig {
+    /// The line (tension overrides already applied).
+    pub line: Line,
+    /// Train speed (m/s, > 0, below the contact-wire wave speed $\sqrt{T/\rho A}$).
+    pub speed: f64,
+    /// Pantographs, leading first.
+    pub pantographs: Vec<PantographPlacement>,
+    /// Penalty contact stiffness $k_c$ (N/m, > 0, default 50 kN/m: the literature value
+    /// recalled for the benchmark; the seed uses 200 kN/m).
+    pub contact_stiffness: f64,
+    /// Integrator parameters (default: Newmark average acceleration, 0.5 ms, Rayleigh
+    /// α = 0.0125 1/s, β = 1e-4 s — the benchmark values as recalled, unverified).
+    pub dynamics: DynamicsParams,
+}
+
+/// Default penalty contact stiffness (N/m).
+pub const DEFAULT_CONTACT_STIFFNESS: f64 = 50e3;
+
+/// Default Rayleigh damping of the catenary (α in 1/s, β in s).
+pub const DEFAULT_RAYLEIGH: Rayleigh = Rayleigh {
+    alpha: 0.0125,
+    beta: 1e-4,
+};
+
+impl SimulationConfig {
+    /// A configuration with the default contact stiffness and dynamics for `line`.
+    pub fn new(line: Line, speed: f64, pantographs: Vec<PantographPlacement>) -> Self {
+        Self {
+            line,
+            speed,
+            pantographs,
+            contact_stiffness: DEFAULT_CONTACT_STIFFNESS,
+            dynamics: DynamicsParams {
+                rayleigh: DEFAULT_RAYLEIGH,
+                ..DynamicsParams::default()
+            },
+        }
+    }
+
+    /// Lowest transverse wave speed $\sqrt{T/\rho A}$ of the contact wires (m/s).
+    pub fn contact_wire_wave_speed(&self) -> f64 {
+        self.line
+            .sections
+            .iter()
+            .map(|s| (s.contact_wire.tension / s.contact_wire.mass_per_length).sqrt())
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// Sets the design tension of every contact wire (N).
+    pub fn set_contact_wire_tension(&mut self, tension: f64) {
+        for s in &mut self.line.sections {
+            s.contact_wire.tension = tension;
+        }
+    }
+
+    /// Sets the design tension of every messenger wire (N).
+    pub fn set_messenger_wire_tension(&mut self, tension: f64) {
+        for s in &mut self.line.sections {
+            if let Some(m) = s.messenger_wire.as_mut() {
+                m.tension = tension;
+            }
+        }
+    }
+
+    /// Checks the values that do not need the mesh.
+    ///
+    /// # Errors
+    /// [`SimulationError`] naming the value.
+    pub fn validate(&self) -> Result<(), SimulationError> {
+        let wave_speed = self.contact_wire_wave_speed();
+        if !(self.speed.is_finite() && self.speed > 0.0) {
+            return Err(SimulationError::Parameter {
+                name: "speed",
+                value: self.speed,
+                expected: "finite and > 0 m/s".into(),
+            });
+        }
+        if self.speed >= wave_speed {
+            return Err(SimulationError::Supercritical {
+                speed: self.speed,
+                wave_speed,
+            });
+        }
+        if !(self.contact_stiffness.is_finite() && self.contact_stiffness > 0.0) {
+            return Err(SimulationError::Parameter {
+                name: "contact_stiffness",
+                value: self.contact_stiffness,
+                expected: "finite and > 0 N/m".into(),
+            });
+        }
+        if self.pantographs.is_empty() {
+            return Err(SimulationError::Parameter {
+                name: "pantograph_count",
+                value: 0.0,
+                expected: "at least 1".into(),
+            });
+        }
+        for (i, p) in self.pantographs.iter().enumerate() {
+            if !p.x0.is_finite() {
+                return Err(SimulationError::Pantograph {
+                    index: i + 1,
+                    message: format!("start position {} m is not finite", p.x0),
+                });
+            }
+            if !(p.static_force.is_finite() && p.static_force >= 0.0) {
+                return Err(SimulationError::Pantograph {
+                    index: i + 1,
+                    message: format!("static force {} N must be finite and >= 0", p.static_force),
+                });
+            }
+        }
+        self.dynamics.validate()?;
+        Ok(())
+    }
+}
+
+/// A simulation could not be set up or stepped.
+#[derive(Debug, thiserror::Error)]
+pub enum SimulationError {
+    /// A parameter out of range.
+    #[error("parameter {name} = {value} is out of range: expected {expected}")]
+    Parameter {
+        /// Parameter name.
+        name: &'static str,
+        /// Offending value.
+        value: f64,
+        /// What is allowed.
+        expected: String,
+    },
+    /// Speed at or above the contact-wire wave speed.
+    #[error(
+        "speed {speed} m/s ({:.1} km/h) is at or above the contact-wire wave speed {wave_speed:.2} m/s ({:.1} km/h)",
+        speed * 3.6,
+        wave_speed * 3.6
+    )]
+    Supercritical {
+        /// Train speed (m/s).
+        speed: f64,
+        /// Wave speed (m/s).
+        wave_speed: f64,
+    },
+    /// A pantograph placement problem (1-based index).
+    #[error("pantograph[{index}]: {message}")]
+    Pantograph {
+        /// 1-based pantograph index.
+        index: usize,
+        /// What is wrong.
+        message: String,
+    },
+    /// A head input that is not finite (1-based index).
+    #[error("pantograph[{index}].{name} input is not finite: {value}")]
+    NonFiniteInput {
+        /// 1-based pantograph index.
+        index: usize,
+        /// Input name.
+        name: &'static str,
+        /// Value.
+        value: f64,
+    },
+    /// Wrong number of head inputs or pantographs.
+    #[error("{given} pantograph inputs for {expected} pantographs")]
+    Count {
+        /// Given.
+        given: usize,
+        /// Expected.
+        expected: usize,
+    },
+    /// The line file.
+    #[error(transparent)]
+    Line(#[from] LineError),
+    /// Meshing.
+    #[error(transparent)]
+    Mesh(#[from] MeshError),
+    /// Form-finding / static analysis.
+    #[error(transparent)]
+    Analysis(#[from] AnalysisError),
+    /// Static equilibrium under the static contact forces.
+    #[error("static equilibrium under the static contact forces: {0}")]
+    Statics(#[from] StaticsError),
+    /// Time integration.
+    #[error(transparent)]
+    Step(#[from] StepError),
+    /// A monolithic pantograph failed.
+    #[error("pantograph[{index}] model: {message}")]
+    PantographModel {
+        /// 1-based index.
+        index: usize,
+        /// Its message.
+        message: String,
+    },
+    /// A state snapshot that does not fit this simulation.
+    #[error("state snapshot does not fit: {0}")]
+    State(String),
+}

@@ -1,0 +1,361 @@
+//! [`CatenarySimulation`]: an owned, steppable catenary with its collectors.
+
+use std::mem::ManuallyDrop;
+
+use nalgebra::Vector3;
+use serde::{Deserialize, Serialize};
+
+use super::config::{SimulationConfig, SimulationError};
+use crate::analysis::StaticAnalysis;
+use crate::assembly::{Assembly, LoadCase};
+use crate::contact::{Collector, CollectorLaw, ContactOutput, ContactSystem};
+use crate::coupling::MonolithicPantograph;
+use crate::dynamics::{DynamicState, StepReport, Stepper, StructureSystem};
+use crate::mesh::WireKind;
+use crate::statics::{NewtonOptions, solve_equilibrium};
+
+/// Head position and velocity at the start of a step (co-simulation inputs).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct HeadInput {
+    /// Head displacement from the static position (m, up positive).
+    pub position: f64,
+    /// Head velocity (m/s).
+    pub velocity: f64,
+}
+
+/// What reproduces a run from a given time (the FMU state).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct SimulationState {
+    /// Catenary state.
+    pub dynamic: DynamicState,
+    /// Collector laws of the last step.
+    pub laws: Vec<CollectorLaw>,
+    /// Contact outputs at `dynamic.t`.
+    pub outputs: Vec<ContactOutput>,
+}
+
+/// An owned catenary simulation (see the [module docs](super)).
+pub struct CatenarySimulation {
+    /// Borrows `*assembly`; dropped by hand before it in [`Drop`].
+    system: ManuallyDrop<ContactSystem<'static>>,
+    /// `Box::into_raw` of the assembly; freed in [`Drop`].
+    assembly: *mut Assembly,
+    stepper: Stepper,
+    state: DynamicState,
+    support_x: Vec<f64>,
+    support_static_height: Vec<f64>,
+    dt: f64,
+}
+
+// SAFETY: the raw pointer is an owned Box that only `system` borrows (shared); nothing is
+// thread-bound, so moving the whole simulation to another thread is sound.
+unsafe impl Send for CatenarySimulation {}
+
+impl Drop for CatenarySimulation {
+    fn drop(&mut self) {
+        // SAFETY: `system` is dropped exactly once, here, before the assembly it borrows;
+        // `assembly` came from `Box::into_raw` in `try_new` and is freed exactly once.
+        unsafe {
+            ManuallyDrop::drop(&mut self.system);
+            drop(Box::from_raw(self.assembly));
+        }
+    }
+}
+
+impl CatenarySimulation {
+    /// Builds the line, its static equilibrium under the static contact forces and the stepper.
+    ///
+    /// # Errors
+    /// [`SimulationError`] naming the bad parameter or the stage that failed.
+    pub fn try_new(config: &SimulationConfig) -> Result<Self, SimulationError> {
+        config.validate()?;
+        let analysis = StaticAnalysis::run(&config.line)?;
+        let StaticAnalysis {
+            assembly, mut q, ..
+        } = analysis;
+        let mesh = &assembly.mesh;
+        let mut extra = vec![0.0; assembly.dof_count()];
+        for (i, p) in config.pantographs.iter().enumerate() {
+            let Some(point) = mesh.contact_wire_at(p.x0, &q) else {
+                let (first, last) = contact_wire_extent(&assembly);
+                return Err(SimulationError::Pantograph {
+                    index: i + 1,
+                    message: format!(
+                        "start position {} m is outside the contact wire ({first} m to {last} m)",
+                        p.x0
+                    ),
+                });
+            };
+            let load = assembly.point_load(point, Vector3::new(0.0, 0.0, p.static_force));
+            extra.iter_mut().zip(&load).for_each(|(e, l)| *e += l);
+        }
+        solve_equilibrium(
+            &assembly,
+            &mut q,
+            LoadCase::default(),
+            Some(&extra),
+            NewtonOptions::default(),
+        )?;
+        let support_x: Vec<f64> = config.line.supports.iter().map(|s| s.x).collect();
+        let support_static_height = support_x
+            .iter()
+            .map(|&x| {
+                mesh.contact_wire_at(x, &q)
+                    .map_or(f64::NAN, |p| mesh.position_of(p, &q).z)
+            })
+            .collect();
+        let collectors = config
+            .pantographs
+            .iter()
+            .map(|p| {
+                let z = mesh
+                    .contact_wire_at(p.x0, &q)
+                    .map_or(0.0, |pt| mesh.position_of(pt, &q).z);
+                Collector {
+                    x0: p.x0,
+                    speed: config.speed,
+                    static_height: z + p.static_force / config.contact_stiffness,
+                    law: CollectorLaw::STATIC,
+                }
+            })
+            .collect();
+        let assembly = Box::into_raw(Box::new(assembly));
+        // SAFETY: the Box lives until `Drop`, which drops `system` first; nothing mutates
+        // the assembly meanwhile (only shared borrows are handed out).
+        let assembly_ref: &'static Assembly = unsafe { &*assembly };
+        let build = || -> Result<_, SimulationError> {
+            let structure = StructureSystem::try_new(assembly_ref, LoadCase::default(), &q)?;
+            let mut system = ContactSystem::new(structure, collectors, config.contact_stiffness);
+            let mut state = DynamicState::at_rest(0.0, system.structure().unknowns_of(&q));
+            let stepper = Stepper::try_new(&mut system, config.dynamics, &mut state)?;
+            system.evaluate_contacts(0.0, &state.q);
+            Ok((system, state, stepper))
+        };
+        match build() {
+            Ok((system, state, stepper)) => Ok(Self {
+                system: ManuallyDrop::new(system),
+                assembly,
+                stepper,
+                state,
+                support_x,
+                support_static_height,
+                dt: config.dynamics.dt,
+            }),
+            Err(e) => {
+                // SAFETY: nothing borrows the assembly any more.
+                drop(unsafe { Box::from_raw(assembly) });
+                Err(e)
+            }
+        }
+    }
+
+    /// Internal time step (s).
+    pub fn dt(&self) -> f64 {
+        self.dt
+    }
+
+    /// Current time (s).
+    pub fn time(&self) -> f64 {
+        self.state.t
+    }
+
+    /// Number of unknowns.
+    pub fn dof_count(&self) -> usize {
+        self.state.q.len()
+    }
+
+    /// Number of pantographs.
+    pub fn pantograph_count(&self) -> usize {
+        self.system.collectors().len()
+    }
+
+    /// Contact outputs per pantograph at the current time.
+    pub fn contacts(&self) -> &[ContactOutput] {
+        self.system.outputs()
+    }
+
+    /// The stepper (timers, parameters).
+    pub fn stepper(&self) -> &Stepper {
+        &self.stepper
+    }
+
+    /// Support positions (m).
+    pub fn support_positions(&self) -> &[f64] {
+        &self.support_x
+    }
+
+    /// Uplift of the contact wire at each support from the static equilibrium (m, up positive).
+    pub fn support_uplifts(&mut self) -> Vec<f64> {
+        let structure = self.system.structure_mut();
+        structure.configuration_of(&self.state.q);
+        self.support_x
+            .iter()
+            .zip(&self.support_static_height)
+            .map(|(&x, &z0)| {
+                structure
+                    .contact_wire_point(x)
+                    .map_or(0.0, |p| structure.position(p).z - z0)
+            })
+            .collect()
+    }
+
+    /// One step of `dt` with each head extrapolated linearly from its position and velocity
+    /// at the start of the step.
+    ///
+    /// # Errors
+    /// [`SimulationError`] for a wrong input count, a non-finite input or a failed step
+    /// (the state is unchanged then).
+    pub fn step_extrapolated(
+        &mut self,
+        heads: &[HeadInput],
+    ) -> Result<StepReport, SimulationError> {
+        self.set_head_inputs(self.state.t, heads)?;
+        self.step_once()
+    }
+
+    /// Anchors each head's linear extrapolation at time `t0` (the start of a communication
+    /// step that may span several internal steps).
+    ///
+    /// # Errors
+    /// As [`Self::step_extrapolated`].
+    pub fn set_head_inputs(&mut self, t0: f64, heads: &[HeadInput]) -> Result<(), SimulationError> {
+        let count = self.pantograph_count();
+        if heads.len() != count {
+            return Err(SimulationError::Count {
+                given: heads.len(),
+                expected: count,
+            });
+        }
+        for (i, h) in heads.iter().enumerate() {
+            for (name, value) in [("head_position", h.position), ("head_velocity", h.velocity)] {
+                if !value.is_finite() {
+                    return Err(SimulationError::NonFiniteInput {
+                        index: i + 1,
+                        name,
+                        value,
+                    });
+                }
+            }
+        }
+        for (c, h) in self.system.collectors_mut().iter_mut().zip(heads) {
+            c.law = CollectorLaw {
+                t0,
+                position: h.position,
+                velocity: h.velocity,
+                compliance: 0.0,
+            };
+        }
+        Ok(())
+    }
+
+    /// One internal step with the collector laws as they are.
+    ///
+    /// # Errors
+    /// [`SimulationError::Step`]; the state is unchanged then.
+    pub fn step_once(&mut self) -> Result<StepReport, SimulationError> {
+        let report = self.stepper.step(&mut *self.system, &mut self.state)?;
+        self.system.evaluate_contacts(self.state.t, &self.state.q);
+        Ok(report)
+    }
+
+    /// One step solved together with in-process pantographs (one per collector, in order).
+    ///
+    /// # Errors
+    /// [`SimulationError`] for a wrong count or a failed step of either model.
+    pub fn step_monolithic(
+        &mut self,
+        pantographs: &mut [&mut dyn MonolithicPantograph],
+    ) -> Result<StepReport, SimulationError> {
+        let count = self.pantograph_count();
+        if pantographs.len() != count {
+            return Err(SimulationError::Count {
+                given: pantographs.len(),
+                expected: count,
+            });
+        }
+        let t_new = self.state.t + self.dt;
+        for (i, (c, p)) in self
+            .system
+            .collectors_mut()
+            .iter_mut()
+            .zip(pantographs.iter_mut())
+            .enumerate()
+        {
+            let response =
+                p.step_response(self.dt)
+                    .map_err(|message| SimulationError::PantographModel {
+                        index: i + 1,
+                        message,
+                    })?;
+            c.law = CollectorLaw {
+                t0: t_new,
+                position: response.free_position,
+                velocity: 0.0,
+                compliance: response.compliance,
+            };
+        }
+        let report = self.step_once()?;
+        for (i, (p, out)) in pantographs
+            .iter_mut()
+            .zip(self.system.outputs())
+            .enumerate()
+        {
+            p.advance(self.dt, out.force)
+                .map_err(|message| SimulationError::PantographModel {
+                    index: i + 1,
+                    message,
+                })?;
+        }
+        Ok(report)
+    }
+
+    /// Snapshot of everything that determines the continuation.
+    pub fn save_state(&self) -> SimulationState {
+        SimulationState {
+            dynamic: self.state.clone(),
+            laws: self.system.collectors().iter().map(|c| c.law).collect(),
+            outputs: self.system.outputs().to_vec(),
+        }
+    }
+
+    /// Restores a snapshot of [`Self::save_state`] (rollback).
+    ///
+    /// # Errors
+    /// [`SimulationError::State`] if it does not fit this simulation.
+    pub fn restore_state(&mut self, saved: &SimulationState) -> Result<(), SimulationError> {
+        if saved.dynamic.q.len() != self.state.q.len()
+            || saved.laws.len() != self.pantograph_count()
+        {
+            return Err(SimulationError::State(format!(
+                "{} unknowns and {} pantographs, expected {} and {}",
+                saved.dynamic.q.len(),
+                saved.laws.len(),
+                self.state.q.len(),
+                self.pantograph_count()
+            )));
+        }
+        self.state = saved.dynamic.clone();
+        for (c, law) in self.system.collectors_mut().iter_mut().zip(&saved.laws) {
+            c.law = *law;
+        }
+        use crate::dynamics::DynamicSystem;
+        self.system.update_active_set(&self.state.q);
+        self.system.evaluate_contacts(self.state.t, &self.state.q);
+        self.stepper.invalidate_factorization();
+        Ok(())
+    }
+}
+
+fn contact_wire_extent(assembly: &Assembly) -> (f64, f64) {
+    let mesh = &assembly.mesh;
+    let mut range = (f64::INFINITY, f64::NEG_INFINITY);
+    for wire in mesh.wires.iter().filter(|w| w.kind == WireKind::Contact) {
+        for e in &wire.elements {
+            for n in mesh.beams[e.0].nodes {
+                range.0 = range.0.min(mesh.nodes[n.0].x);
+                range.1 = range.1.max(mesh.nodes[n.0].x);
+            }
+        }
+    }
+    range
+}
