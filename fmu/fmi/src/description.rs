@@ -354,3 +354,6 @@ pub unsafe fn write_c<M: Model>(
     }
     xml.len()
 }
+
+#[cfg(test)]
+mod tests;

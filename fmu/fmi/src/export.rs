@@ -79,7 +79,7 @@ macro_rules! __fmi3_no_type {
 /// and all 75 `fmi3*` functions, plus `fmi_export_model_description`, which writes the XML the
 /// binary expects (the packaging and the XML-vs-table test use it).
 ///
-/// ```ignore
+/// ```text
 /// fmi_export::export_fmu!(crate::fmu::PantographLumpedFmu);
 /// ```
 #[macro_export]
