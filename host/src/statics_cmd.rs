@@ -150,6 +150,7 @@ fn plot_shape(analysis: &StaticAnalysis, path: &Path) -> anyhow::Result<()> {
         let color = match kind {
             WireKind::Contact => RED,
             WireKind::Messenger => BLUE,
+            WireKind::Stitch => GREEN,
         };
         chart.draw_series(LineSeries::new(p.iter().copied(), &color))?;
     }

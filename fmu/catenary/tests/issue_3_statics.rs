@@ -161,3 +161,40 @@ fn two_sections_with_overlap() {
         table.render()
     );
 }
+
+/// The EN 50318 data with an 18 m stitch wire at every intermediate support (an assumed
+/// variant, no reference numbers): form-finding meets the pre-sag at every dropper,
+/// stitch droppers included, all droppers stay taut, and the stitch softens the support.
+#[test]
+fn stitched_variant_form_finds() {
+    let text = catenary::line::BUILTIN_LINES[0].1.replace(
+        "end_anchor = \"balance_weight\"\n",
+        "end_anchor = \"balance_weight\"\nstitch_wire = { wire = \"stitch\", length = 18.0, dropper = \"benchmark\", dropper_offsets = [-2.0, 2.0] }\n",
+    ) + r#"
+[wires.stitch]
+mass_per_length = 0.31
+axial_stiffness = 3.5e6
+bending_stiffness = 1.0
+tension = 3500.0
+element_length = 0.5
+"#;
+    let line = catenary::line::parse_line(&text, "stitched").unwrap();
+    let analysis = StaticAnalysis::run(&line).unwrap();
+    let mesh = &analysis.assembly.mesh;
+    assert_eq!(mesh.droppers.len(), 90 + 9 * 2);
+    let worst = mesh
+        .height_targets
+        .iter()
+        .map(|t| (analysis.q[t.coordinate.0] - t.z).abs())
+        .fold(0.0, f64::max);
+    assert!(worst < 1e-3, "height error {worst}");
+    let forces = analysis.dropper_forces();
+    assert!(forces.iter().all(|&f| f > 0.0), "{forces:?}");
+    let table = analysis
+        .table(analysis.central_span, &EN50318_REFERENCE)
+        .unwrap();
+    let plain = StaticAnalysis::run(&builtin_line("en50318").unwrap()).unwrap();
+    let plain_table = plain.table(plain.central_span, &EN50318_REFERENCE).unwrap();
+    eprintln!("stitched:\n{}", table.render());
+    assert!(table.rows[0].point.elasticity > 1.1 * plain_table.rows[0].point.elasticity);
+}

@@ -16,15 +16,19 @@ pub const DROPPER_BENDING_STIFFNESS: f64 = 1.0e-2;
 /// Meshing failed.
 #[derive(Debug, thiserror::Error)]
 pub enum MeshError {
-    /// A line feature the mesher does not handle.
-    #[error("{origin}: section `{section}`: {what} is not supported by the mesher yet")]
-    Unsupported {
+    /// A stitch wire reaches beyond the spans next to its support.
+    #[error(
+        "{origin}: section `{section}`: the stitch wire at support {support} ({length} m) reaches beyond the neighbouring supports"
+    )]
+    StitchTooLong {
         /// Line origin.
         origin: String,
         /// Section name.
         section: String,
-        /// The feature.
-        what: &'static str,
+        /// Support index.
+        support: usize,
+        /// Stitch length (m).
+        length: f64,
     },
 }
 
@@ -98,7 +102,8 @@ fn mesh_wire(
 ) -> Vec<usize> {
     let rank = match kind {
         WireKind::Contact => 0,
-        WireKind::Messenger => 2,
+        WireKind::Stitch => 2,
+        WireKind::Messenger => 3,
     };
     let stretch = 1.0 + wire.tension / wire.axial_stiffness;
     let mut positions: Vec<Vector3<f64>> = Vec::new();
@@ -155,6 +160,64 @@ fn mesh_wire(
     hard_index.into_iter().map(|h| first + h).collect()
 }
 
+fn sort_and_dedup(points: &mut Vec<HardPoint>) {
+    points.sort_by(|a, b| a.x.total_cmp(&b.x));
+    points.dedup_by(|a, b| (a.x - b.x).abs() < 1e-9);
+}
+
+fn lookup_table(points: &[HardPoint], nodes: &[usize]) -> Vec<(f64, usize)> {
+    points.iter().zip(nodes).map(|(p, &n)| (p.x, n)).collect()
+}
+
+fn find_node(table: &[(f64, usize)], x: f64) -> usize {
+    let k = table.partition_point(|&(xk, _)| xk < x - 1e-9);
+    debug_assert!((table[k].0 - x).abs() < 1e-9, "no hard point at x = {x}");
+    table[k].1
+}
+
+/// A dropper cable from contact-wire node `cw_node` to `top` (messenger or stitch),
+/// with clamp masses and, with form-finding, its length as the unknown that puts the
+/// contact wire at its design height. `carried` (kg) guesses the load it carries.
+fn add_dropper(
+    b: &mut Builder,
+    line: &Line,
+    cw_node: usize,
+    top: usize,
+    kind: &crate::line::DropperType,
+    carried: f64,
+    label: (usize, usize, usize),
+) {
+    let pa = b.nodes[cw_node].position;
+    let pb = b.nodes[top].position;
+    let length = (pb - pa).norm();
+    let tension = line.gravity * (carried + kind.clamp_mass_contact);
+    let l0 = length / (1.0 + tension / kind.axial_stiffness);
+    let slope = (pb - pa) / l0;
+    let end_a = b.add_node(1, pa, slope);
+    b.nodes[end_a].shares_position_of = Some(cw_node);
+    let end_b = b.add_node(1, pb, slope);
+    b.nodes[end_b].shares_position_of = Some(top);
+    let index = b.droppers.len();
+    b.droppers.push(DropperElement {
+        nodes: [NodeId(end_a), NodeId(end_b)],
+        section: ElementSection {
+            ea: kind.axial_stiffness,
+            ei: DROPPER_BENDING_STIFFNESS,
+            rho_a: kind.mass_per_length,
+        },
+        l0,
+        label,
+    });
+    b.point_masses
+        .push((NodeId(cw_node), kind.clamp_mass_contact));
+    b.point_masses
+        .push((NodeId(top), kind.clamp_mass_messenger));
+    if line.form_finding {
+        b.targets
+            .push((cw_node, pa.z, FormUnknown::DropperLength(index)));
+    }
+}
+
 fn anchor_wire(b: &mut Builder, node: usize, anchor: Anchor, tension: f64, outward: f64) {
     match anchor {
         Anchor::Fixed => b.nodes[node].fixed_position = [true; 3],
@@ -171,13 +234,6 @@ fn mesh_section(
     si: usize,
     section: &Section,
 ) -> Result<(), MeshError> {
-    if section.stitch_wire.is_some() {
-        return Err(MeshError::Unsupported {
-            origin: line.origin.clone(),
-            section: section.name.clone(),
-            what: "a stitch wire",
-        });
-    }
     let g = line.gravity;
     let sup = &line.supports;
     let first = section.first_support;
@@ -241,7 +297,39 @@ fn mesh_section(
         y: at(last).stagger,
         z: cw_support_z(last),
     });
+    // Stitch wires: (support, left end x, right end x, stitch dropper x's).
+    let stitches: Vec<(usize, f64, f64, Vec<f64>)> = match &section.stitch_wire {
+        None => Vec::new(),
+        Some(st) => {
+            let mut v = Vec::new();
+            for j in first + 1..last {
+                let x = sup[j].x;
+                if x - st.length / 2.0 <= sup[j - 1].x || x + st.length / 2.0 >= sup[j + 1].x {
+                    return Err(MeshError::StitchTooLong {
+                        origin: line.origin.clone(),
+                        section: section.name.clone(),
+                        support: j,
+                        length: st.length,
+                    });
+                }
+                let drops = st.dropper_offsets.iter().map(|o| x + o).collect();
+                v.push((j, x - st.length / 2.0, x + st.length / 2.0, drops));
+            }
+            v
+        }
+    };
+    for (_, _, _, drops) in &stitches {
+        for &x in drops {
+            cw_points.push(HardPoint {
+                x,
+                y: stagger_at(x),
+                z: cw_design_z(x),
+            });
+        }
+    }
+    sort_and_dedup(&mut cw_points);
     let cw_nodes = mesh_wire(b, cw, WireKind::Contact, si, &cw_points, &cw_design_z);
+    let cw_at = lookup_table(&cw_points, &cw_nodes);
     anchor_wire(b, cw_nodes[0], section.start_anchor, cw.tension, -1.0);
     anchor_wire(
         b,
@@ -269,7 +357,7 @@ fn mesh_section(
             // The contact wire carries part of its own weight through its tension and pre-sag.
             base - w * (x - x0) * (x1 - x) / (2.0 * mw.tension)
         };
-        let points: Vec<HardPoint> = cw_points
+        let mut points: Vec<HardPoint> = cw_points
             .iter()
             .map(|p| HardPoint {
                 x: p.x,
@@ -277,7 +365,18 @@ fn mesh_section(
                 z: mw_z(p.x),
             })
             .collect();
+        for &(_, x0, x1, _) in &stitches {
+            for x in [x0, x1] {
+                points.push(HardPoint {
+                    x,
+                    y: stagger_at(x),
+                    z: mw_z(x),
+                });
+            }
+        }
+        sort_and_dedup(&mut points);
         let nodes = mesh_wire(b, mw, WireKind::Messenger, si, &points, &mw_z);
+        let mw_at = lookup_table(&points, &nodes);
         anchor_wire(b, nodes[0], section.start_anchor, mw.tension, -1.0);
         anchor_wire(
             b,
@@ -286,16 +385,71 @@ fn mesh_section(
             mw.tension,
             1.0,
         );
-        Some(nodes)
+        // Stitch wires hang from the messenger nodes at their ends (shared positions).
+        let mut stitch_at = Vec::new();
+        if let Some(st) = &section.stitch_wire {
+            for (_, x0, x1, drops) in &stitches {
+                let (z0, z1) = (mw_z(*x0), mw_z(*x1));
+                let line_z = |x: f64| interp(x, *x0, *x1, z0, z1);
+                let mut sp = vec![HardPoint {
+                    x: *x0,
+                    y: stagger_at(*x0),
+                    z: z0,
+                }];
+                for &x in drops {
+                    sp.push(HardPoint {
+                        x,
+                        y: stagger_at(x),
+                        z: line_z(x),
+                    });
+                }
+                // Regular droppers inside the stitch span hang from the stitch wire.
+                for p in &cw_points {
+                    if p.x > x0 + 1e-9
+                        && p.x < x1 - 1e-9
+                        && !drops.iter().any(|d| (d - p.x).abs() < 1e-9)
+                    {
+                        sp.push(HardPoint {
+                            x: p.x,
+                            y: p.y,
+                            z: line_z(p.x),
+                        });
+                    }
+                }
+                sp.push(HardPoint {
+                    x: *x1,
+                    y: stagger_at(*x1),
+                    z: z1,
+                });
+                sort_and_dedup(&mut sp);
+                let sn = mesh_wire(b, &st.wire, WireKind::Stitch, si, &sp, &line_z);
+                let (first_node, last_node) = (sn[0], *sn.last().unwrap());
+                b.nodes[first_node].shares_position_of = Some(find_node(&mw_at, *x0));
+                b.nodes[last_node].shares_position_of = Some(find_node(&mw_at, *x1));
+                stitch_at.push((*x0, *x1, lookup_table(&sp, &sn)));
+            }
+        }
+        Some((nodes, mw_at, stitch_at))
     } else {
         None
     };
+    // Node a dropper at x hangs from: the stitch wire inside a stitch span, else the messenger.
+    let top_node = |x: f64| -> usize {
+        let (_, mw_at, stitch_at) = mw_nodes
+            .as_ref()
+            .expect("validated: droppers need a messenger");
+        for (x0, x1, table) in stitch_at {
+            if x > x0 + 1e-9 && x < x1 - 1e-9 {
+                return find_node(table, x);
+            }
+        }
+        find_node(mw_at, x)
+    };
 
-    // Walk the hard points: supports and droppers.
-    let mut k = 0;
+    // Walk the supports and droppers.
     for sp in first..=last {
         let support = &sup[sp];
-        let cw_node = cw_nodes[k];
+        let cw_node = find_node(&cw_at, support.x);
         if sp < last {
             b.contact_points.push(ContactPoint {
                 name: "support".into(),
@@ -338,8 +492,8 @@ fn mesh_section(
             });
             b.targets
                 .push((cw_node, cw_support_z(sp), FormUnknown::HingeHeight(index)));
-            if let Some(mw_nodes) = &mw_nodes {
-                let mw_node = mw_nodes[k];
+            if let Some((_, mw_at, _)) = &mw_nodes {
+                let mw_node = find_node(mw_at, support.x);
                 match &support.messenger_support {
                     Some(spring) => {
                         let p = b.nodes[mw_node].position;
@@ -367,13 +521,12 @@ fn mesh_section(
                 }
             }
         }
-        k += 1;
         if sp == last {
             break;
         }
         for (n, d) in line.spans[sp].droppers.iter().enumerate() {
-            let cw_node = cw_nodes[k];
             let x = support.x + d.x_in_span;
+            let cw_node = find_node(&cw_at, x);
             b.contact_points.push(ContactPoint {
                 name: format!("d{}", n + 1),
                 span: sp,
@@ -389,42 +542,35 @@ fn mesh_section(
                     cw_support_z(sp + 1),
                 ),
             });
-            let mw_node = mw_nodes
-                .as_ref()
-                .expect("validated: droppers need a messenger")[k];
-            let pa = b.nodes[cw_node].position;
-            let pb = b.nodes[mw_node].position;
-            let length = (pb - pa).norm();
-            // Initial guess of the dropper tension: the contact-wire weight it carries.
             let spacing =
                 5.0_f64.min(line.spans[sp].length / (line.spans[sp].droppers.len() as f64 + 1.0));
-            let tension = g * (cw.mass_per_length * spacing + d.kind.clamp_mass_contact);
-            let l0 = length / (1.0 + tension / d.kind.axial_stiffness);
-            let slope = (pb - pa) / l0;
-            let end_a = b.add_node(1, pa, slope);
-            b.nodes[end_a].shares_position_of = Some(cw_node);
-            let end_b = b.add_node(1, pb, slope);
-            b.nodes[end_b].shares_position_of = Some(mw_node);
-            let index = b.droppers.len();
-            b.droppers.push(DropperElement {
-                nodes: [NodeId(end_a), NodeId(end_b)],
-                section: ElementSection {
-                    ea: d.kind.axial_stiffness,
-                    ei: DROPPER_BENDING_STIFFNESS,
-                    rho_a: d.kind.mass_per_length,
-                },
-                l0,
-                label: (si, sp, n + 1),
-            });
-            b.point_masses
-                .push((NodeId(cw_node), d.kind.clamp_mass_contact));
-            b.point_masses
-                .push((NodeId(mw_node), d.kind.clamp_mass_messenger));
-            if line.form_finding {
-                b.targets
-                    .push((cw_node, pa.z, FormUnknown::DropperLength(index)));
+            add_dropper(
+                b,
+                line,
+                cw_node,
+                top_node(x),
+                &d.kind,
+                cw.mass_per_length * spacing,
+                (si, sp, n + 1),
+            );
+        }
+    }
+    if let Some(st) = &section.stitch_wire {
+        for (j, _, _, drops) in &stitches {
+            for (i, &x) in drops.iter().enumerate() {
+                let cw_node = find_node(&cw_at, x);
+                // Stitch droppers carry the contact wire near the support: about 2 m of it.
+                let sp = if x < sup[*j].x { j - 1 } else { *j };
+                add_dropper(
+                    b,
+                    line,
+                    cw_node,
+                    top_node(x),
+                    &st.dropper,
+                    cw.mass_per_length * 2.0,
+                    (si, sp, 100 + i + 1),
+                );
             }
-            k += 1;
         }
     }
     if !line.form_finding {
@@ -436,7 +582,7 @@ fn mesh_section(
 /// Meshes a line.
 ///
 /// # Errors
-/// [`MeshError::Unsupported`] for a stitch wire (not meshed yet).
+/// [`MeshError`] for a feature the mesher does not handle.
 pub fn mesh_line(line: &Line) -> Result<Mesh, MeshError> {
     let mut b = Builder::default();
     for (si, section) in line.sections.iter().enumerate() {

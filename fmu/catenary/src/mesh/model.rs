@@ -10,6 +10,8 @@ pub enum WireKind {
     Contact,
     /// Messenger wire.
     Messenger,
+    /// Stitch wire (hung from the messenger either side of a support).
+    Stitch,
 }
 
 /// A node: three position and three slope ($\partial r/\partial x$) coordinates.
@@ -48,7 +50,8 @@ pub struct DropperElement {
     pub section: Section,
     /// Unstrained length (m): a form-finding unknown.
     pub l0: f64,
-    /// Section index, span index and dropper number (1-based) in the span.
+    /// Section index, span index and dropper number (1-based) in the span; stitch
+    /// droppers are numbered from 101.
     pub label: (usize, usize, usize),
 }
 
