@@ -11,6 +11,7 @@ pub mod cosim;
 pub mod coupling;
 pub mod fmi;
 pub mod master;
+pub mod monolithic;
 pub mod record;
 pub mod report;
 pub mod scenario;

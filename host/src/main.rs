@@ -1,1 +1,226 @@
-fn main() {}
+//! `contactline`: co-simulate a catenary FMU with pantograph FMUs and report EN 50318 / EN 50367
+//! results (`contactline run`), or analyse a line statically (`contactline statics`).
+
+mod statics_cmd;
+
+use std::path::PathBuf;
+use std::time::Instant;
+
+use anyhow::{Context, Result, bail};
+use clap::{Args, Parser, Subcommand};
+use indicatif::{ProgressBar, ProgressStyle};
+
+use contactline::analysis::{PantographResult, analyse};
+use contactline::cosim::{self, RunOptions};
+use contactline::report::{RunInfo, write_results};
+use contactline::scenario::overrides::Overrides;
+use contactline::scenario::{MasterKind, Scenario};
+use contactline::stats::band::FilterKind;
+
+#[derive(Parser)]
+#[command(
+    name = "contactline",
+    version,
+    about = "Pantograph–catenary co-simulation over FMI 2.0 / 3.0"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Co-simulate a scenario (default: EN 50318 reference case at 320 km/h) and write results.
+    Run(RunArgs),
+    /// Form-finding and static analysis of a line.
+    Statics(statics_cmd::StaticsArgs),
+}
+
+#[derive(Args)]
+struct RunArgs {
+    /// Scenario file (TOML); without it the built-in EN 50318 320 km/h scenario is run.
+    scenario: Option<PathBuf>,
+    /// Catenary FMU replacing the scenario's.
+    #[arg(long, value_name = "FMU")]
+    catenary: Option<PathBuf>,
+    /// Pantograph FMU; give it twice for two pantographs (the second 200 m behind).
+    #[arg(long = "pantograph", value_name = "FMU")]
+    pantographs: Vec<PathBuf>,
+    /// Train speed, km/h (the stop time is scaled to cover the same distance).
+    #[arg(long, value_name = "KMH")]
+    speed: Option<f64>,
+    /// Co-simulation master.
+    #[arg(long, value_enum)]
+    master: Option<MasterKind>,
+    /// Communication step, s.
+    #[arg(long, value_name = "S")]
+    step: Option<f64>,
+    /// Zero-phase filter for the statistics.
+    #[arg(long, value_enum)]
+    filter: Option<FilterKind>,
+    /// Run the monolithic reference (catenary and pantograph models in-process, no FMI).
+    #[arg(long)]
+    monolithic: bool,
+    /// Output directory (default: the scenario's).
+    #[arg(long, value_name = "DIR")]
+    out: Option<PathBuf>,
+    /// No progress bar and no tables; errors only.
+    #[arg(long)]
+    quiet: bool,
+    /// Print the FMUs' log messages.
+    #[arg(long)]
+    fmu_log: bool,
+}
+
+fn main() -> std::process::ExitCode {
+    let cli = Cli::parse();
+    let result = match &cli.command {
+        Command::Run(args) => run(args),
+        Command::Statics(args) => statics_cmd::run(args),
+    };
+    match result {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(error) => {
+            eprintln!("error: {error:#}");
+            std::process::ExitCode::FAILURE
+        }
+    }
+}
+
+fn progress_bar(total: usize, quiet: bool) -> ProgressBar {
+    if quiet {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::new(total as u64);
+    bar.set_style(
+        ProgressStyle::with_template(
+            "{elapsed_precise} [{wide_bar}] {pos}/{len} steps, ETA {eta_precise} {msg}",
+        )
+        .expect("valid template")
+        .progress_chars("=> "),
+    );
+    bar
+}
+
+fn print_table(results: &[PantographResult]) {
+    println!(
+        "{:<14} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>7} {:>9} {:>8}",
+        "pantograph",
+        "Fm N",
+        "σ N",
+        "σ0-2",
+        "σ0-5",
+        "σ5-20",
+        "max N",
+        "min N",
+        "loss %",
+        "uplift mm",
+        "EN50367"
+    );
+    for r in results {
+        let s = &r.stats;
+        println!(
+            "{:<14} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>7.3} {:>9} {:>8}",
+            r.name,
+            s.mean,
+            s.std,
+            s.std_0_2,
+            s.std_0_5,
+            s.std_5_20,
+            s.max,
+            s.min,
+            s.loss_of_contact * 100.0,
+            s.max_support_uplift
+                .map_or("n/a".into(), |u| format!("{:.1}", u * 1e3)),
+            if r.verdict.pass { "pass" } else { "no pass" }
+        );
+    }
+}
+
+fn run(args: &RunArgs) -> Result<()> {
+    let mut scenario = match &args.scenario {
+        Some(path) => Scenario::from_file(path)?,
+        None => Scenario::builtin_default()?,
+    };
+    scenario.apply(&Overrides {
+        catenary: args.catenary.clone(),
+        pantographs: args.pantographs.clone(),
+        speed_kmh: args.speed,
+        master: args.master,
+        step_s: args.step,
+        filter: args.filter,
+        out: args.out.clone(),
+    })?;
+    let master_name = if args.monolithic {
+        "monolithic"
+    } else {
+        scenario.simulation.master.as_str()
+    };
+    if args.monolithic {
+        contactline::monolithic::run(&scenario)?;
+    }
+    let bar = progress_bar(scenario.step_count(), args.quiet);
+    let started = Instant::now();
+    let step_s = scenario.simulation.step_s;
+    let mut progress = |n: usize, _total: usize, time: f64| {
+        if n.is_multiple_of(50) {
+            let elapsed = started.elapsed().as_secs_f64().max(1e-9);
+            let simulated = n as f64 * step_s;
+            bar.set_position(n as u64);
+            bar.set_message(format!(
+                "t = {time:.3} s, real-time factor {:.3}",
+                simulated / elapsed
+            ));
+        }
+    };
+    let options = RunOptions {
+        echo_fmu_log: args.fmu_log,
+        temp_parent: None,
+    };
+    let outcome = cosim::run(&scenario, &options, &mut progress)
+        .with_context(|| format!("setting up the co-simulation of '{}'", scenario.title))?;
+    bar.finish_and_clear();
+    let (results, failure) = match analyse(&scenario, &outcome) {
+        Ok(results) => (results, outcome.failure.clone()),
+        Err(error) => {
+            let failure = match &outcome.failure {
+                Some(run_failure) => format!("{run_failure}\n(analysis: {error})"),
+                None => format!("analysis: {error}"),
+            };
+            (Vec::new(), Some(failure))
+        }
+    };
+    let info = RunInfo {
+        scenario: &scenario,
+        master: master_name,
+        failure: failure.clone(),
+    };
+    let dir = &scenario.output.dir;
+    let files = write_results(dir, &info, &outcome, &results)
+        .with_context(|| format!("writing results to {}", dir.display()))?;
+    if !args.quiet {
+        if !results.is_empty() {
+            print_table(&results);
+        }
+        let simulated = outcome.completed_steps as f64 * step_s;
+        println!(
+            "{} steps ({simulated:.3} s simulated) in {:.2} s wall time, real-time factor {:.3}; \
+             filter {:?}; results in {} ({} files)",
+            outcome.completed_steps,
+            outcome.wall_time_s,
+            simulated / outcome.wall_time_s.max(1e-9),
+            scenario.analysis.filter,
+            dir.display(),
+            files.len()
+        );
+    }
+    if let Some(failure) = failure {
+        bail!(
+            "the run is incomplete ({} of {} steps); partial results in {}: {failure}",
+            outcome.completed_steps,
+            outcome.total_steps,
+            dir.display()
+        );
+    }
+    Ok(())
+}

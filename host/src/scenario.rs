@@ -13,6 +13,8 @@ use serde::{Deserialize, Serialize};
 
 use crate::stats::band::FilterKind;
 
+pub mod overrides;
+
 /// Why a scenario cannot be used.
 #[derive(Debug, thiserror::Error)]
 pub enum ScenarioError {

@@ -116,3 +116,36 @@ fn bad_files_are_rejected_with_the_reason() {
     let missing = Scenario::from_file(Path::new("/nonexistent/s.toml")).unwrap_err();
     assert!(missing.to_string().contains("cannot read"));
 }
+
+#[test]
+fn overrides_replace_fmus_add_pantographs_and_keep_whole_steps() {
+    use super::overrides::Overrides;
+    let mut s = Scenario::builtin_default().unwrap();
+    s.apply(&Overrides {
+        pantographs: vec!["a.fmu".into(), "b.fmu".into()],
+        speed_kmh: Some(250.0),
+        step_s: Some(2.5e-4),
+        master: Some(MasterKind::Iterative),
+        ..Overrides::default()
+    })
+    .unwrap();
+    assert_eq!(s.pantographs.len(), 2);
+    assert_eq!(s.pantographs[0].name, "leading");
+    assert_eq!(s.pantographs[0].fmu, Path::new("a.fmu"));
+    assert_eq!(s.pantographs[1].fmu, Path::new("b.fmu"));
+    assert_eq!(s.pantographs[1].offset_m, -200.0);
+    assert_eq!(s.simulation.master, MasterKind::Iterative);
+    // 4 s at 320 km/h covers 355.6 m; at 250 km/h that takes 5.12 s = 20480 steps of 0.25 ms
+    assert_eq!(s.step_count(), 20480);
+    assert!((s.simulation.stop_time_s - 5.12).abs() < 1e-12);
+    let err = s
+        .apply(&Overrides {
+            speed_kmh: Some(-3.0),
+            ..Overrides::default()
+        })
+        .unwrap_err();
+    assert!(
+        err.to_string().contains("speed_kmh = -3 must be positive"),
+        "{err}"
+    );
+}

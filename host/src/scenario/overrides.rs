@@ -1,0 +1,82 @@
+//! Command-line overrides of a scenario (`contactline run --speed … --pantograph …`).
+
+use std::path::PathBuf;
+
+use crate::stats::band::FilterKind;
+
+use super::{
+    EXTRA_PANTOGRAPH_SPACING_M, MasterKind, Pantograph, PantographNames, Scenario, ScenarioError,
+};
+
+/// Values given on the command line; None/empty = keep the scenario's.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Overrides {
+    /// Catenary FMU.
+    pub catenary: Option<PathBuf>,
+    /// Pantograph FMUs: the list replaces the scenario's FMUs in order; extra entries add
+    /// pantographs spaced [`EXTRA_PANTOGRAPH_SPACING_M`] behind each other; fewer drop the rest.
+    pub pantographs: Vec<PathBuf>,
+    /// Speed, km/h; the stop time is scaled so the same distance is covered.
+    pub speed_kmh: Option<f64>,
+    /// Master.
+    pub master: Option<MasterKind>,
+    /// Communication step, s; the stop time is rounded up to a whole number of steps.
+    pub step_s: Option<f64>,
+    /// Filter kind.
+    pub filter: Option<FilterKind>,
+    /// Output directory.
+    pub out: Option<PathBuf>,
+}
+
+impl Scenario {
+    /// Applies `overrides` and re-validates.
+    ///
+    /// # Errors
+    /// [`ScenarioError::Invalid`] when the result is inconsistent (e.g. a negative speed).
+    pub fn apply(&mut self, overrides: &Overrides) -> Result<(), ScenarioError> {
+        if let Some(path) = &overrides.catenary {
+            self.catenary.fmu = path.clone();
+        }
+        if !overrides.pantographs.is_empty() {
+            self.pantographs.truncate(overrides.pantographs.len());
+            for (i, path) in overrides.pantographs.iter().enumerate() {
+                match self.pantographs.get_mut(i) {
+                    Some(p) => p.fmu = path.clone(),
+                    None => self.pantographs.push(Pantograph {
+                        name: format!("pantograph{}", i + 1),
+                        fmu: path.clone(),
+                        offset_m: -(i as f64) * EXTRA_PANTOGRAPH_SPACING_M,
+                        parameters: Default::default(),
+                        variables: PantographNames::default(),
+                    }),
+                }
+            }
+        }
+        let sim = &mut self.simulation;
+        let mut duration = sim.stop_time_s - sim.start_time_s;
+        if let Some(speed) = overrides.speed_kmh {
+            if speed > 0.0 {
+                duration *= sim.speed_kmh / speed;
+            }
+            sim.speed_kmh = speed;
+        }
+        if let Some(step) = overrides.step_s {
+            sim.step_s = step;
+        }
+        let retimed = overrides.speed_kmh.is_some() || overrides.step_s.is_some();
+        if retimed && sim.step_s > 0.0 && duration.is_finite() {
+            let steps = (duration / sim.step_s - 1e-9).ceil().max(1.0);
+            sim.stop_time_s = sim.start_time_s + steps * sim.step_s;
+        }
+        if let Some(master) = overrides.master {
+            sim.master = master;
+        }
+        if let Some(filter) = overrides.filter {
+            self.analysis.filter = filter;
+        }
+        if let Some(out) = &overrides.out {
+            self.output.dir = out.clone();
+        }
+        self.validate("(after command-line overrides)")
+    }
+}
