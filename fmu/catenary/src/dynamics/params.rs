@@ -69,6 +69,11 @@ pub struct DynamicsParams {
     /// Modified Newton refactorises when the residual falls by less than this factor per
     /// iteration (default 0.25).
     pub slow_convergence_ratio: f64,
+    /// Refactorise as soon as the system reports an active-set change (default false: a
+    /// dropper going slack or taut is a small change beside $M/(\beta\Delta t^2)$, so the
+    /// stale factorisation is kept and modified Newton iterates on the exact residual,
+    /// refactorising only if convergence becomes slow).
+    pub refactor_on_active_set_change: bool,
     /// Compute the initial acceleration from the equation of motion at creation
     /// (default true); otherwise the given one is kept.
     pub consistent_initial_acceleration: bool,
@@ -88,6 +93,7 @@ impl Default for DynamicsParams {
             residual_tolerance: 1e-4,
             relative_tolerance: 1e-10,
             slow_convergence_ratio: 0.25,
+            refactor_on_active_set_change: false,
             consistent_initial_acceleration: true,
         }
     }

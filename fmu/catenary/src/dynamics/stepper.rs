@@ -45,7 +45,10 @@ pub struct Stepper {
     v: Vec<f64>,
     force: Vec<f64>,
     mass_times_a: Vec<f64>,
-    mass_times_old_a: Vec<f64>,
+    /// Old acceleration $a_n$ (its mass product is formed together with the new one).
+    old_a: Vec<f64>,
+    /// $C \ne 0$.
+    has_damping: bool,
     damping_times_v: Vec<f64>,
     residual: Vec<f64>,
     timers: StageTimers,
@@ -121,7 +124,8 @@ impl Stepper {
             v: vec![0.0; n],
             force,
             mass_times_a: vec![0.0; n],
-            mass_times_old_a: vec![0.0; n],
+            old_a: vec![0.0; n],
+            has_damping: rayleigh.alpha != 0.0 || rayleigh.beta != 0.0,
             damping_times_v: vec![0.0; n],
             residual: vec![0.0; n],
             pattern,
@@ -243,14 +247,7 @@ impl Stepper {
             self.v_predicted[i] = state.v[i] + dt * (1.0 - gamma) * state.a[i];
             self.a[i] = state.a[i];
         }
-        if self.coefficients.alpha_m != 0.0 {
-            multiply(
-                self.pattern.as_ref(),
-                &self.mass,
-                &state.a,
-                &mut self.mass_times_old_a,
-            );
-        }
+        self.old_a.copy_from_slice(&state.a);
     }
 
     fn update_iterate(&mut self) {
@@ -268,16 +265,19 @@ impl Stepper {
             alpha_m, alpha_f, ..
         } = self.coefficients;
         let pattern = self.pattern.as_ref();
-        multiply(pattern, &self.mass, &self.a, &mut self.mass_times_a);
-        multiply(pattern, &self.damping, &self.v, &mut self.damping_times_v);
+        // M((1 - alpha_m) a + alpha_m a_n) in one product .
+        for i in 0..self.q.len() {
+            self.residual[i] = (1.0 - alpha_m) * self.a[i] + alpha_m * self.old_a[i];
+        }
+        multiply(pattern, &self.mass, &self.residual, &mut self.mass_times_a);
+        if self.has_damping {
+            multiply(pattern, &self.damping, &self.v, &mut self.damping_times_v);
+        }
         let mut norm: f64 = 0.0;
         let mut scale: f64 = 0.0;
         for i in 0..self.q.len() {
             let new_level = self.damping_times_v[i] + self.force[i];
-            let r = (1.0 - alpha_m) * self.mass_times_a[i]
-                + alpha_m * self.mass_times_old_a[i]
-                + (1.0 - alpha_f) * new_level
-                + alpha_f * state.force[i];
+            let r = self.mass_times_a[i] + (1.0 - alpha_f) * new_level + alpha_f * state.force[i];
             self.residual[i] = r;
             norm = norm.max(r.abs());
             scale = scale
@@ -321,9 +321,10 @@ impl Stepper {
             timers: StageTimers::default(),
         };
         self.update_iterate();
+        let refactor_on_change = self.params.refactor_on_active_set_change;
         if timed(&mut timers.commit, || system.update_active_set(&self.q)) {
             report.active_set_changes += 1;
-            self.factor_is_current = false;
+            self.factor_is_current &= !refactor_on_change;
         }
         let mut need_factor = !self.factor_is_current || mode != NewtonMode::Modified;
         let mut previous_norm = f64::INFINITY;
@@ -380,8 +381,10 @@ impl Stepper {
             self.update_iterate();
             if timed(&mut timers.commit, || system.update_active_set(&self.q)) {
                 report.active_set_changes += 1;
-                self.factor_is_current = false;
-                need_factor = true;
+                if refactor_on_change {
+                    self.factor_is_current = false;
+                    need_factor = true;
+                }
             }
         }
         Err(StepError::NoConvergence {

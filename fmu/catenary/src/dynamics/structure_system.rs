@@ -5,7 +5,7 @@
 //! $f = Q_\text{int}(q) + Q_\text{springs}(q, \dot q) - Q_\text{const} - \sum_i S^\top(\xi_i) F_i$:
 //! internal force, ground springs with their dampers, gravity times the load factor plus
 //! balance weights, and point loads moving along the contact wire at constant speed. The
-//! active set is the taut mask of every dropper ([`crate::element::AncfCable::taut_mask`]).
+//! active set is the taut/slack bit of every dropper ([`crate::element::AncfCable::is_taut`]).
 //!
 //! The assembly's tangent values come in triplet order; a map to the compressed-column
 //! slots is built once (and checked against [`crate::assembly::Pattern::matrix`]), so
@@ -48,7 +48,7 @@ pub struct StructureSystem<'a> {
     mass: Vec<f64>,
     triplet_values: Vec<f64>,
     csc_slot_of_triplet: Vec<usize>,
-    dropper_masks: Vec<u8>,
+    dropper_taut: Vec<bool>,
     loads: Vec<MovingLoad>,
 }
 
@@ -85,7 +85,7 @@ impl<'a> StructureSystem<'a> {
         let pattern = assembly.pattern().symbolic().clone();
         let mass = assembly.mass_matrix().val().to_vec();
         let csc_slot_of_triplet = triplet_map(assembly, pattern.as_ref())?;
-        let dropper_masks = vec![0; mesh.droppers.len()];
+        let dropper_taut = vec![true; mesh.droppers.len()];
         let mut system = Self {
             assembly,
             beams,
@@ -95,10 +95,10 @@ impl<'a> StructureSystem<'a> {
             mass,
             triplet_values: vec![0.0; assembly.value_count()],
             csc_slot_of_triplet,
-            dropper_masks,
+            dropper_taut,
             loads: Vec::new(),
         };
-        system.refresh_masks();
+        system.refresh_dropper_status();
         Ok(system)
     }
 
@@ -234,27 +234,27 @@ impl<'a> StructureSystem<'a> {
         kinetic + self.potential_energy(&state.q)
     }
 
-    fn refresh_masks(&mut self) -> bool {
+    fn refresh_dropper_status(&mut self) -> bool {
         let mesh = &self.assembly.mesh;
         let mut changed = false;
         for ((d, kernel), mask) in mesh
             .droppers
             .iter()
             .zip(self.assembly.dropper_kernels())
-            .zip(self.dropper_masks.iter_mut())
+            .zip(self.dropper_taut.iter_mut())
         {
             let ids = mesh.ancf_coordinates(d.nodes);
             let e = SVector::<f64, 12>::from_fn(|i, _| self.configuration[ids[i].0]);
-            let new = kernel.taut_mask(&e);
-            changed |= new != *mask;
-            *mask = new;
+            let taut = kernel.is_taut(&e);
+            changed |= taut != *mask;
+            *mask = taut;
         }
         changed
     }
 
-    /// Taut masks of the droppers at the last active-set update (bit per axial Gauss point).
-    pub fn dropper_masks(&self) -> &[u8] {
-        &self.dropper_masks
+    /// Dropper status at the last active-set update (`true` = taut).
+    pub fn dropper_taut(&self) -> &[bool] {
+        &self.dropper_taut
     }
 }
 
@@ -410,6 +410,6 @@ impl DynamicSystem for StructureSystem<'_> {
 
     fn update_active_set(&mut self, q: &[f64]) -> bool {
         self.assembly.scatter_unknowns(q, &mut self.configuration);
-        self.refresh_masks()
+        self.refresh_dropper_status()
     }
 }

@@ -66,3 +66,55 @@ fn released_oracle_wire_conserves_energy_over_one_second() {
         "midspan {min_mid}..{max_mid}"
     );
 }
+
+/// EN 50318 catenary after form-finding, a 170 N uplift moving at 320 km/h from support 2,
+/// Newmark without damping for 0.32 s: droppers near the load go slack and taut again. With a
+/// pointwise tension-only law the slack droppers' slope coordinates drifted, snapped taut
+/// with ~12 kN and made the iteration matrix indefinite at t = 0.29 s; the mean-strain law
+/// of [`crate::element::AncfCable`] keeps the run regular.
+#[test]
+fn en50318_moving_uplift_with_slack_droppers_stays_regular() {
+    let line = builtin_line("en50318").unwrap();
+    let analysis = crate::analysis::StaticAnalysis::run(&line).unwrap();
+    let mut system =
+        StructureSystem::try_new(&analysis.assembly, LoadCase::default(), &analysis.q).unwrap();
+    let x0 = line.supports[2].x;
+    let speed = 320.0 / 3.6;
+    system.set_moving_loads(&[MovingLoad {
+        x0,
+        speed,
+        force: nalgebra::Vector3::new(0.0, 0.0, 170.0),
+    }]);
+    let mut state = DynamicState::at_rest(0.0, system.unknowns_of(&analysis.q));
+    let params = DynamicsParams::default();
+    let mut stepper = Stepper::try_new(&mut system, params, &mut state).unwrap();
+    system.configuration_of(&state.q);
+    let z_static = system
+        .position(system.contact_wire_point(x0 + 27.5).unwrap())
+        .z;
+    let (mut iterations, mut factorizations, mut changes, mut most_slack) = (0, 0, 0, 0);
+    let mut uplift_mid: f64 = 0.0;
+    for _ in 0..640 {
+        let report = stepper.step(&mut system, &mut state).unwrap();
+        iterations += report.iterations;
+        factorizations += report.factorizations;
+        changes += report.active_set_changes;
+        most_slack = most_slack.max(system.dropper_taut().iter().filter(|t| !**t).count());
+        system.configuration_of(&state.q);
+        let z = system
+            .position(system.contact_wire_point(x0 + 27.5).unwrap())
+            .z;
+        uplift_mid = uplift_mid.max(z - z_static);
+    }
+    eprintln!(
+        "640 steps: {iterations} iterations, {factorizations} factorisations, {changes} active-set changes, up to {most_slack} slack droppers, midspan uplift {:.1} mm",
+        uplift_mid * 1e3
+    );
+    assert!(changes > 0 && most_slack > 0, "no dropper went slack");
+    // Static midspan elasticity ~0.4 mm/N gives ~68 mm for 170 N; the moving load lifts the
+    // span by the same order (dynamic amplification, not a reference value).
+    assert!(
+        uplift_mid > 0.03 && uplift_mid < 0.2,
+        "midspan uplift {uplift_mid} m"
+    );
+}

@@ -420,24 +420,25 @@ fn rayleigh_damping_decays_like_the_analytic_solution() {
 
 #[test]
 fn one_sided_spring_bounces_back_with_the_active_set() {
-    let stiffness = 1.0e4; // contact lasts pi / 100 s = 31.4 ms
-    let mut system = OneSidedSpring {
-        pattern: dense_pattern(1),
-        stiffness,
-        in_contact: false,
-    };
-    let mut state = DynamicState::at_rest(0.0, vec![0.01]);
-    state.v = vec![-1.0];
-    let mut refactorizations = 0;
-    let mut changes = 0;
-    let mut first_contact = None;
-    let mut release = None;
-    run(
-        &mut system,
-        params(Scheme::NewmarkAverageAcceleration),
-        &mut state,
-        200,
-        |s, r| {
+    // Both policies: keep the stale factorisation (default) or refactorise on a change.
+    for refactor_on_active_set_change in [false, true] {
+        let stiffness = 1.0e4; // contact lasts pi / 100 s = 31.4 ms
+        let mut system = OneSidedSpring {
+            pattern: dense_pattern(1),
+            stiffness,
+            in_contact: false,
+        };
+        let mut state = DynamicState::at_rest(0.0, vec![0.01]);
+        state.v = vec![-1.0];
+        let mut refactorizations = 0;
+        let mut changes = 0;
+        let mut first_contact = None;
+        let mut release = None;
+        let p = DynamicsParams {
+            refactor_on_active_set_change,
+            ..params(Scheme::NewmarkAverageAcceleration)
+        };
+        run(&mut system, p, &mut state, 200, |s, r| {
             refactorizations += r.factorizations;
             changes += r.active_set_changes;
             if first_contact.is_none() && s.q[0] < 0.0 {
@@ -446,26 +447,26 @@ fn one_sided_spring_bounces_back_with_the_active_set() {
             if first_contact.is_some() && release.is_none() && s.q[0] >= 0.0 {
                 release = Some(s.t);
             }
-        },
-    );
-    let contact = release.unwrap() - first_contact.unwrap();
-    assert!(
-        (contact - PI / 100.0).abs() < 2.0 * 5e-4,
-        "contact time {contact}"
-    );
-    assert!(
-        (state.v[0] - 1.0).abs() < 2e-2,
-        "exit velocity {}",
-        state.v[0]
-    );
-    assert!(
-        changes >= 2 && refactorizations >= 2,
-        "{changes} changes, {refactorizations} factorisations"
-    );
-    assert!(
-        refactorizations <= 10,
-        "factorisation must be reused while the set is unchanged"
-    );
+        });
+        let contact = release.unwrap() - first_contact.unwrap();
+        assert!(
+            (contact - PI / 100.0).abs() < 2.0 * 5e-4,
+            "contact time {contact}"
+        );
+        assert!(
+            (state.v[0] - 1.0).abs() < 2e-2,
+            "exit velocity {}",
+            state.v[0]
+        );
+        assert!(changes >= 2, "{changes} active-set changes");
+        if refactor_on_active_set_change {
+            assert!(refactorizations >= 2, "{refactorizations} factorisations");
+        }
+        assert!(
+            refactorizations <= 10,
+            "factorisation must be reused while the set is unchanged"
+        );
+    }
 }
 
 #[test]

@@ -6,8 +6,16 @@
 //! pull-back of the point gradient and Hessian with the Hermite weights:
 //! $Q_k = \sum_{gp} w\,l_0\,(S'_k g_a + S''_k g_b)$ and the same for the 3×3 Hessian blocks.
 //!
-//! Axial: engineering strain $\varepsilon = \|a\| - 1$, energy density $\tfrac12 N(\varepsilon)\varepsilon$
-//! for a linear law (generally $\int N\,d\varepsilon$). Bending: $\tfrac12 EI \kappa^2$ with
+//! Axial: engineering strain $\varepsilon = \|a\| - 1$. The constitutive law acts on the element
+//! **mean** strain $\bar\varepsilon = l_0^{-1}\int\varepsilon\,dx$, the deviation from the mean is
+//! always linear:
+//! $U_a = l_0\,[\tfrac12 EA\,\overline{\varepsilon^2} - \tfrac12 EA\,\bar\varepsilon^2 + \Phi(\bar\varepsilon)]$,
+//! $\Phi' = \bar N(\bar\varepsilon)$, so the local force is
+//! $N(x) = EA(\varepsilon(x) - \bar\varepsilon) + \bar N(\bar\varepsilon)$. For the linear law
+//! ($\bar N = EA\bar\varepsilon$) this is exactly $\tfrac12 EA\int\varepsilon^2$. For the tension-only
+//! cable it means: the cable as a whole goes slack ($\bar N = 0$ for $\bar\varepsilon \le 0$), but a
+//! non-uniform stretch along it stays stiff, so a slack straight cable has no free
+//! "slopes scaled along the axis" mode that would drift and snap when it goes taut again. Bending: $\tfrac12 EI \kappa^2$ with
 //! $\kappa^2 = \|a \times b\|^2 / \|a\|^6 = (hp - c^2)/h^3$, $h = a\cdot a$, $p = b\cdot b$, $c = a\cdot b$:
 //! a rational function of $(a, b)$, smooth at zero curvature, so the tangent is exact and
 //! regular for straight elements (no $\|a\times b\|$ in a denominator).
@@ -27,11 +35,17 @@ pub type Matrix12 = SMatrix<f64, 12, 12>;
 pub(crate) enum AxialLaw {
     /// $N = EA\,\varepsilon$ in tension and compression.
     Linear { ea: f64 },
-    /// $N = EA\,\varepsilon$ for $\varepsilon > 0$, $N = r\,EA\,\varepsilon$ for $\varepsilon \le 0$.
+    /// Mean force $\bar N = EA\,\bar\varepsilon$ for $\bar\varepsilon > 0$, $r\,EA\,\bar\varepsilon$ otherwise.
     TensionOnly { ea: f64, compression_ratio: f64 },
 }
 
 impl AxialLaw {
+    /// $EA$ of the deviation from the mean strain.
+    fn ea(self) -> f64 {
+        match self {
+            AxialLaw::Linear { ea } | AxialLaw::TensionOnly { ea, .. } => ea,
+        }
+    }
     /// Axial stiffness $dN/d\varepsilon$ at strain `strain`.
     fn stiffness(self, strain: f64) -> f64 {
         match self {
@@ -115,18 +129,33 @@ pub(crate) fn strain_at(e: &Vector12, xi: f64, l0: f64) -> f64 {
     combine(&hermite_dx(xi, l0), e).norm() - 1.0
 }
 
-/// Point gradient and Hessian of the axial energy density with respect to the slope $a$.
-fn axial_point(law: AxialLaw, a: &Vector3<f64>) -> (f64, Vector3<f64>, Matrix3<f64>) {
-    let norm = a.norm();
-    let strain = norm - 1.0;
-    let n = law.force(strain);
-    let k = law.stiffness(strain);
-    let t = a / norm;
-    let grad = n * t;
-    // d(N t)/da = k t t^T + N (I - t t^T)/|a|
-    let tt = t * t.transpose();
-    let hess = k * tt + (n / norm) * (Matrix3::identity() - tt);
-    (law.energy(strain), grad, hess)
+/// Mean engineering strain $\bar\varepsilon$ over the axial rule.
+pub(crate) fn mean_strain(e: &Vector12, l0: f64) -> f64 {
+    AXIAL_RULE
+        .iter()
+        .map(|&(xi, w)| w * strain_at(e, xi, l0))
+        .sum()
+}
+
+/// Local axial force $N(\xi) = EA(\varepsilon(\xi) - \bar\varepsilon) + \bar N(\bar\varepsilon)$.
+pub(crate) fn axial_force_at(law: AxialLaw, e: &Vector12, xi: f64, l0: f64) -> f64 {
+    let mean = mean_strain(e, l0);
+    law.ea() * (strain_at(e, xi, l0) - mean) + law.force(mean)
+}
+
+/// Mean axial force $\bar N(\bar\varepsilon)$ (the force a dropper carries).
+pub(crate) fn mean_axial_force(law: AxialLaw, e: &Vector12, l0: f64) -> f64 {
+    law.force(mean_strain(e, l0))
+}
+
+/// Kinematics of one axial Gauss point.
+#[derive(Clone, Copy)]
+struct AxialPoint {
+    weight: f64,
+    s1: [f64; 4],
+    norm: f64,
+    strain: f64,
+    t: Vector3<f64>,
 }
 
 /// Gradient $(g_a, g_b)$ and Hessian blocks of $\tfrac12 EI \kappa^2$ at one point.
@@ -201,30 +230,81 @@ pub(crate) fn evaluate(law: AxialLaw, ei: f64, l0: f64, e: &Vector12, want: Want
         tangent: Matrix12::zeros(),
         d_force_d_l0: Vector12::zeros(),
     };
-    for &(xi, weight) in AXIAL_RULE {
+    let ea = law.ea();
+    let points: [AxialPoint; 5] = std::array::from_fn(|i| {
+        let (xi, weight) = AXIAL_RULE[i];
         let s1 = hermite_dx(xi, l0);
         let a = combine(&s1, e);
-        let (energy, grad, hess) = axial_point(law, &a);
-        let wl = weight * l0;
-        out.energy += wl * energy;
-        for k in 0..4 {
-            add_vec(&mut out.force, k, &(wl * s1[k] * grad));
+        let norm = a.norm();
+        AxialPoint {
+            weight,
+            s1,
+            norm,
+            strain: norm - 1.0,
+            t: a / norm,
         }
-        match want {
-            Want::Force => {}
-            Want::ForceAndTangent => {
+    });
+    let mean: f64 = points.iter().map(|p| p.weight * p.strain).sum();
+    let mean_force = law.force(mean);
+    let mean_stiffness = law.stiffness(mean);
+    let mean_square: f64 = points.iter().map(|p| p.weight * p.strain * p.strain).sum();
+    out.energy += l0 * (0.5 * ea * (mean_square - mean * mean) + law.energy(mean));
+    let local_force = |p: &AxialPoint| ea * (p.strain - mean) + mean_force;
+    for p in &points {
+        let n = local_force(p);
+        for k in 0..4 {
+            add_vec(&mut out.force, k, &(p.weight * l0 * p.s1[k] * n * p.t));
+        }
+    }
+    match want {
+        Want::Force => {}
+        Want::ForceAndTangent => {
+            let mut mean_gradient = [Vector3::zeros(); 4];
+            for p in &points {
+                let n = local_force(p);
+                let tt = p.t * p.t.transpose();
+                let hess = ea * tt + (n / p.norm) * (Matrix3::identity() - tt);
+                let wl = p.weight * l0;
                 for k in 0..4 {
+                    mean_gradient[k] += p.weight * p.s1[k] * p.t;
                     for m in 0..4 {
-                        add_block(&mut out.tangent, k, m, &(wl * s1[k] * s1[m] * hess));
+                        add_block(&mut out.tangent, k, m, &(wl * p.s1[k] * p.s1[m] * hess));
                     }
                 }
             }
-            Want::DForceDL0 => {
-                let ds1: [f64; 4] = std::array::from_fn(|k| -DX_L0_POWER[k] * s1[k] / l0);
-                let da = combine(&ds1, e);
-                let dgrad = hess * da;
+            // The mean strain follows the law's stiffness instead of EA: a rank-one term.
+            let c = l0 * (mean_stiffness - ea);
+            if c != 0.0 {
                 for k in 0..4 {
-                    let term = weight * s1[k] * grad + wl * (ds1[k] * grad + s1[k] * dgrad);
+                    for m in 0..4 {
+                        let block = c * mean_gradient[k] * mean_gradient[m].transpose();
+                        add_block(&mut out.tangent, k, m, &block);
+                    }
+                }
+            }
+        }
+        Want::DForceDL0 => {
+            let mut d_strain = [0.0; 5];
+            let mut d_t = [Vector3::zeros(); 5];
+            let mut ds1 = [[0.0; 4]; 5];
+            for (i, p) in points.iter().enumerate() {
+                ds1[i] = std::array::from_fn(|k| -DX_L0_POWER[k] * p.s1[k] / l0);
+                let da = combine(&ds1[i], e);
+                d_strain[i] = p.t.dot(&da);
+                d_t[i] = (da - p.t * d_strain[i]) / p.norm;
+            }
+            let d_mean: f64 = points
+                .iter()
+                .zip(&d_strain)
+                .map(|(p, d)| p.weight * d)
+                .sum();
+            for (i, p) in points.iter().enumerate() {
+                let n = local_force(p);
+                let dn = ea * (d_strain[i] - d_mean) + mean_stiffness * d_mean;
+                let wl = p.weight * l0;
+                for k in 0..4 {
+                    let term = p.weight * p.s1[k] * n * p.t
+                        + wl * (ds1[i][k] * n * p.t + p.s1[k] * (dn * p.t + n * d_t[i]));
                     add_vec(&mut out.d_force_d_l0, k, &term);
                 }
             }

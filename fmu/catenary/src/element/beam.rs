@@ -76,7 +76,7 @@ impl AncfBeam {
     /// $dU/d(\text{stretched length}) = EA\varepsilon$, so a design tension $T$ is met
     /// exactly by $\|r'\| = 1 + T/EA$.
     pub fn axial_force(&self, e: &Vector12, xi: f64) -> f64 {
-        self.law().force(ancf::strain_at(e, xi, self.l0))
+        ancf::axial_force_at(self.law(), e, xi, self.l0)
     }
 
     /// $\partial Q / \partial l_0$ at fixed coordinates $e$ (N/m), for form-finding (TCUD).

@@ -1,27 +1,32 @@
 //! ANCF cable for droppers: tension-only axial force, a small bending stiffness.
 
 use super::ancf::{self, AxialLaw, Matrix12, Vector12, Want};
-use super::quadrature::AXIAL_RULE;
 use super::{ElementError, Section, validate_length};
 
-/// Tension state of a cable, from the sign of the strain at its axial Gauss points.
+/// Tension state of a cable, from the sign of its mean strain.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum CableStatus {
-    /// Strain positive at every axial Gauss point.
+    /// Mean strain positive: the cable carries $EA\bar\varepsilon$.
     Taut,
-    /// Strain non-positive at every axial Gauss point: no axial force at all.
+    /// Mean strain non-positive: no mean axial force (only `compression_ratio` if set).
     Slack,
-    /// Some points in tension, some not (a bent, partly slack cable).
-    Partial,
 }
 
-/// The [`super::AncfBeam`] element with $N = EA\max(\varepsilon, 0)$ (plus an optional
-/// residual compression stiffness), for droppers.
+/// The [`super::AncfBeam`] element with a tension-only mean force
+/// $\bar N = EA\max(\bar\varepsilon, 0)$ (plus an optional residual compression stiffness),
+/// for droppers.
+///
+/// The law acts on the element's mean engineering strain $\bar\varepsilon$; the deviation
+/// $\varepsilon(x) - \bar\varepsilon$ stays linear with $EA$ (see the `ancf` module notes): a slack
+/// cable resists no shortening as a whole, but its slope coordinates cannot drift into a
+/// non-uniform stretch that would snap when the cable is pulled taut again. When taut the
+/// element is exactly the linear ANCF cable. The active set is one bit per cable,
+/// [`Self::is_taut`].
 ///
 /// `section.ei` should be small (it only keeps the slope coordinates regular; a value
 /// of order $10^{-3}$–$10^{-1}$ N·m² is typical for a dropper). A straight slack cable
-/// still has one singular mode (slopes scaled along its own axis); dynamics is regular
-/// through the mass matrix, a static solve may want `compression_ratio` > 0.
+/// has one zero-stiffness mode, uniform shortening; dynamics is regular through the mass
+/// matrix, a static solve through the wires it hangs from (or `compression_ratio` > 0).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AncfCable {
     /// Section properties ($EA$ in tension, small $EI$, $\rho A$ per unstrained length).
@@ -103,10 +108,17 @@ impl AncfCable {
         (ev.force, ev.tangent)
     }
 
-    /// Axial force $EA\max(\varepsilon, 0)$ (N; $r\,EA\,\varepsilon$ in compression if
-    /// `compression_ratio` $r > 0$), engineering strain as in [`super::AncfBeam::axial_force`].
+    /// Local axial force $N(\xi) = EA(\varepsilon(\xi) - \bar\varepsilon) + \bar N$ (N), engineering
+    /// strain as in [`super::AncfBeam::axial_force`]. For a straight uniformly stretched cable
+    /// it is $EA\max(\varepsilon, 0)$; the dropper force is [`Self::mean_axial_force`].
     pub fn axial_force(&self, e: &Vector12, xi: f64) -> f64 {
-        self.law().force(ancf::strain_at(e, xi, self.l0))
+        ancf::axial_force_at(self.law(), e, xi, self.l0)
+    }
+
+    /// Mean axial force $\bar N = EA\max(\bar\varepsilon, 0)$ (N; $r\,EA\,\bar\varepsilon$ when
+    /// slack with `compression_ratio` $r$): the force the dropper carries.
+    pub fn mean_axial_force(&self, e: &Vector12) -> f64 {
+        ancf::mean_axial_force(self.law(), e, self.l0)
     }
 
     /// $\partial Q / \partial l_0$ at fixed $e$ (zero axial part where slack).
@@ -114,25 +126,18 @@ impl AncfCable {
         ancf::evaluate(self.law(), self.section.ei, self.l0, e, Want::DForceDL0).d_force_d_l0
     }
 
-    /// Bit `i` set when axial Gauss point `i` is in tension: the exact active set of the
-    /// tangent (a change of this mask is a change of the tangent's axial part).
-    pub fn taut_mask(&self, e: &Vector12) -> u8 {
-        AXIAL_RULE
-            .iter()
-            .enumerate()
-            .filter(|(_, (xi, _))| ancf::strain_at(e, *xi, self.l0) > 0.0)
-            .fold(0u8, |mask, (i, _)| mask | (1 << i))
+    /// `true` when the mean strain is tensile: the cable's active-set bit (a change of it is
+    /// a change of the tangent's axial part).
+    pub fn is_taut(&self, e: &Vector12) -> bool {
+        ancf::mean_strain(e, self.l0) > 0.0
     }
 
-    /// Taut, slack or partly slack, from [`Self::taut_mask`].
+    /// Taut or slack, from [`Self::is_taut`].
     pub fn status(&self, e: &Vector12) -> CableStatus {
-        let mask = self.taut_mask(e);
-        if mask == 0 {
-            CableStatus::Slack
-        } else if mask == (1u8 << AXIAL_RULE.len()) - 1 {
+        if self.is_taut(e) {
             CableStatus::Taut
         } else {
-            CableStatus::Partial
+            CableStatus::Slack
         }
     }
 }

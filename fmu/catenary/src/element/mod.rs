@@ -10,7 +10,7 @@
 //! | type | coords | use |
 //! |---|---|---|
 //! | [`AncfBeam`] | 12: $[r_A, r'_A, r_B, r'_B]$ | contact, messenger, stitch wires |
-//! | [`AncfCable`] | 12 | droppers, $N = EA\max(\varepsilon, 0)$ |
+//! | [`AncfCable`] | 12 | droppers, mean force $EA\max(\bar\varepsilon, 0)$ |
 //! | [`Truss`] | 6: $[r_A, r_B]$ | steady arms |
 //! | [`PointMass`] | 3: $r$ | clamps |
 //! | [`LinearSpringDamper`] | 6: $[r_A, r_B]$ | supports (fix one end for a grounded spring) |
@@ -21,8 +21,8 @@
 //! - `internal_force(&e)`, `internal_force_and_tangent(&e) -> (SVector12, SMatrix12)`;
 //! - `axial_force(&e, xi) -> f64` (tension positive, see below), `strain_energy(&e)`;
 //! - `d_internal_force_d_l0(&e) -> SVector12`: $\partial Q/\partial l_0$ at fixed $e$ (TCUD);
-//! - cable only: `taut_mask(&e) -> u8` (bit per axial Gauss point in tension: the active
-//!   set), `status(&e) -> CableStatus {Taut, Slack, Partial}`,
+//! - cable only: `is_taut(&e) -> bool` (mean strain tensile: the active-set bit),
+//!   `status(&e) -> CableStatus {Taut, Slack}`, `mean_axial_force(&e)` (the dropper force),
 //!   `with_compression_ratio(r)` (optional residual compression stiffness $r\,EA$).
 //!
 //! `Truss::try_new(ea, rho_a, l0)`: `mass_matrix`, `gravity_force`, `internal_force`,
@@ -40,6 +40,8 @@
 //! see research/peers.md §3.2 — form-finding and dynamics must use the same measure, and
 //! both use this one). `rho_a` is mass per unit **unstrained** length: give
 //! $\rho A_\text{design}\,L/l_0$ if the catalogue value refers to the tensioned wire.
+//! The axial law acts on the element mean strain $\bar\varepsilon$ (linear deviation about it):
+//! identical to $\tfrac12 EA\int\varepsilon^2$ for the beam, tension-only as a whole for the cable.
 //! Bending energy uses $\kappa^2 = \|r'\times r''\|^2/\|r'\|^6$, a rational function, so the
 //! tangent is exact and regular at zero curvature (no regularisation parameter).
 //! Quadrature: Gauss 5 points axial, 3 points bending ([`quadrature`]).

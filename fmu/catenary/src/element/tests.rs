@@ -338,15 +338,16 @@ fn slack_dropper_carries_no_compression_and_has_zero_axial_tangent() {
     let r_a = Vector3::new(10.0, 0.0, 5.0);
     let compressed = straight_coordinates(&r_a, &(r_a + 0.99 * l0 * dir), l0);
     let bare = AncfCable::try_new(Section { ei: 0.0, ..DROPPER }, l0).unwrap();
-    let (q, k) = bare.internal_force_and_tangent(&compressed);
-    assert_eq!(q.amax(), 0.0);
-    assert_eq!(k.amax(), 0.0);
-    assert_eq!(bare.axial_force(&compressed, 0.5), 0.0);
+    let (q, _) = bare.internal_force_and_tangent(&compressed);
+    // Round-off of eps(x) - mean(eps) only: EA * 1e-16 ~ 1e-11 N.
+    assert!(q.amax() < 1e-9, "slack cable force {}", q.amax());
+    assert!(bare.axial_force(&compressed, 0.5).abs() < 1e-9);
+    assert_eq!(bare.mean_axial_force(&compressed), 0.0);
     assert_eq!(bare.status(&compressed), CableStatus::Slack);
 
     let cable = AncfCable::try_new(DROPPER, l0).unwrap();
     let (q, k) = cable.internal_force_and_tangent(&compressed);
-    assert!(q.amax() < 1e-12, "slack straight cable force {}", q.amax());
+    assert!(q.amax() < 1e-9, "slack straight cable force {}", q.amax());
     // axial stretch mode of the straight cable: move B and scale both slopes
     let mut stretch = Vector12::zeros();
     stretch.fixed_rows_mut::<3>(3).copy_from(&(dir / l0));
@@ -358,9 +359,22 @@ fn slack_dropper_carries_no_compression_and_has_zero_axial_tangent() {
         (k * stretch).amax()
     );
 
+    // ... but a non-uniform stretch of the slack cable (slopes changed in opposite senses,
+    // zero mean strain change) keeps its EA stiffness: no drifting slope mode.
+    let mut uneven = Vector12::zeros();
+    uneven.fixed_rows_mut::<3>(3).copy_from(&dir);
+    uneven.fixed_rows_mut::<3>(9).copy_from(&(-dir));
+    let stiffness = uneven.dot(&(k * uneven));
+    assert!(
+        stiffness > 1e-2 * DROPPER.ea * l0,
+        "non-uniform mode stiffness {stiffness}"
+    );
+    assert_eq!(cable.mean_axial_force(&compressed), 0.0);
+
     let taut = straight_coordinates(&r_a, &(r_a + 1.001 * l0 * dir), l0);
     assert_eq!(cable.status(&taut), CableStatus::Taut);
-    assert_eq!(cable.taut_mask(&taut), 0b11111);
+    assert!(cable.is_taut(&taut) && !cable.is_taut(&compressed));
+    assert!((cable.mean_axial_force(&taut) - DROPPER.ea * 1e-3).abs() < 1e-6);
     assert!((cable.axial_force(&taut, 0.3) - DROPPER.ea * 1e-3).abs() < 1e-6);
     let (_, k_taut) = cable.internal_force_and_tangent(&taut);
     let axial = stretch.dot(&(k_taut * stretch));
@@ -383,7 +397,6 @@ fn cable_tangent_matches_finite_differences_taut_and_slack() {
             let cable = AncfCable::try_new(DROPPER, l0).unwrap();
             let e = configuration(&mut rng, l0, strain, 1e-4);
             let status = cable.status(&e);
-            assert_ne!(status, CableStatus::Partial, "test point must not straddle");
             let (q, k) = cable.internal_force_and_tangent(&e);
             let k_fd = fd_jacobian(|x| cable.internal_force(x), &e, 1e-7);
             let scale = k_fd.amax().max(DROPPER.ei);
@@ -409,7 +422,13 @@ fn cable_tangent_matches_finite_differences_taut_and_slack() {
                 fd.amax()
             );
             if strain < 0.0 {
-                assert!(q.amax() < 1e-3, "slack cable force {}", q.amax());
+                // A bent slack cable keeps only the forces of its non-uniform stretch.
+                assert_eq!(cable.mean_axial_force(&e), 0.0);
+                assert!(
+                    q.amax() < DROPPER.ea * 1e-3,
+                    "slack cable force {}",
+                    q.amax()
+                );
             }
         }
     }
