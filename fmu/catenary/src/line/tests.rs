@@ -98,3 +98,16 @@ stagger = 0.0
     assert_eq!(line.sections.len(), 2);
     assert_eq!(line.sections[1].at_support(4).unwrap().lift, 0.3);
 }
+
+/// The annotated example of docs/line-format.md parses (kept in sync by this test).
+#[test]
+fn documented_example_parses() {
+    let doc = include_str!("../../../../docs/line-format.md");
+    let start = doc.find("```toml").unwrap() + "```toml".len();
+    let end = start + doc[start..].find("```").unwrap();
+    let line = parse_line(&doc[start..end], "docs/line-format.md").unwrap();
+    assert_eq!(line.spans.len(), 2);
+    assert!(line.sections[0].stitch_wire.is_some());
+    let mesh = crate::mesh::mesh_line(&line).unwrap();
+    assert_eq!(mesh.droppers.len(), 18 + 2);
+}
