@@ -16,7 +16,8 @@ pub struct Overrides {
     /// Pantograph FMUs: the list replaces the scenario's FMUs in order; extra entries add
     /// pantographs spaced [`EXTRA_PANTOGRAPH_SPACING_M`] behind each other; fewer drop the rest.
     pub pantographs: Vec<PathBuf>,
-    /// Speed, km/h; the stop time is scaled so the same distance is covered.
+    /// Speed, km/h. With a new speed, step or pantograph list the stop time is recomputed so
+    /// that the last pantograph reaches the same position as before, in whole steps.
     pub speed_kmh: Option<f64>,
     /// Master.
     pub master: Option<MasterKind>,
@@ -34,6 +35,11 @@ impl Scenario {
     /// # Errors
     /// [`ScenarioError::Invalid`] when the result is inconsistent (e.g. a negative speed).
     pub fn apply(&mut self, overrides: &Overrides) -> Result<(), ScenarioError> {
+        // Position the last pantograph reaches at the stop time; kept when retiming.
+        let lowest_offset =
+            |s: &Scenario| s.pantographs.iter().map(|p| p.offset_m).fold(0.0, f64::min);
+        let reach = self.speed_m_s() * (self.simulation.stop_time_s - self.simulation.start_time_s)
+            + lowest_offset(self);
         if let Some(path) = &overrides.catenary {
             self.catenary.fmu = path.clone();
         }
@@ -52,18 +58,17 @@ impl Scenario {
                 }
             }
         }
-        let sim = &mut self.simulation;
-        let mut duration = sim.stop_time_s - sim.start_time_s;
         if let Some(speed) = overrides.speed_kmh {
-            if speed > 0.0 {
-                duration *= sim.speed_kmh / speed;
-            }
-            sim.speed_kmh = speed;
+            self.simulation.speed_kmh = speed;
         }
+        let duration = (reach - lowest_offset(self)) / self.speed_m_s();
+        let sim = &mut self.simulation;
         if let Some(step) = overrides.step_s {
             sim.step_s = step;
         }
-        let retimed = overrides.speed_kmh.is_some() || overrides.step_s.is_some();
+        let retimed = overrides.speed_kmh.is_some()
+            || overrides.step_s.is_some()
+            || !overrides.pantographs.is_empty();
         if retimed && sim.step_s > 0.0 && duration.is_finite() {
             let steps = (duration / sim.step_s - 1e-9).ceil().max(1.0);
             sim.stop_time_s = sim.start_time_s + steps * sim.step_s;

@@ -135,9 +135,10 @@ fn overrides_replace_fmus_add_pantographs_and_keep_whole_steps() {
     assert_eq!(s.pantographs[1].fmu, Path::new("b.fmu"));
     assert_eq!(s.pantographs[1].offset_m, -200.0);
     assert_eq!(s.simulation.master, MasterKind::Iterative);
-    // 4 s at 320 km/h covers 355.6 m; at 250 km/h that takes 5.12 s = 20480 steps of 0.25 ms
-    assert_eq!(s.step_count(), 20480);
-    assert!((s.simulation.stop_time_s - 5.12).abs() < 1e-12);
+    // 4 s at 320 km/h takes the leading pantograph to 355.6 m; the trailing one, 200 m behind,
+    // gets there at 250 km/h after 8 s = 32000 steps of 0.25 ms
+    assert_eq!(s.step_count(), 32000);
+    assert!((s.simulation.stop_time_s - 8.0).abs() < 1e-9);
     let err = s
         .apply(&Overrides {
             speed_kmh: Some(-3.0),
