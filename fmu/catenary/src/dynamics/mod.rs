@@ -10,7 +10,18 @@
 //! $C = \alpha M + \beta K_0$ with $K_0$ the tangent at the starting state (the static
 //! equilibrium), constant. Newton or modified Newton ([`NewtonMode`]) with the exact residual
 //! evaluated every iteration; the sparse Cholesky factorisation (faer, AMD ordering, symbolic
-//! analysis once) is reused while the active set is unchanged and convergence is fast.
+//! analysis once) is reused across steps and refactorised only when convergence slows (or, with
+//! `refactor_on_active_set_change`, whenever a dropper/contact status changes).
+//!
+//! [`StructureSystem`] is the [`DynamicSystem`] of the global [`crate::assembly::Assembly`]
+//! (gravity, balance weights, ground-spring dampers, point loads moving along the contact wire,
+//! the droppers' taut/slack bits as the active set).
+//!
+//! Rollback: [`DynamicState`] is the whole integrator state (serde). After restoring an older
+//! state call [`Stepper::invalidate_factorization`]; the next steps then agree with the
+//! original run to the Newton tolerance, not bit for bit, because modified Newton's iterates
+//! depend on which factorisation is in use. [`NewtonMode::ModifiedPerStep`] (refactorise at
+//! every step start) makes a step a function of the state alone, hence bit-reproducible.
 //!
 //! ```
 //! use catenary::dynamics::{DynamicState, DynamicsParams, Stepper};

@@ -110,6 +110,7 @@ fn en50318_moving_uplift_with_slack_droppers_stays_regular() {
         "640 steps: {iterations} iterations, {factorizations} factorisations, {changes} active-set changes, up to {most_slack} slack droppers, midspan uplift {:.1} mm",
         uplift_mid * 1e3
     );
+    eprintln!("timers {:?}", stepper.timers());
     assert!(changes > 0 && most_slack > 0, "no dropper went slack");
     // Static midspan elasticity ~0.4 mm/N gives ~68 mm for 170 N; the moving load lifts the
     // span by the same order (dynamic amplification, not a reference value).

@@ -624,3 +624,42 @@ fn nan_force_is_reported_and_the_state_kept() {
     );
     assert_eq!(state.t, t);
 }
+
+#[test]
+fn rollback_is_bit_exact_per_step_and_within_tolerance_with_reuse() {
+    for mode in [NewtonMode::ModifiedPerStep, NewtonMode::Modified] {
+        let mut pendulum = SpringPendulum::new();
+        let mut state = DynamicState::at_rest(0.0, vec![1.05, 0.0, 0.0]);
+        state.v = vec![0.0, 3.0, 0.5];
+        let p = DynamicsParams {
+            newton: mode,
+            ..DynamicsParams::default()
+        };
+        let mut stepper = Stepper::try_new(&mut pendulum, p, &mut state).unwrap();
+        for _ in 0..50 {
+            stepper.step(&mut pendulum, &mut state).unwrap();
+        }
+        let saved = state.clone();
+        for _ in 0..50 {
+            stepper.step(&mut pendulum, &mut state).unwrap();
+        }
+        let first = state.clone();
+        state = saved;
+        stepper.invalidate_factorization();
+        for _ in 0..50 {
+            stepper.step(&mut pendulum, &mut state).unwrap();
+        }
+        let difference = first
+            .q
+            .iter()
+            .zip(&state.q)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max);
+        if mode == NewtonMode::ModifiedPerStep {
+            assert_eq!(format!("{first:?}"), format!("{state:?}"), "replay differs");
+        } else {
+            // Newton tolerance 1e-4 N on a 4e3 N/m bar: ~1e-8 m per step at most.
+            assert!(difference < 1e-6, "replay differs by {difference} m");
+        }
+    }
+}
