@@ -31,4 +31,10 @@ pub const FMUS: &[FmuSpec] = &[
         resources: None,
         documentation: "fmu/pantograph-multibody/documentation",
     },
+    FmuSpec {
+        model_identifier: "Catenary",
+        crate_name: "catenary-fmu",
+        resources: None,
+        documentation: "fmu/catenary/documentation",
+    },
 ];
