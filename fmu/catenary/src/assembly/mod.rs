@@ -147,6 +147,26 @@ impl Assembly {
         Ok(())
     }
 
+    /// The same model with every dropper given a residual compression stiffness
+    /// `ratio`·EA (see [`AncfCable::with_compression_ratio`]): a regularisation for static
+    /// solves in which droppers go slack (their slopes are otherwise nearly free).
+    ///
+    /// # Errors
+    /// [`AssemblyError::Element`] unless `ratio` is in [0, 1].
+    pub fn with_dropper_compression_ratio(&self, ratio: f64) -> Result<Self, AssemblyError> {
+        let mut out = self.clone();
+        for (index, d) in out.droppers.iter_mut().enumerate() {
+            *d = d
+                .with_compression_ratio(ratio)
+                .map_err(|source| AssemblyError::Element {
+                    what: "dropper",
+                    index,
+                    source,
+                })?;
+        }
+        Ok(out)
+    }
+
     /// Dropper kernels (index as [`Mesh::droppers`]).
     pub fn dropper_kernels(&self) -> &[AncfCable] {
         &self.droppers

@@ -13,8 +13,11 @@ pub struct NewtonOptions {
     pub increment_tolerance: f64,
     /// Iterations per load step, default 40.
     pub max_iterations: usize,
-    /// Gravity is applied in this many equal steps, default 1.
+    /// The loads are applied in this many equal steps, default 1.
     pub load_steps: usize,
+    /// Whether gravity is stepped too (true, from a stress-free start) or applied in full
+    /// from the first step (false, from an equilibrium under gravity: only `extra` steps).
+    pub step_gravity: bool,
     /// Largest change of any unknown per iteration (m), default 0.5 m.
     pub max_increment: f64,
 }
@@ -26,6 +29,7 @@ impl Default for NewtonOptions {
             increment_tolerance: 1e-11,
             max_iterations: 40,
             load_steps: 1,
+            step_gravity: true,
             max_increment: 0.5,
         }
     }
@@ -70,7 +74,12 @@ pub fn solve_equilibrium(
     let steps = options.load_steps.max(1);
     let mut last = 0.0;
     for step in 1..=steps {
-        let factor_now = load.gravity_factor * step as f64 / steps as f64;
+        let fraction = step as f64 / steps as f64;
+        let factor_now = if options.step_gravity {
+            load.gravity_factor * fraction
+        } else {
+            load.gravity_factor
+        };
         let mut external = asm.external_force(LoadCase {
             gravity_factor: factor_now,
         });
