@@ -16,6 +16,7 @@ use contactline::report::{RunInfo, write_results};
 use contactline::scenario::overrides::Overrides;
 use contactline::scenario::{MasterKind, Scenario};
 use contactline::stats::band::FilterKind;
+use contactline::study::{Reference, run_study, study_table};
 
 #[derive(Parser)]
 #[command(
@@ -32,8 +33,28 @@ struct Cli {
 enum Command {
     /// Co-simulate a scenario (default: EN 50318 reference case at 320 km/h) and write results.
     Run(RunArgs),
+    /// Co-simulation error study: every master at 0.25, 0.5 and 1 ms against a reference.
+    CosimStudy(StudyArgs),
     /// Form-finding and static analysis of a line.
     Statics(statics_cmd::StaticsArgs),
+}
+
+#[derive(Args)]
+struct StudyArgs {
+    /// Scenario file (TOML); without it the built-in EN 50318 320 km/h scenario.
+    scenario: Option<PathBuf>,
+    /// Catenary FMU replacing the scenario's.
+    #[arg(long, value_name = "FMU")]
+    catenary: Option<PathBuf>,
+    /// Pantograph FMU replacing the scenario's (repeat for more pantographs).
+    #[arg(long = "pantograph", value_name = "FMU")]
+    pantographs: Vec<PathBuf>,
+    /// What the runs are compared with.
+    #[arg(long, value_enum, default_value = "monolithic")]
+    reference: Reference,
+    /// Write the Markdown table to this file as well as to stdout.
+    #[arg(long, value_name = "FILE")]
+    out: Option<PathBuf>,
 }
 
 #[derive(Args)]
@@ -76,6 +97,7 @@ fn main() -> std::process::ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::Run(args) => run(args),
+        Command::CosimStudy(args) => study(args),
         Command::Statics(args) => statics_cmd::run(args),
     };
     match result {
@@ -221,6 +243,37 @@ fn run(args: &RunArgs) -> Result<()> {
             outcome.total_steps,
             dir.display()
         );
+    }
+    Ok(())
+}
+
+fn study(args: &StudyArgs) -> Result<()> {
+    let mut scenario = match &args.scenario {
+        Some(path) => Scenario::from_file(path)?,
+        None => Scenario::builtin_default()?,
+    };
+    scenario.apply(&Overrides {
+        catenary: args.catenary.clone(),
+        pantographs: args.pantographs.clone(),
+        ..Overrides::default()
+    })?;
+    let (reference, rows) = run_study(&scenario, args.reference)?;
+    let reference_name = match args.reference {
+        Reference::Monolithic => "monolithic run".to_string(),
+        Reference::FineIterative => "iterative master at 0.125 ms".to_string(),
+    };
+    let table = format!(
+        "Scenario: {} ({} km/h, section {} m to {} m, filter {:?}; leading pantograph).\n\n{}",
+        scenario.title,
+        scenario.simulation.speed_kmh,
+        scenario.analysis.start_m,
+        scenario.analysis.end_m,
+        scenario.analysis.filter,
+        study_table(&reference_name, &reference, &rows)
+    );
+    print!("{table}");
+    if let Some(path) = &args.out {
+        std::fs::write(path, &table).with_context(|| format!("writing {}", path.display()))?;
     }
     Ok(())
 }

@@ -14,7 +14,7 @@ pub enum MonolithicError {
     #[error(
         "the monolithic reference run needs the catenary crate's dynamic coupling API \
          (`catenary::coupling`: an in-process pantograph trait and a time stepper, issue 4), \
-         which does not exist yet; run the co-simulation without --monolithic"
+         which does not exist yet (co-simulation runs, and `cosim-study --reference fine-iterative`, work without it)"
     )]
     CatenaryCouplingMissing,
 }
