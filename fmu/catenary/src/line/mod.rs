@@ -78,7 +78,9 @@ pub fn builtin_line(name: &str) -> Result<Line, LineError> {
 /// As [`load_line`] / [`builtin_line`].
 pub fn resolve_line(name_or_path: &str) -> Result<Line, LineError> {
     let path = Path::new(name_or_path);
-    if path.is_file() {
+    let looks_like_path = name_or_path.contains(std::path::MAIN_SEPARATOR)
+        || path.extension().is_some_and(|e| e == "toml");
+    if path.is_file() || looks_like_path {
         load_line(path)
     } else {
         builtin_line(name_or_path)

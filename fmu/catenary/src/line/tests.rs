@@ -111,3 +111,14 @@ fn documented_example_parses() {
     let mesh = crate::mesh::mesh_line(&line).unwrap();
     assert_eq!(mesh.droppers.len(), 18 + 2);
 }
+
+#[test]
+fn missing_file_and_unknown_name_are_named() {
+    let err = resolve_line("no/such/line.toml").unwrap_err().to_string();
+    assert!(err.starts_with("no/such/line.toml: cannot read"), "{err}");
+    let err = resolve_line("en50319").unwrap_err().to_string();
+    assert!(
+        err.contains("unknown line `en50319`") && err.contains("en50318"),
+        "{err}"
+    );
+}
