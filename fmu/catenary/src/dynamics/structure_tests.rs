@@ -119,3 +119,77 @@ fn en50318_moving_uplift_with_slack_droppers_stays_regular() {
         "midspan uplift {uplift_mid} m"
     );
 }
+
+/// Energy of an EN 50318 free vibration: the catenary held up by `force` (N) at midspan of
+/// the central span (static solve), released without damping for `steps` steps. Returns
+/// (largest |drift|, most negative drift, largest positive drift) relative to the released
+/// energy, and the most droppers slack at once.
+fn released_uplift_energy(force: f64, steps: usize) -> (f64, f64, f64, usize) {
+    let line = builtin_line("en50318").unwrap();
+    let analysis = crate::analysis::StaticAnalysis::run(&line).unwrap();
+    let assembly = &analysis.assembly;
+    let x_mid = line.supports[analysis.central_span].x + 27.5;
+    let at = assembly.mesh.contact_wire_at(x_mid, &analysis.q).unwrap();
+    let uplift = assembly.point_load(at, nalgebra::Vector3::new(0.0, 0.0, force));
+    let mut lifted = analysis.q.clone();
+    // The lifted start needs no tight balance: what is left over (< 0.05 N) is part of the
+    // released motion.
+    let options = NewtonOptions {
+        residual_tolerance: 0.05,
+        max_iterations: 80,
+        ..NewtonOptions::default()
+    };
+    solve_equilibrium(
+        assembly,
+        &mut lifted,
+        LoadCase::default(),
+        Some(&uplift),
+        options,
+    )
+    .unwrap();
+    let mut system = StructureSystem::try_new(assembly, LoadCase::default(), &lifted).unwrap();
+    let mut state = DynamicState::at_rest(0.0, system.unknowns_of(&lifted));
+    let mut stepper = Stepper::try_new(&mut system, DynamicsParams::default(), &mut state).unwrap();
+    let e0 = system.total_energy(&state);
+    let released = e0 - system.potential_energy(&system.unknowns_of(&analysis.q));
+    let (mut low, mut high, mut most_slack): (f64, f64, usize) = (0.0, 0.0, 0);
+    for _ in 0..steps {
+        stepper.step(&mut system, &mut state).unwrap();
+        most_slack = most_slack.max(system.dropper_taut().iter().filter(|t| !**t).count());
+        let drift = system.total_energy(&state) - e0;
+        low = low.min(drift);
+        high = high.max(drift);
+    }
+    let (low, high) = (low / released, high / released);
+    eprintln!(
+        "{force} N released ({released:.3} J): drift {low:.2e} .. {high:.2e} of it over {steps} steps, up to {most_slack} slack droppers, timers {:?}",
+        stepper.timers()
+    );
+    (low.abs().max(high), low, high, most_slack)
+}
+
+/// Issue 4: an undamped free vibration conserves energy to 1e-4 relative over 1 s. 60 N keeps
+/// every dropper taut (measured drift ~1e-7).
+#[test]
+fn en50318_free_vibration_conserves_energy_over_one_second() {
+    let (drift, _, _, most_slack) = released_uplift_energy(60.0, 2000);
+    assert_eq!(most_slack, 0, "60 N should leave every dropper taut");
+    assert!(drift < 1e-4, "energy drift {drift:e}");
+}
+
+/// Released from 200 N, droppers go slack and taut again. Newmark loses a little energy at
+/// each transition (the tension-only kink falls inside a step; measured -1.3e-3 J and
+/// -3.9e-3 J of 8.5 J in 0.2 s, flat in between) and must never gain any.
+#[test]
+fn en50318_slack_transitions_only_dissipate() {
+    let (_, low, high, most_slack) = released_uplift_energy(200.0, 400);
+    assert!(most_slack > 0, "no dropper went slack");
+    assert!(
+        high < 1e-6,
+        "energy gained: {high:e} of the released energy"
+    );
+    assert!(
+        low > -2e-3,
+        "transition loss {low:e} of the released energy"
+    );
+}
