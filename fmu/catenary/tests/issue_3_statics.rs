@@ -119,11 +119,17 @@ fn en50318_tangent_elasticity_matches_a_nonlinear_solve() {
         catenary::statics::elasticity_nonlinear(&analysis.assembly, &analysis.q, at, 1.0)
             .map_err(|e| e.to_string())
             .unwrap();
+    let large = catenary::statics::elasticity_nonlinear(&analysis.assembly, &analysis.q, at, 200.0)
+        .map_err(|e| e.to_string())
+        .unwrap();
     eprintln!(
-        "midspan elasticity: tangent {:.4}, nonlinear with 1 N {:.4} mm/N",
+        "midspan elasticity: tangent {:.4}, nonlinear with 1 N {:.4}, with 200 N {:.4} mm/N",
         tangent * 1e3,
-        nonlinear * 1e3
+        nonlinear * 1e3,
+        large * 1e3
     );
+    // 200 N lifts the wire ~80 mm: the droppers near the force go slack and the line is softer.
+    assert!(large > 1.02 * tangent && large < 1.5 * tangent);
     assert!((nonlinear / tangent - 1.0).abs() < 1e-3);
 }
 

@@ -37,7 +37,8 @@ pub fn elasticity_tangent(
 }
 
 /// Elasticity (m/N) at `point` from a nonlinear static solve with an upward force `force`
-/// (N) added to equilibrium `q`: (uplift under the force) / `force`.
+/// (N) added to equilibrium `q`: (uplift under the force) / `force`. Droppers near the
+/// force go slack when the uplift exceeds their stretch, so the value grows with `force`.
 ///
 /// # Errors
 /// As [`solve_equilibrium`].
@@ -49,8 +50,12 @@ pub fn elasticity_nonlinear(
 ) -> Result<f64, StaticsError> {
     let extra = asm.point_load(point, Vector3::new(0.0, 0.0, force));
     let mut loaded = q.to_vec();
+    // A dropper that ends exactly at its slack/taut switch makes Newton alternate between
+    // the two tangents with a small residual left: accept 1e-4 of the applied force.
     let options = NewtonOptions {
         max_iterations: 60,
+        residual_tolerance: 1e-4 * (1.0 + force.abs()),
+        step_gravity: false,
         ..Default::default()
     };
     solve_equilibrium(asm, &mut loaded, LoadCase::default(), Some(&extra), options)?;
