@@ -28,6 +28,55 @@ pub(crate) fn multiply(
     }
 }
 
+/// The structurally non-zero entries of a matrix on the pattern, kept apart for fast
+/// products (the consistent mass couples only like coordinates: about a third of the
+/// stiffness pattern).
+pub(crate) struct CompactMatrix {
+    col_ptr: Vec<usize>,
+    row_idx: Vec<usize>,
+    values: Vec<f64>,
+}
+
+impl CompactMatrix {
+    /// The entries of `values` on `pattern` that are not exactly zero.
+    pub(crate) fn from_pattern(
+        pattern: SymbolicSparseColMatRef<'_, usize>,
+        values: &[f64],
+    ) -> Self {
+        let col_ptr_in = pattern.col_ptr();
+        let row_idx_in = pattern.row_idx();
+        let mut col_ptr = Vec::with_capacity(col_ptr_in.len());
+        let mut row_idx = Vec::new();
+        let mut kept = Vec::new();
+        col_ptr.push(0);
+        for j in 0..pattern.ncols() {
+            for k in col_ptr_in[j]..col_ptr_in[j + 1] {
+                if values[k] != 0.0 {
+                    row_idx.push(row_idx_in[k]);
+                    kept.push(values[k]);
+                }
+            }
+            col_ptr.push(row_idx.len());
+        }
+        Self {
+            col_ptr,
+            row_idx,
+            values: kept,
+        }
+    }
+
+    /// $y = A x$.
+    pub(crate) fn multiply(&self, x: &[f64], y: &mut [f64]) {
+        y.fill(0.0);
+        for (j, xj) in x.iter().enumerate() {
+            let range = self.col_ptr[j]..self.col_ptr[j + 1];
+            for (i, a) in self.row_idx[range.clone()].iter().zip(&self.values[range]) {
+                y[*i] += a * xj;
+            }
+        }
+    }
+}
+
 /// Copies and checks a system pattern: square $n\times n$, sorted, diagonal present,
 /// structurally symmetric.
 pub(crate) fn checked_pattern(

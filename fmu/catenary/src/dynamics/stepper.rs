@@ -4,7 +4,7 @@ use faer::sparse::SymbolicSparseColMat;
 
 use super::params::{Coefficients, NewtonMode};
 use super::report::timed;
-use super::sparse::{SparseLlt, checked_pattern, multiply};
+use super::sparse::{CompactMatrix, SparseLlt, checked_pattern, multiply};
 use super::{DynamicState, DynamicSystem, DynamicsParams, StageTimers, StepError, StepReport};
 
 /// Implicit Newmark / generalised-α stepper.
@@ -32,6 +32,8 @@ pub struct Stepper {
     coefficients: Coefficients,
     pattern: SymbolicSparseColMat<usize>,
     mass: Vec<f64>,
+    /// The mass entries that are not zero, for the residual's product.
+    mass_compact: CompactMatrix,
     damping: Vec<f64>,
     tangent: Vec<f64>,
     jacobian: Vec<f64>,
@@ -111,6 +113,7 @@ impl Stepper {
         let mut stepper = Self {
             params,
             coefficients: params.coefficients(),
+            mass_compact: CompactMatrix::from_pattern(pattern.as_ref(), &mass),
             mass,
             damping,
             jacobian: vec![0.0; nnz],
@@ -269,7 +272,8 @@ impl Stepper {
         for i in 0..self.q.len() {
             self.residual[i] = (1.0 - alpha_m) * self.a[i] + alpha_m * self.old_a[i];
         }
-        multiply(pattern, &self.mass, &self.residual, &mut self.mass_times_a);
+        self.mass_compact
+            .multiply(&self.residual, &mut self.mass_times_a);
         if self.has_damping {
             multiply(pattern, &self.damping, &self.v, &mut self.damping_times_v);
         }
