@@ -149,6 +149,22 @@ fn set_if_present(
     }
 }
 
+/// Sets the speed parameter `name` (m/s) if present and declared in m/s or without unit; a
+/// speed in another unit is left alone rather than set wrongly.
+fn set_speed(
+    instance: &mut FmuInstance,
+    name: Option<&str>,
+    speed_m_s: f64,
+) -> Result<(), FmuError> {
+    let in_m_s = name
+        .and_then(|n| instance.description().variable(n))
+        .is_some_and(|v| v.unit.as_deref().is_none_or(|u| u == "m/s"));
+    if in_m_s {
+        set_if_present(instance, name, Value::Real(speed_m_s))?;
+    }
+    Ok(())
+}
+
 fn port(slave: usize, (name, reference): &(String, u32)) -> Port {
     Port {
         slave,
@@ -205,11 +221,7 @@ pub fn run(
     // Instantiate and parameterise (before initialisation mode).
     let speed = scenario.speed_m_s();
     let mut catenary = catenary_fmu.instantiate("catenary", options.echo_fmu_log)?;
-    set_if_present(
-        &mut catenary,
-        catenary_ports.speed.as_deref(),
-        Value::Real(speed),
-    )?;
+    set_speed(&mut catenary, catenary_ports.speed.as_deref(), speed)?;
     set_if_present(
         &mut catenary,
         catenary_ports.pantograph_count.as_deref(),
@@ -228,7 +240,7 @@ pub fn run(
     let mut slaves = vec![catenary];
     for (p, fmu) in scenario.pantographs.iter().zip(&pantograph_fmus) {
         let mut instance = fmu.instantiate(&p.name, options.echo_fmu_log)?;
-        set_if_present(&mut instance, Some("speed"), Value::Real(speed))?;
+        set_speed(&mut instance, Some("speed"), speed)?;
         for (name, value) in &p.parameters {
             instance.set_value(name, value)?;
         }

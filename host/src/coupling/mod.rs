@@ -7,3 +7,6 @@
 pub mod interface;
 pub mod slave;
 pub mod system;
+
+#[cfg(test)]
+mod tests;
