@@ -11,6 +11,7 @@
 //!   --alpha 1/s --beta s  Rayleigh damping (default 0.0125, 1e-4)
 //!   --static-force N      pantograph static uplift F0 (default 169)
 //!   --filter butterworth|brick-wall (default butterworth)
+//!   --line NAME|PATH      line (default the built-in en50318)
 //!   --csv FILE            write t, x, F, wire height, head position
 //!   --from-csv FILE       statistics of a record written by --csv (no simulation)
 //! ```
@@ -24,7 +25,7 @@ use std::io::Write;
 use std::time::Instant;
 
 use catenary::coupling::MonolithicPantograph;
-use catenary::line::builtin_line;
+use catenary::line::resolve_line;
 use catenary::simulation::{CatenarySimulation, PantographPlacement, SimulationConfig};
 use contactline::stats::band::FilterKind;
 use contactline::stats::contact::{ContactStatistics, window_from_positions};
@@ -54,6 +55,7 @@ struct Options {
     filter: FilterKind,
     csv: Option<String>,
     from_csv: Option<String>,
+    line: String,
     section: (f64, f64),
 }
 
@@ -68,6 +70,7 @@ fn parse() -> Options {
         filter: FilterKind::Butterworth,
         csv: None,
         from_csv: None,
+        line: "en50318".into(),
         section: (220.0, 330.0),
     };
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -99,6 +102,7 @@ fn parse() -> Options {
             }
             "--csv" => o.csv = Some(value.clone()),
             "--from-csv" => o.from_csv = Some(value.clone()),
+            "--line" => o.line = value.clone(),
             other => panic!("unknown option {other:?}"),
         }
         i += 2;
@@ -181,7 +185,7 @@ fn main() {
     };
     let mut pantograph = LumpedPantograph::new(parameters);
     let mut config = SimulationConfig::new(
-        builtin_line("en50318").expect("built-in line"),
+        resolve_line(&o.line).unwrap_or_else(|e| panic!("line: {e}")),
         speed,
         vec![PantographPlacement {
             x0: 0.0,
@@ -250,8 +254,8 @@ fn main() {
         o.filter.describe()
     );
     println!(
-        "k_c = {} N/m, pantograph c = {:?} N s/m, F0 = {} N, Rayleigh α = {} 1/s, β = {} s\n",
-        o.contact_stiffness, o.dampings, o.static_force, o.alpha, o.beta
+        "line {}; k_c = {} N/m, pantograph c = {:?} N s/m, F0 = {} N, Rayleigh α = {} 1/s, β = {} s\n",
+        o.line, o.contact_stiffness, o.dampings, o.static_force, o.alpha, o.beta
     );
     print_table(&stats);
     println!(
