@@ -48,7 +48,7 @@
     <Category name="logStatusFatal" description="calls that returned Fatal"/>
     <Category name="logAll" description="all of the above"/>
   </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="0.5" stepSize="0.0005"/>
+  <DefaultExperiment startTime="0" stopTime="0.1" stepSize="0.0005"/>
   <ModelVariables>
     <!-- index 1 -->
     <ScalarVariable name="time" valueReference="0" description="simulation time" causality="independent" variability="continuous">

@@ -51,7 +51,7 @@
     <Category name="logStatusFatal" description="calls that returned Fatal"/>
     <Category name="logAll" description="all of the above"/>
   </LogCategories>
-  <DefaultExperiment startTime="0" stopTime="0.5" stepSize="0.0005"/>
+  <DefaultExperiment startTime="0" stopTime="0.1" stepSize="0.0005"/>
   <ModelVariables>
     <Float64 name="time" valueReference="0" description="simulation time" causality="independent" variability="continuous"/>
     <Float64 name="speed" valueReference="1" description="train speed, below the contact-wire wave speed" causality="parameter" variability="fixed" initial="exact" unit="m/s" displayUnit="km/h" min="0" start="88.88888888888889"/>

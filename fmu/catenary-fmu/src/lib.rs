@@ -400,7 +400,7 @@ impl Model for CatenaryFmu {
     const UNITS: &'static [Unit] = UNITS;
     const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment {
         start_time: 0.0,
-        stop_time: 0.5,
+        stop_time: 0.1,
         step_size: 5e-4,
     };
     type State = CatenaryFmuState;

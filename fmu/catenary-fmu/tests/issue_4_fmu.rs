@@ -1,0 +1,103 @@
+//! Issue 4: the Catenary FMU model behind the FMI glue (the glue itself is tested in `tests/`):
+//! set-up from parameters, outputs at the static start, steps, rollback, and bad input as
+//! errors naming the variable.
+
+use catenary_fmu::{CatenaryFmu, vr};
+use fmi_export::{Model, ModelError};
+
+const P1: u32 = vr::PANTOGRAPH;
+
+fn wire_fmu(speed: f64, offset: f64) -> CatenaryFmu {
+    let mut fmu = CatenaryFmu::instantiate(None).unwrap();
+    fmu.set_string(vr::LINE, "single-wire").unwrap();
+    fmu.set_f64(vr::SPEED, speed).unwrap();
+    fmu.set_f64(P1 + vr::OFFSET, offset).unwrap();
+    fmu.set_f64(P1 + vr::STATIC_FORCE, 120.0).unwrap();
+    fmu
+}
+
+fn invalid_name(e: ModelError) -> String {
+    match e {
+        ModelError::InvalidValue { name, reason } => format!("{name}: {reason}"),
+        other => panic!("expected InvalidValue, got {other:?}"),
+    }
+}
+
+#[test]
+fn starts_at_the_static_force_steps_and_rolls_back() {
+    let mut fmu = wire_fmu(200.0 / 3.6, 10.0);
+    fmu.enter_initialization(0.0).unwrap();
+    fmu.exit_initialization().unwrap();
+    assert!((fmu.get_f64(P1 + vr::CONTACT_FORCE).unwrap() - 120.0).abs() < 1e-9);
+    assert_eq!(fmu.get_f64(P1 + vr::X).unwrap(), 10.0);
+    assert_eq!(fmu.get_i32(vr::SUPPORT_COUNT).unwrap(), 2);
+    assert_eq!(fmu.get_f64(vr::SUPPORT + 2).unwrap(), 60.0); // support[2].x
+    // A communication step of 4 internal steps, the head rising at 1 cm/s.
+    fmu.set_f64(P1 + vr::HEAD_VELOCITY, 0.01).unwrap();
+    let mut t = 0.0;
+    for _ in 0..25 {
+        fmu.do_step(t, 2e-3).unwrap();
+        t += 2e-3;
+    }
+    let x = fmu.get_f64(P1 + vr::X).unwrap();
+    assert!((x - (10.0 + 200.0 / 3.6 * 0.05)).abs() < 1e-9);
+    let saved = fmu.save_state();
+    let step = |fmu: &mut CatenaryFmu| {
+        fmu.do_step(0.05, 2e-3).unwrap();
+        [
+            fmu.get_f64(P1 + vr::CONTACT_FORCE).unwrap(),
+            fmu.get_f64(P1 + vr::WIRE_HEIGHT).unwrap(),
+            fmu.get_f64(vr::SUPPORT + 1).unwrap(),
+        ]
+    };
+    let first = step(&mut fmu);
+    fmu.restore_state(&saved).unwrap();
+    let again = step(&mut fmu);
+    fmu.restore_state(&saved).unwrap();
+    let third = step(&mut fmu);
+    assert_eq!(again, third);
+    for (a, b) in first.iter().zip(&again) {
+        assert!((a - b).abs() <= 1e-4 * a.abs().max(1e-3), "{a} vs {b}");
+    }
+    // Restoring into a fresh instance rebuilds the model from the snapshot's parameters.
+    let mut fresh = CatenaryFmu::instantiate(None).unwrap();
+    fresh.restore_state(&saved).unwrap();
+    assert_eq!(step(&mut fresh), again);
+}
+
+#[test]
+fn bad_parameters_and_inputs_are_errors_naming_the_variable() {
+    let setup = |f: &mut CatenaryFmu| {
+        f.enter_initialization(0.0).unwrap();
+        invalid_name(f.exit_initialization().unwrap_err())
+    };
+    let mut fmu = wire_fmu(50.0, 10.0);
+    fmu.set_string(vr::LINE, "atlantis").unwrap();
+    let e = setup(&mut fmu);
+    assert!(e.starts_with("line:") && e.contains("atlantis"), "{e}");
+
+    let e = setup(&mut wire_fmu(125.0, 10.0));
+    assert!(e.starts_with("speed:") && e.contains("wave speed"), "{e}");
+
+    let e = setup(&mut wire_fmu(50.0, 75.0));
+    assert!(
+        e.starts_with("pantograph[1].offset:") && e.contains("outside"),
+        "{e}"
+    );
+
+    let mut fmu = wire_fmu(50.0, 10.0);
+    fmu.set_i32(vr::PANTOGRAPH_COUNT, 7).unwrap();
+    let e = setup(&mut fmu);
+    assert!(e.starts_with("pantograph_count:"), "{e}");
+
+    let mut fmu = wire_fmu(50.0, 10.0);
+    fmu.enter_initialization(0.0).unwrap();
+    fmu.exit_initialization().unwrap();
+    fmu.set_f64(P1 + vr::HEAD_POSITION, f64::NAN).unwrap();
+    let e = invalid_name(fmu.do_step(0.0, 5e-4).unwrap_err());
+    assert!(e.starts_with("pantograph[1].head_position:"), "{e}");
+    fmu.set_f64(P1 + vr::HEAD_POSITION, 0.0).unwrap();
+    let e = invalid_name(fmu.do_step(0.0, 7e-4).unwrap_err());
+    assert!(e.contains("multiple of time_step"), "{e}");
+    fmu.do_step(0.0, 5e-4).unwrap();
+}
