@@ -95,6 +95,10 @@ pub struct RunOptions {
     pub temp_parent: Option<PathBuf>,
 }
 
+/// Optional pantograph output/calculated parameter: the contact force that holds it at its
+/// initial position, N.
+pub const STATIC_CONTACT_FORCE: &str = "static_contact_force";
+
 fn hint_for(path: &Path) -> String {
     let is_ours = path.components().any(|c| c.as_os_str() == "fmu")
         && path.components().any(|c| c.as_os_str() == "target");
@@ -237,19 +241,36 @@ pub fn run(
     for (name, value) in &scenario.catenary.parameters {
         catenary.set_value(name, value)?;
     }
+    let sim = &scenario.simulation;
     let mut slaves = vec![catenary];
-    for (p, fmu) in scenario.pantographs.iter().zip(&pantograph_fmus) {
+    for (i, (p, fmu)) in scenario
+        .pantographs
+        .iter()
+        .zip(&pantograph_fmus)
+        .enumerate()
+    {
         let mut instance = fmu.instantiate(&p.name, options.echo_fmu_log)?;
         set_speed(&mut instance, Some("speed"), speed)?;
         for (name, value) in &p.parameters {
             instance.set_value(name, value)?;
         }
+        instance.enter_initialization(sim.start_time_s, Some(sim.stop_time_s))?;
+        // Start the catenary in equilibrium under this pantograph's static contact force,
+        // unless the scenario sets it explicitly.
+        let catenary_name = catenary_ports.slots[i].static_force.clone();
+        if let Some(catenary_name) = catenary_name
+            && !scenario.catenary.parameters.contains_key(&catenary_name)
+            && instance
+                .description()
+                .variable(STATIC_CONTACT_FORCE)
+                .is_some()
+        {
+            let force = instance.get_f64_by_name(STATIC_CONTACT_FORCE)?;
+            slaves[0].set_value(&catenary_name, &Value::Real(force))?;
+        }
         slaves.push(instance);
     }
-    let sim = &scenario.simulation;
-    for slave in &mut slaves {
-        slave.enter_initialization(sim.start_time_s, Some(sim.stop_time_s))?;
-    }
+    slaves[0].enter_initialization(sim.start_time_s, Some(sim.stop_time_s))?;
 
     // Connections and probes.
     let mut connections = Vec::new();
@@ -340,6 +361,14 @@ pub fn run(
         support_positions.push(system.slaves[0].get_f64_by_name(name).ok());
     }
     support_positions.resize(support_columns.len(), None);
+    // A catenary with a fixed number of support slots reports x = 0 for unused ones.
+    let supports: Vec<(usize, Option<f64>)> = support_columns
+        .into_iter()
+        .zip(support_positions)
+        .enumerate()
+        .filter(|(j, (_, x))| *j == 0 || *x != Some(0.0))
+        .map(|(_, support)| support)
+        .collect();
 
     let mut series = TimeSeries::with_columns(names);
     let row_width = series.names.len();
@@ -402,7 +431,7 @@ pub fn run(
     Ok(RunOutcome {
         series,
         pantographs,
-        supports: support_columns.into_iter().zip(support_positions).collect(),
+        supports,
         completed_steps,
         total_steps,
         wall_time_s,

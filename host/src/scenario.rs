@@ -141,6 +141,9 @@ pub struct CatenaryNames {
     pub position: String,
     /// Optional parameter: pantograph offset along the track.
     pub offset: String,
+    /// Optional parameter: static contact force the catenary starts in equilibrium under;
+    /// set from the pantograph's `static_contact_force` unless given in `[catenary.parameters]`.
+    pub static_force: String,
     /// Optional parameter: number of pantographs.
     pub pantograph_count: String,
     /// Optional parameter: train speed (m/s).
@@ -160,6 +163,7 @@ impl Default for CatenaryNames {
             wire_height: "pantograph[{i}].wire_height".into(),
             position: "pantograph[{i}].x".into(),
             offset: "pantograph[{i}].offset".into(),
+            static_force: "pantograph[{i}].static_force".into(),
             pantograph_count: "pantograph_count".into(),
             speed: "speed".into(),
             support_uplift: "support[{j}].uplift".into(),

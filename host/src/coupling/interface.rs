@@ -80,6 +80,8 @@ pub struct CatenarySlot {
     pub position: Option<(String, u32)>,
     /// Optional offset parameter name.
     pub offset: Option<String>,
+    /// Optional static-force parameter name (the catenary's initial equilibrium force).
+    pub static_force: Option<String>,
 }
 
 /// Resolved catenary interface.
@@ -251,6 +253,7 @@ pub fn resolve_catenary(
             wire_height: optional_output(md, fmu, name(&names.wire_height))?,
             position: optional_output(md, fmu, name(&names.position))?,
             offset: Some(name(&names.offset)).filter(|n| md.variable(n).is_some()),
+            static_force: Some(name(&names.static_force)).filter(|n| md.variable(n).is_some()),
         });
     }
     let mut support_uplifts = Vec::new();
