@@ -1,0 +1,194 @@
+//! Speed of the dynamics solver on one core: wall time ÷ simulated time, Newton iterations,
+//! factorisations, per-stage times and peak memory for
+//! 1. the oracle wire (60 m, 240 elements) under a 120 N load moving at 300 km/h,
+//! 2. the 10-span EN 50318 line (after form-finding) under a 170 N uplift moving at 320 km/h
+//!    from support 2 (a constant force, no pantograph).
+//!
+//! Run: `taskset -c 0 cargo bench -p catenary --bench dynamics_solver [-- SIMULATED_SECONDS]`
+//! (default 0.25 s on EN 50318; the oracle runs its whole 0.72 s pass).
+//! Environment overrides for comparing levers: `PERF_ABS_TOL` (N), `PERF_REL_TOL`,
+//! `PERF_SLOW_RATIO`, `PERF_NEWTON` (`full`, `per-step`, `modified`), `PERF_TRACE` (a file: uplift under the load
+//! per step, for comparing the accuracy of two runs).
+
+use std::io::Write;
+use std::time::Instant;
+
+use catenary::analysis::StaticAnalysis;
+use catenary::assembly::{Assembly, LoadCase};
+use catenary::dynamics::{
+    DynamicState, DynamicsParams, MovingLoad, NewtonMode, Stepper, StructureSystem,
+};
+use catenary::line::builtin_line;
+use catenary::mesh::mesh_line;
+use nalgebra::Vector3;
+
+fn peak_memory_mib() -> f64 {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("VmHWM:"))
+                .and_then(|l| l.split_whitespace().nth(1)?.parse::<f64>().ok())
+        })
+        .map_or(f64::NAN, |kib| kib / 1024.0)
+}
+
+/// CPU time of this process (s, user + system), from /proc/self/stat: on a shared machine the
+/// wall time also counts the time other processes held the core.
+fn cpu_seconds() -> f64 {
+    std::fs::read_to_string("/proc/self/stat")
+        .ok()
+        .and_then(|s| {
+            let fields: Vec<&str> = s.rsplit_once(')')?.1.split_whitespace().collect();
+            let ticks =
+                fields.get(11)?.parse::<f64>().ok()? + fields.get(12)?.parse::<f64>().ok()?;
+            Some(ticks / 100.0)
+        })
+        .unwrap_or(f64::NAN)
+}
+
+fn params() -> DynamicsParams {
+    let mut p = DynamicsParams::default();
+    let env = |name: &str| std::env::var(name).ok();
+    if let Some(v) = env("PERF_ABS_TOL").and_then(|s| s.parse().ok()) {
+        p.residual_tolerance = v;
+    }
+    if let Some(v) = env("PERF_REL_TOL").and_then(|s| s.parse().ok()) {
+        p.relative_tolerance = v;
+    }
+    if let Some(v) = env("PERF_SLOW_RATIO").and_then(|s| s.parse().ok()) {
+        p.slow_convergence_ratio = v;
+    }
+    match env("PERF_NEWTON").as_deref() {
+        Some("full") => p.newton = NewtonMode::Full,
+        Some("per-step") => p.newton = NewtonMode::ModifiedPerStep,
+        Some("modified") | None => {}
+        Some(other) => panic!("PERF_NEWTON={other}: expected full, per-step or modified"),
+    }
+    p
+}
+
+fn height(system: &mut StructureSystem<'_>, q: &[f64], x: f64) -> f64 {
+    system.configuration_of(q);
+    let point = system
+        .contact_wire_point(x)
+        .expect("point on the contact wire");
+    system.position(point).z
+}
+
+/// Runs `steps` steps; returns (wall s, iterations, factorisations, largest uplift under the
+/// load in m).
+fn run(
+    label: &str,
+    system: &mut StructureSystem<'_>,
+    load: MovingLoad,
+    state: &mut DynamicState,
+    steps: usize,
+) {
+    let p = params();
+    let mut trace = std::env::var("PERF_TRACE")
+        .ok()
+        .map(|f| std::fs::File::create(format!("{f}.{label}")).expect("trace file"));
+    let z0: Vec<f64> = (0..=steps)
+        .map(|k| height(system, &state.q, load.position(k as f64 * p.dt)))
+        .collect();
+    let t = Instant::now();
+    let mut stepper = Stepper::try_new(system, p, state).expect("stepper");
+    let setup = t.elapsed().as_secs_f64();
+    let (mut iterations, mut factorizations) = (0, 0);
+    let mut wall = 0.0;
+    let cpu_start = cpu_seconds();
+    let mut peak: f64 = 0.0;
+    for z_static in &z0[1..] {
+        let t = Instant::now();
+        let report = stepper.step(system, state).expect("step");
+        wall += t.elapsed().as_secs_f64();
+        iterations += report.iterations;
+        factorizations += report.factorizations;
+        let uplift = height(system, &state.q, load.position(state.t)) - z_static;
+        peak = peak.max(uplift);
+        if let Some(f) = trace.as_mut() {
+            writeln!(f, "{:.6} {:.9e}", state.t, uplift).expect("trace");
+        }
+    }
+    let cpu = cpu_seconds() - cpu_start;
+    let simulated = steps as f64 * p.dt;
+    let timers = stepper.timers();
+    let ms = |d: std::time::Duration| d.as_secs_f64() * 1e3 / steps as f64;
+    println!(
+        "{label}: {} unknowns, {steps} steps ({simulated:.3} s simulated) in {wall:.2} s: wall/simulated = {:.2} (CPU/simulated {:.2}, includes the uplift read-out); stepper set-up {setup:.2} s",
+        system.assembly().dof_count(),
+        wall / simulated,
+        cpu / simulated
+    );
+    println!(
+        "  {:.2} Newton iterations and {:.4} factorisations per step; peak uplift under the load {:.3} mm",
+        iterations as f64 / steps as f64,
+        factorizations as f64 / steps as f64,
+        peak * 1e3
+    );
+    println!(
+        "  per step (ms): force {:.3}, residual+assembly {:.3}, factorise {:.3}, solve {:.3}, predict {:.3}, active set+commit {:.3}, total {:.3}",
+        ms(timers.force),
+        ms(timers.assemble),
+        ms(timers.factorize),
+        ms(timers.solve),
+        ms(timers.predict),
+        ms(timers.commit),
+        ms(timers.total())
+    );
+}
+
+fn main() {
+    faer::set_global_parallelism(faer::Par::Seq);
+    let simulated: f64 = std::env::args()
+        .skip(1)
+        .find_map(|a| a.parse().ok())
+        .unwrap_or(0.25);
+    println!("parameters: {:?}", params());
+
+    // 1. Oracle wire: 120 N moving at 300 km/h over the whole 60 m.
+    let line = builtin_line("single-wire").expect("line");
+    let assembly = Assembly::try_new(mesh_line(&line).expect("mesh")).expect("assembly");
+    let configuration = assembly.mesh.reference.clone();
+    let no_gravity = LoadCase {
+        gravity_factor: 0.0,
+    };
+    let mut system = StructureSystem::try_new(&assembly, no_gravity, &configuration).expect("sys");
+    let load = MovingLoad {
+        x0: 0.0,
+        speed: 300.0 / 3.6,
+        force: Vector3::new(0.0, 0.0, 120.0),
+    };
+    system.set_moving_loads(&[load]);
+    let mut state = DynamicState::at_rest(0.0, system.unknowns_of(&configuration));
+    let steps = (54.0 / load.speed / params().dt).round() as usize;
+    run("oracle wire", &mut system, load, &mut state, steps);
+
+    // 2. EN 50318, 10 spans, 170 N uplift at 320 km/h from support 2.
+    let line = builtin_line("en50318").expect("line");
+    let t = Instant::now();
+    let analysis = StaticAnalysis::run(&line).expect("statics");
+    println!(
+        "EN 50318 statics (form-finding) {:.2} s",
+        t.elapsed().as_secs_f64()
+    );
+    let mut system = StructureSystem::try_new(&analysis.assembly, LoadCase::default(), &analysis.q)
+        .expect("system");
+    let load = MovingLoad {
+        x0: line.supports[2].x,
+        speed: 320.0 / 3.6,
+        force: Vector3::new(0.0, 0.0, 170.0),
+    };
+    system.set_moving_loads(&[load]);
+    let mut state = DynamicState::at_rest(0.0, system.unknowns_of(&analysis.q));
+    let steps = (simulated / params().dt).round() as usize;
+    run(
+        "EN 50318 moving 170 N",
+        &mut system,
+        load,
+        &mut state,
+        steps,
+    );
+    println!("peak resident memory {:.0} MiB", peak_memory_mib());
+}
