@@ -178,9 +178,6 @@ fn run(args: &RunArgs) -> Result<()> {
     } else {
         scenario.simulation.master.as_str()
     };
-    if args.monolithic {
-        contactline::monolithic::run(&scenario)?;
-    }
     let bar = progress_bar(scenario.step_count(), args.quiet);
     let started = Instant::now();
     let step_s = scenario.simulation.step_s;
@@ -199,8 +196,12 @@ fn run(args: &RunArgs) -> Result<()> {
         echo_fmu_log: args.fmu_log,
         temp_parent: None,
     };
-    let outcome = cosim::run(&scenario, &options, &mut progress)
-        .with_context(|| format!("setting up the co-simulation of '{}'", scenario.title))?;
+    let outcome = if args.monolithic {
+        contactline::monolithic::run(&scenario, &mut progress)?
+    } else {
+        cosim::run(&scenario, &options, &mut progress)
+            .with_context(|| format!("setting up the co-simulation of '{}'", scenario.title))?
+    };
     bar.finish_and_clear();
     let (results, failure) = match analyse(&scenario, &outcome) {
         Ok(results) => (results, outcome.failure.clone()),

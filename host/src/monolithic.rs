@@ -1,29 +1,264 @@
-//! The monolithic reference run: the catenary model and the pantograph models stepped in one
-//! process without FMI, the yardstick for the co-simulation error (docs/cosimulation.md).
+//! The monolithic reference run: the catenary model (`catenary::simulation`) and the EN 50318
+//! three-mass pantograph model (`pantograph-lumped`) solved together in one process, without
+//! FMI — the yardstick for the co-simulation error (docs/cosimulation.md).
 //!
-//! It needs the catenary crate's dynamic coupling API (design.md: "the monolithic pantograph
-//! trait lives in the consumer (`catenary::coupling`) and the host writes the adapters"),
-//! which issue 4 delivers. Until the catenary crate exports it, [`run`] reports exactly that.
+//! The entry point is [`run`]. It accepts the scenario's catenary parameters `line`,
+//! `contact_stiffness`, `rayleigh_alpha`, `rayleigh_beta`, and for each pantograph the
+//! PantographLumped parameter names (`m1`…`m3`, `k1`…`k3`, `c1`…`c3`, `static_force`,
+//! `aero_coefficient`); anything else is an error, since the FMUs behind the scenario cannot be
+//! replaced in-process. The record has the same columns as a co-simulation; the head velocity
+//! is the pantograph model's own.
 
+use catenary::coupling::{HeadResponse, MonolithicPantograph};
+use catenary::line::resolve_line;
+use catenary::simulation::{CatenarySimulation, PantographPlacement, SimulationConfig};
+use pantograph_lumped::{PantographParameters, ThreeMassPantograph};
+
+use crate::cosim::{PantographColumns, Progress, RunOutcome};
+use crate::fmi::Value;
+use crate::record::TimeSeries;
 use crate::scenario::Scenario;
 
 /// Why the monolithic run cannot be done.
 #[derive(Debug, thiserror::Error)]
 pub enum MonolithicError {
-    /// The catenary crate has no dynamic coupling API yet.
-    #[error(
-        "the monolithic reference run needs the catenary crate's dynamic coupling API \
-         (`catenary::coupling`: an in-process pantograph trait and a time stepper, issue 4), \
-         which does not exist yet (co-simulation runs, and `cosim-study --reference fine-iterative`, work without it)"
-    )]
-    CatenaryCouplingMissing,
+    /// A scenario parameter has no in-process equivalent.
+    #[error("monolithic run: {owner} parameter '{name}' = {value} is not supported in-process")]
+    Parameter {
+        /// "catenary" or the pantograph name.
+        owner: String,
+        /// Parameter name.
+        name: String,
+        /// Its value.
+        value: String,
+    },
+    /// The line, the pantograph parameters or the set-up are invalid.
+    #[error("monolithic run: {0}")]
+    Setup(String),
 }
 
-/// Runs `scenario` monolithically.
+/// The lumped pantograph as a [`MonolithicPantograph`]: the force is held at the step mean
+/// (F_n + F_{n+1})/2, for which the lumped model integrates exactly.
+struct Lumped {
+    model: ThreeMassPantograph,
+    last_force: f64,
+}
+
+impl Lumped {
+    fn head_after(&self, dt: f64, end_force: f64) -> Result<f64, String> {
+        let mut trial = self.model.clone();
+        trial.set_contact_force(0.5 * (self.last_force + end_force));
+        trial.step(dt).map_err(|e| e.to_string())?;
+        Ok(trial.head_position())
+    }
+}
+
+impl MonolithicPantograph for Lumped {
+    fn static_contact_force(&self) -> f64 {
+        self.model.parameters().static_contact_force()
+    }
+    fn step_response(&mut self, dt: f64) -> Result<HeadResponse, String> {
+        let free = self.head_after(dt, 0.0)?;
+        let unit = self.head_after(dt, 1.0)?;
+        Ok(HeadResponse {
+            free_position: free,
+            compliance: free - unit,
+        })
+    }
+    fn advance(&mut self, dt: f64, force: f64) -> Result<(), String> {
+        self.model
+            .set_contact_force(0.5 * (self.last_force + force));
+        self.model.step(dt).map_err(|e| e.to_string())?;
+        self.last_force = force;
+        Ok(())
+    }
+    fn head_position(&self) -> f64 {
+        self.model.head_position()
+    }
+    fn head_velocity(&self) -> f64 {
+        self.model.head_velocity()
+    }
+}
+
+fn number(owner: &str, name: &str, value: &Value) -> Result<f64, MonolithicError> {
+    match value {
+        Value::Real(v) => Ok(*v),
+        Value::Integer(v) => Ok(*v as f64),
+        _ => Err(MonolithicError::Parameter {
+            owner: owner.to_string(),
+            name: name.to_string(),
+            value: value.to_string(),
+        }),
+    }
+}
+
+fn pantograph(scenario: &Scenario, index: usize) -> Result<Lumped, MonolithicError> {
+    let p = &scenario.pantographs[index];
+    let mut parameters = PantographParameters {
+        speed: scenario.speed_m_s(),
+        ..PantographParameters::default()
+    };
+    for (name, value) in &p.parameters {
+        let v = number(&p.name, name, value)?;
+        let slot = match name.as_str() {
+            "m1" | "m2" | "m3" => {
+                &mut parameters.masses[name[1..].parse::<usize>().unwrap_or(1) - 1]
+            }
+            "k1" | "k2" | "k3" => {
+                &mut parameters.stiffnesses[name[1..].parse::<usize>().unwrap_or(1) - 1]
+            }
+            "c1" | "c2" | "c3" => {
+                &mut parameters.dampings[name[1..].parse::<usize>().unwrap_or(1) - 1]
+            }
+            "static_force" => &mut parameters.static_force,
+            "aero_coefficient" => &mut parameters.aero_coefficient,
+            _ => {
+                return Err(MonolithicError::Parameter {
+                    owner: p.name.clone(),
+                    name: name.clone(),
+                    value: value.to_string(),
+                });
+            }
+        };
+        *slot = v;
+    }
+    let model = ThreeMassPantograph::try_new(parameters)
+        .map_err(|e| MonolithicError::Setup(format!("pantograph '{}': {e}", p.name)))?;
+    Ok(Lumped {
+        last_force: parameters.static_contact_force(),
+        model,
+    })
+}
+
+/// Runs `scenario` monolithically; a failing step ends the run early (see
+/// [`RunOutcome::failure`]).
 ///
 /// # Errors
-/// [`MonolithicError::CatenaryCouplingMissing`] until the catenary crate provides the API.
-pub fn run(scenario: &Scenario) -> Result<crate::cosim::RunOutcome, MonolithicError> {
-    let _ = scenario;
-    Err(MonolithicError::CatenaryCouplingMissing)
+/// [`MonolithicError`] for parameters without an in-process equivalent or a failed set-up.
+pub fn run(
+    scenario: &Scenario,
+    progress: &mut dyn Progress,
+) -> Result<RunOutcome, MonolithicError> {
+    let mut pantographs = (0..scenario.pantographs.len())
+        .map(|i| pantograph(scenario, i))
+        .collect::<Result<Vec<_>, _>>()?;
+    let mut line_name = "en50318".to_string();
+    let mut contact_stiffness = None;
+    let mut rayleigh = (None, None);
+    for (name, value) in &scenario.catenary.parameters {
+        match (name.as_str(), value) {
+            ("line", Value::Text(text)) => line_name = text.clone(),
+            ("contact_stiffness", v) => contact_stiffness = Some(number("catenary", name, v)?),
+            ("rayleigh_alpha", v) => rayleigh.0 = Some(number("catenary", name, v)?),
+            ("rayleigh_beta", v) => rayleigh.1 = Some(number("catenary", name, v)?),
+            _ => {
+                return Err(MonolithicError::Parameter {
+                    owner: "catenary".into(),
+                    name: name.clone(),
+                    value: value.to_string(),
+                });
+            }
+        }
+    }
+    let line = resolve_line(&line_name)
+        .map_err(|e| MonolithicError::Setup(format!("line '{line_name}': {e}")))?;
+    let placements = scenario
+        .pantographs
+        .iter()
+        .zip(&pantographs)
+        .map(|(p, model)| PantographPlacement {
+            x0: p.offset_m,
+            static_force: model.static_contact_force(),
+        })
+        .collect();
+    let sim_settings = &scenario.simulation;
+    let mut config = SimulationConfig::new(line, scenario.speed_m_s(), placements);
+    config.dynamics.dt = sim_settings.step_s;
+    if let Some(k) = contact_stiffness {
+        config.contact_stiffness = k;
+    }
+    if let Some(alpha) = rayleigh.0 {
+        config.dynamics.rayleigh.alpha = alpha;
+    }
+    if let Some(beta) = rayleigh.1 {
+        config.dynamics.rayleigh.beta = beta;
+    }
+    let mut sim =
+        CatenarySimulation::try_new(&config).map_err(|e| MonolithicError::Setup(e.to_string()))?;
+    let support_x: Vec<f64> = sim.support_positions().to_vec();
+
+    let mut names = vec!["time_s".to_string()];
+    let mut columns = Vec::new();
+    for p in &scenario.pantographs {
+        let base = names.len();
+        for suffix in [
+            "contact_force_N",
+            "head_position_m",
+            "head_velocity_m_s",
+            "x_m",
+            "wire_height_m",
+        ] {
+            names.push(format!("{}.{suffix}", p.name));
+        }
+        columns.push(PantographColumns {
+            name: p.name.clone(),
+            contact_force: base,
+            head_position: base + 1,
+            position: base + 3,
+            wire_height: Some(base + 4),
+        });
+    }
+    let first_support = names.len();
+    for j in 0..support_x.len() {
+        names.push(format!("support[{}].uplift_m", j + 1));
+    }
+    let mut series = TimeSeries::with_columns(names);
+    let start = sim_settings.start_time_s;
+    let record = |sim: &mut CatenarySimulation,
+                  pantographs: &[Lumped],
+                  time: f64,
+                  series: &mut TimeSeries| {
+        let mut row = vec![time];
+        for (contact, model) in sim.contacts().iter().zip(pantographs) {
+            row.extend([
+                contact.force,
+                model.head_position(),
+                model.head_velocity(),
+                contact.x,
+                contact.wire_height,
+            ]);
+        }
+        row.extend(sim.support_uplifts());
+        series.push(&row);
+    };
+    record(&mut sim, &pantographs, start, &mut series);
+    let total_steps = scenario.step_count();
+    let started = std::time::Instant::now();
+    let mut completed_steps = 0;
+    let mut failure = None;
+    for n in 1..=total_steps {
+        let mut refs: Vec<&mut dyn MonolithicPantograph> = pantographs
+            .iter_mut()
+            .map(|p| p as &mut dyn MonolithicPantograph)
+            .collect();
+        if let Err(e) = sim.step_monolithic(&mut refs) {
+            failure = Some(format!("monolithic step {n} at t = {} s: {e}", sim.time()));
+            break;
+        }
+        let time = start + n as f64 * sim_settings.step_s;
+        record(&mut sim, &pantographs, time, &mut series);
+        completed_steps = n;
+        progress.step(n, total_steps, time);
+    }
+    Ok(RunOutcome {
+        series,
+        pantographs: columns,
+        supports: (0..support_x.len())
+            .map(|j| (first_support + j, Some(support_x[j])))
+            .collect(),
+        completed_steps,
+        total_steps,
+        wall_time_s: started.elapsed().as_secs_f64(),
+        failure,
+    })
 }

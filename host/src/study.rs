@@ -128,8 +128,26 @@ pub fn run_study(
 ) -> Result<(StudyRow, Vec<StudyRow>), StudyError> {
     let reference_row = match reference {
         Reference::Monolithic => {
-            monolithic::run(base)?;
-            unreachable!("monolithic::run returns an error until the catenary coupling API exists")
+            let outcome = monolithic::run(base, &mut |_: usize, _: usize, _: f64| {})?;
+            let (name, step_ms) = ("monolithic", base.simulation.step_s * 1e3);
+            if let Some(failure) = outcome.failure.clone() {
+                return Err(StudyError::Failed {
+                    master: name,
+                    step_ms,
+                    failure,
+                });
+            }
+            let mut results = analyse(base, &outcome).map_err(|source| StudyError::Analysis {
+                master: name,
+                step_ms,
+                source,
+            })?;
+            StudyRow {
+                master: name,
+                step_s: base.simulation.step_s,
+                stats: results.remove(0).stats,
+                wall_time_s: outcome.wall_time_s,
+            }
         }
         Reference::FineIterative => run_one(base, MasterKind::Iterative, FINE_REFERENCE_STEP)?,
     };

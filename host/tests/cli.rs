@@ -99,14 +99,6 @@ fn a_pantograph_fmu_as_catenary_lacks_the_catenary_interface() {
 }
 
 #[test]
-fn monolithic_reference_names_the_missing_api() {
-    let cwd = tempfile::tempdir().unwrap();
-    let (ok, stderr) = contactline(cwd.path(), &["run", "--monolithic", "--quiet"]);
-    assert!(!ok);
-    assert!(stderr.contains("catenary::coupling"), "{stderr}");
-}
-
-#[test]
 fn bad_arguments_and_scenarios_exit_non_zero() {
     let cwd = tempfile::tempdir().unwrap();
     let (ok, stderr) = contactline(cwd.path(), &["run", "--speed=-5"]);
