@@ -1,7 +1,7 @@
 """Interoperability: the same Catenary + PantographLumped system co-simulated by third-party
 hosts agrees with the Rust host `contactline run` (issue 5, item 8).
 
-* fmpy alone (examples/fmpy_cosim.py, FMI 2.0 FMUs) against the host (FMI 3.0 FMUs), both with
+* fmpy alone (examples/fmpy_cosim.py, FMI 2.0 and 3.0 FMUs) against the host (FMI 3.0), both with
   the host's default Gauss-Seidel master: Fm, sigma (0-20, 0-2, 0-5, 5-20 Hz), max and min
   within 0.5 %;
 * Ecos (examples/ecospy_cosim.py, FMI 2.0 and 3.0) and OSP libcosim
@@ -150,10 +150,11 @@ def assert_agree(ours: dict, host: dict, label: str) -> None:
 # --------------------------------------------------------------------------------------------
 
 
-def test_fmpy_alone_matches_the_host_gauss_seidel(host_gauss_seidel):
+@pytest.mark.parametrize("version", [2, 3])
+def test_fmpy_alone_matches_the_host_gauss_seidel(version, host_gauss_seidel):
     settings = fmpy_cosim.Settings(
-        catenary=fmu(2, "Catenary"),
-        pantograph=fmu(2, "PantographLumped"),
+        catenary=fmu(version, "Catenary"),
+        pantograph=fmu(version, "PantographLumped"),
         line=str(SHORT_LINE),
         speed_kmh=SPEED_KMH,
         stop_time=GAUSS_SEIDEL_CASE["stop_time"],
@@ -174,8 +175,8 @@ def test_fmpy_alone_matches_the_host_gauss_seidel(host_gauss_seidel):
         record.support_x,
     )
     simulated = record.time[-1]
-    print(f"fmpy (FMI 2.0): {simulated:.2f} s simulated in {record.wall_time_s:.1f} s")
-    assert_agree(stats, host_gauss_seidel["pantographs"][0], "fmpy Gauss-Seidel (FMI 2.0)")
+    print(f"fmpy (FMI {version}.0): {simulated:.2f} s simulated in {record.wall_time_s:.1f} s")
+    assert_agree(stats, host_gauss_seidel["pantographs"][0], f"fmpy Gauss-Seidel (FMI {version}.0)")
 
 
 # --------------------------------------------------------------------------------------------
