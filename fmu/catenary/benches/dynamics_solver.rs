@@ -16,7 +16,7 @@ use std::time::Instant;
 use catenary::analysis::StaticAnalysis;
 use catenary::assembly::{Assembly, LoadCase};
 use catenary::dynamics::{
-    DynamicState, DynamicsParams, MovingLoad, NewtonMode, Stepper, StructureSystem,
+    DynamicState, DynamicSystem, DynamicsParams, MovingLoad, NewtonMode, Stepper, StructureSystem,
 };
 use catenary::line::builtin_line;
 use catenary::mesh::mesh_line;
@@ -139,6 +139,33 @@ fn run(
     );
 }
 
+/// Fastest of `repeats` calls of `f` (ms): robust against other processes on the core.
+fn fastest_ms(repeats: usize, mut f: impl FnMut()) -> f64 {
+    (0..repeats)
+        .map(|_| {
+            let t = Instant::now();
+            f();
+            t.elapsed().as_secs_f64() * 1e3
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// Cost of one force evaluation without and with the tangent, fastest of several calls.
+fn kernel_costs(label: &str, system: &mut StructureSystem<'_>, state: &DynamicState) {
+    let n = system.dof_count();
+    let nnz = system.pattern().row_idx().len();
+    let (mut force, mut tangent) = (vec![0.0; n], vec![0.0; nnz]);
+    let force_only = fastest_ms(30, || {
+        system.force(state.t, &state.q, &state.v, &mut force, None);
+    });
+    let with_tangent = fastest_ms(10, || {
+        system.force(state.t, &state.q, &state.v, &mut force, Some(&mut tangent));
+    });
+    println!(
+        "  {label} kernels (fastest call): force only {force_only:.3} ms, force + tangent {with_tangent:.3} ms"
+    );
+}
+
 fn main() {
     faer::set_global_parallelism(faer::Par::Seq);
     let simulated: f64 = std::env::args()
@@ -164,6 +191,7 @@ fn main() {
     let mut state = DynamicState::at_rest(0.0, system.unknowns_of(&configuration));
     let steps = (54.0 / load.speed / params().dt).round() as usize;
     run("oracle wire", &mut system, load, &mut state, steps);
+    kernel_costs("oracle wire", &mut system, &state);
 
     // 2. EN 50318, 10 spans, 170 N uplift at 320 km/h from support 2.
     let line = builtin_line("en50318").expect("line");
@@ -190,5 +218,6 @@ fn main() {
         &mut state,
         steps,
     );
+    kernel_costs("EN 50318", &mut system, &state);
     println!("peak resident memory {:.0} MiB", peak_memory_mib());
 }

@@ -169,6 +169,26 @@ struct BendingPoint {
     h_bb: Matrix3<f64>,
 }
 
+/// Energy and gradient $(g_a, g_b)$ of $\tfrac12 EI \kappa^2$ at one point: the force-only
+/// part of [`bending_point`] (same formulas, so forces agree bit for bit), without the
+/// Hessian blocks that modified-Newton iterations on a reused factorisation do not need.
+fn bending_gradient(
+    ei: f64,
+    a: &Vector3<f64>,
+    b: &Vector3<f64>,
+) -> (f64, Vector3<f64>, Vector3<f64>) {
+    let h = a.dot(a);
+    let p = b.dot(b);
+    let c = a.dot(b);
+    let f = h * p - c * c;
+    let w = h.powi(-3);
+    let fa = 2.0 * p * a - 2.0 * c * b;
+    let fb = 2.0 * h * b - 2.0 * c * a;
+    let wa = -6.0 * h.powi(-4) * a;
+    let s = 0.5 * ei;
+    (s * f * w, s * (w * fa + f * wa), s * (w * fb))
+}
+
 fn bending_point(ei: f64, a: &Vector3<f64>, b: &Vector3<f64>) -> BendingPoint {
     let h = a.dot(a);
     let p = b.dot(b);
@@ -218,6 +238,50 @@ fn add_block(m: &mut Matrix12, i: usize, j: usize, block: &Matrix3<f64>) {
 fn add_vec(v: &mut Vector12, i: usize, x: &Vector3<f64>) {
     let mut view = v.fixed_rows_mut::<3>(3 * i);
     view += x;
+}
+
+/// Internal force $Q = \partial U/\partial e$ only: the same operations in the same order as
+/// the force of [`evaluate`] (so the two agree bit for bit), without the energy, the zeroed
+/// 12×12 tangent and the bending Hessian — the element kernel of modified-Newton iterations.
+// `k` indexes the four nodal blocks and the parallel weight arrays at once.
+#[allow(clippy::needless_range_loop)]
+pub(crate) fn internal_force(law: AxialLaw, ei: f64, l0: f64, e: &Vector12) -> Vector12 {
+    let mut force = Vector12::zeros();
+    let ea = law.ea();
+    let mut s1 = [[0.0; 4]; 5];
+    let mut strain = [0.0; 5];
+    let mut t = [Vector3::zeros(); 5];
+    for i in 0..5 {
+        s1[i] = hermite_dx(AXIAL_RULE[i].0, l0);
+        let a = combine(&s1[i], e);
+        let norm = a.norm();
+        strain[i] = norm - 1.0;
+        t[i] = a / norm;
+    }
+    let mean: f64 = (0..5).map(|i| AXIAL_RULE[i].1 * strain[i]).sum();
+    let mean_force = law.force(mean);
+    for i in 0..5 {
+        let weight = AXIAL_RULE[i].1;
+        let n = ea * (strain[i] - mean) + mean_force;
+        for k in 0..4 {
+            add_vec(&mut force, k, &(weight * l0 * s1[i][k] * n * t[i]));
+        }
+    }
+    if ei == 0.0 {
+        return force;
+    }
+    for &(xi, weight) in BENDING_RULE {
+        let s1 = hermite_dx(xi, l0);
+        let s2 = hermite_dxx(xi, l0);
+        let a = combine(&s1, e);
+        let b = combine(&s2, e);
+        let wl = weight * l0;
+        let (_, grad_a, grad_b) = bending_gradient(ei, &a, &b);
+        for k in 0..4 {
+            add_vec(&mut force, k, &(wl * (s1[k] * grad_a + s2[k] * grad_b)));
+        }
+    }
+    force
 }
 
 /// Integrates the axial and bending energies of one element.
@@ -318,8 +382,16 @@ pub(crate) fn evaluate(law: AxialLaw, ei: f64, l0: f64, e: &Vector12, want: Want
         let s2 = hermite_dxx(xi, l0);
         let a = combine(&s1, e);
         let b = combine(&s2, e);
-        let bp = bending_point(ei, &a, &b);
         let wl = weight * l0;
+        if want == Want::Force {
+            let (energy, grad_a, grad_b) = bending_gradient(ei, &a, &b);
+            out.energy += wl * energy;
+            for k in 0..4 {
+                add_vec(&mut out.force, k, &(wl * (s1[k] * grad_a + s2[k] * grad_b)));
+            }
+            continue;
+        }
+        let bp = bending_point(ei, &a, &b);
         out.energy += wl * bp.energy;
         for k in 0..4 {
             add_vec(

@@ -54,7 +54,7 @@ impl AncfBeam {
 
     /// Generalised internal (elastic) force $Q = \partial U / \partial e$ (N, N·m).
     pub fn internal_force(&self, e: &Vector12) -> Vector12 {
-        ancf::evaluate(self.law(), self.section.ei, self.l0, e, Want::Force).force
+        ancf::internal_force(self.law(), self.section.ei, self.l0, e)
     }
 
     /// Internal force and consistent tangent $K = \partial Q / \partial e$ (symmetric).

@@ -93,7 +93,7 @@ impl AncfCable {
 
     /// Generalised internal force $\partial U/\partial e$.
     pub fn internal_force(&self, e: &Vector12) -> Vector12 {
-        ancf::evaluate(self.law(), self.section.ei, self.l0, e, Want::Force).force
+        ancf::internal_force(self.law(), self.section.ei, self.l0, e)
     }
 
     /// Internal force and consistent tangent (the axial part vanishes where slack).
