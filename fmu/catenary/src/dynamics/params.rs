@@ -64,10 +64,14 @@ pub struct DynamicsParams {
     /// ~1e-5 N at x = 1 km (0.25 m elements, EA = 1.44e7 N).
     pub residual_tolerance: f64,
     /// Relative residual tolerance, times the largest of $\|Ma\|_\infty$, $\|f\|_\infty$,
-    /// $\|C v\|_\infty$ (default 1e-10).
+    /// $\|C v\|_\infty$ (default 1e-5); the two tolerances add. On the EN 50318 line under a
+    /// 170 N moving uplift the scale is ~100 N, so ~1e-3 N is accepted: the contact-wire
+    /// height under the load moves by < 0.01 µm against 1e-4 N alone, with 10 % fewer
+    /// iterations (`benches/dynamics_solver.rs`, docs/performance.md "Dynamics solver").
     pub relative_tolerance: f64,
     /// Modified Newton refactorises when the residual falls by less than this factor per
-    /// iteration (default 0.25).
+    /// iteration (default 0.5: on EN 50318 a factorisation costs about three force-only
+    /// iterations, so 0.25 refactorised too eagerly; 0.5 halves the factorisations per step).
     pub slow_convergence_ratio: f64,
     /// Refactorise as soon as the system reports an active-set change (default false: a
     /// dropper going slack or taut is a small change beside $M/(\beta\Delta t^2)$, so the
@@ -91,8 +95,8 @@ impl Default for DynamicsParams {
             newton: NewtonMode::Modified,
             max_iterations: 25,
             residual_tolerance: 1e-4,
-            relative_tolerance: 1e-10,
-            slow_convergence_ratio: 0.25,
+            relative_tolerance: 1e-5,
+            slow_convergence_ratio: 0.5,
             refactor_on_active_set_change: false,
             consistent_initial_acceleration: true,
         }
