@@ -14,5 +14,5 @@ pub fn run_demo(extra: &[String]) -> Result<()> {
     run(cargo()
         .args(["run", "--release", "-p", "contactline", "--", "run"])
         .args(extra))
-    .context("the host `contactline run` failed (its own message is above; the host may not have a working `run` command yet)")
+    .context("the host `contactline run` failed (its own message is above)")
 }
