@@ -5,10 +5,11 @@ use crate::line::builtin_line;
 fn en50318_mesh_has_nodes_at_droppers_and_supports() {
     let line = builtin_line("en50318").unwrap();
     let mesh = mesh_line(&line).unwrap();
-    // 550 m of contact wire in 0.25 m elements.
+    // 550 m of contact wire in elements of at most 0.5 m: per span 9 + 8 x 12 + 9
+    // (4.5 m ends, 5.75 m dropper intervals).
     let cw = &mesh.wires[0];
     assert_eq!(cw.kind, WireKind::Contact);
-    assert_eq!(cw.elements.len(), 2200);
+    assert_eq!(cw.elements.len(), 1140);
     assert_eq!(mesh.droppers.len(), 90);
     assert_eq!(mesh.steady_arms.len(), 9);
     for p in &mesh.contact_points {
@@ -27,7 +28,7 @@ fn en50318_mesh_has_nodes_at_droppers_and_supports() {
             .collect();
         band = band.max(dofs.iter().max().unwrap() - dofs.iter().min().unwrap());
     }
-    // A 1.5 m messenger element spans six 0.25 m contact-wire nodes (~36 unknowns).
+    // A messenger element spans a few contact-wire nodes (~36 unknowns).
     assert!(band < 64, "half-bandwidth {band}");
 }
 
