@@ -16,9 +16,11 @@ use std::time::Instant;
 use catenary::analysis::StaticAnalysis;
 use catenary::assembly::{Assembly, LoadCase};
 use catenary::dynamics::{
-    DynamicState, DynamicSystem, DynamicsParams, MovingLoad, NewtonMode, Stepper, StructureSystem,
+    DynamicState, DynamicSystem, DynamicsParams, LinearSolver, MovingLoad, NewtonMode, Stepper,
+    StructureSystem,
 };
 use catenary::line::builtin_line;
+use catenary::linalg::EnvelopeCholesky;
 use catenary::mesh::mesh_line;
 use nalgebra::Vector3;
 
@@ -58,6 +60,11 @@ fn params() -> DynamicsParams {
     }
     if let Some(v) = env("PERF_SLOW_RATIO").and_then(|s| s.parse().ok()) {
         p.slow_convergence_ratio = v;
+    }
+    match env("PERF_SOLVER").as_deref() {
+        Some("faer") => p.linear_solver = LinearSolver::FaerSparse,
+        Some("envelope") | None => {}
+        Some(other) => panic!("PERF_SOLVER={other}: expected envelope or faer"),
     }
     match env("PERF_NEWTON").as_deref() {
         Some("full") => p.newton = NewtonMode::Full,
@@ -166,6 +173,65 @@ fn kernel_costs(label: &str, system: &mut StructureSystem<'_>, state: &DynamicSt
     );
 }
 
+/// Envelope Cholesky against faer's sparse Cholesky on the iteration matrix
+/// $M/(\beta\Delta t^2) + K$ of `system` at `state`: factorisation and solve, fastest calls.
+fn solver_comparison(label: &str, system: &mut StructureSystem<'_>, state: &DynamicState) {
+    use faer::linalg::solvers::Solve;
+    let n = system.dof_count();
+    let pattern = system.pattern().to_owned().expect("pattern");
+    let nnz = pattern.row_idx().len();
+    let (mut force, mut tangent, mut mass) = (vec![0.0; n], vec![0.0; nnz], vec![0.0; nnz]);
+    system.force(state.t, &state.q, &state.v, &mut force, Some(&mut tangent));
+    system.mass_values(&mut mass);
+    let dt = params().dt;
+    let jacobian: Vec<f64> = mass
+        .iter()
+        .zip(&tangent)
+        .map(|(m, k)| m + 0.25 * dt * dt * k)
+        .collect();
+    let rhs: Vec<f64> = (0..n).map(|i| ((i * 7) % 11) as f64 - 5.0).collect();
+    let mut envelope = EnvelopeCholesky::new(pattern.as_ref());
+    let env_factor = fastest_ms(5, || envelope.factorize(&jacobian).expect("SPD"));
+    let mut x = rhs.clone();
+    let env_solve = fastest_ms(20, || {
+        x.copy_from_slice(&rhs);
+        envelope.solve_in_place(&mut x);
+    });
+    let matrix = faer::sparse::SparseColMat::new(pattern.clone(), jacobian.clone());
+    let symbolic =
+        faer::sparse::linalg::solvers::SymbolicLlt::try_new(pattern.as_ref(), faer::Side::Lower)
+            .expect("symbolic");
+    let mut llt = None;
+    let faer_factor = fastest_ms(5, || {
+        llt = Some(
+            faer::sparse::linalg::solvers::Llt::try_new_with_symbolic(
+                symbolic.clone(),
+                matrix.as_ref(),
+                faer::Side::Lower,
+            )
+            .expect("SPD"),
+        );
+    });
+    let llt = llt.expect("factorised");
+    let mut y = faer::Mat::from_fn(n, 1, |i, _| rhs[i]);
+    let faer_solve = fastest_ms(20, || {
+        for i in 0..n {
+            y[(i, 0)] = rhs[i];
+        }
+        llt.solve_in_place(y.as_mut());
+    });
+    let difference = (0..n)
+        .map(|i| (x[i] - y[(i, 0)]).abs())
+        .fold(0.0, f64::max);
+    let size = (0..n).map(|i| x[i].abs()).fold(0.0, f64::max);
+    println!(
+        "  {label} linear solver (fastest call, ms): envelope (RCM, half-bandwidth {}, {} stored) factorise {env_factor:.3}, solve {env_solve:.3}; faer sparse LLT (AMD) factorise {faer_factor:.3}, solve {faer_solve:.3}; max |x_env - x_faer| / max |x| = {:.1e}",
+        envelope.layout().half_bandwidth(),
+        envelope.layout().len(),
+        difference / size
+    );
+}
+
 fn main() {
     faer::set_global_parallelism(faer::Par::Seq);
     let simulated: f64 = std::env::args()
@@ -219,5 +285,6 @@ fn main() {
         steps,
     );
     kernel_costs("EN 50318", &mut system, &state);
+    solver_comparison("EN 50318", &mut system, &state);
     println!("peak resident memory {:.0} MiB", peak_memory_mib());
 }

@@ -61,7 +61,7 @@ mod structure_tests;
 #[cfg(test)]
 mod tests;
 
-pub use params::{DynamicsParams, NewtonMode, Rayleigh, Scheme};
+pub use params::{DynamicsParams, LinearSolver, NewtonMode, Rayleigh, Scheme};
 pub use report::{StageTimers, StepError, StepReport};
 pub use state::DynamicState;
 pub use stepper::Stepper;

@@ -31,6 +31,18 @@ pub enum NewtonMode {
     Modified,
 }
 
+/// Factorisation of the iteration matrix.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+pub enum LinearSolver {
+    /// Envelope (skyline) Cholesky on a reverse Cuthill–McKee ordering
+    /// ([`crate::linalg::EnvelopeCholesky`]): dense row kernels, fastest on the long, thin
+    /// catenary (default).
+    #[default]
+    Envelope,
+    /// faer's sparse Cholesky (simplicial/supernodal, AMD ordering).
+    FaerSparse,
+}
+
 /// Rayleigh damping $C = \alpha M + \beta K_0$.
 ///
 /// $K_0$ is the tangent $\partial f/\partial q$ at the state the [`super::Stepper`] was
@@ -81,6 +93,10 @@ pub struct DynamicsParams {
     /// Compute the initial acceleration from the equation of motion at creation
     /// (default true); otherwise the given one is kept.
     pub consistent_initial_acceleration: bool,
+    /// Factorisation of the iteration matrix (default [`LinearSolver::Envelope`]); both
+    /// solve the same system, to round-off.
+    #[serde(default)]
+    pub linear_solver: LinearSolver,
 }
 
 impl Default for DynamicsParams {
@@ -99,6 +115,7 @@ impl Default for DynamicsParams {
             slow_convergence_ratio: 0.5,
             refactor_on_active_set_change: false,
             consistent_initial_acceleration: true,
+            linear_solver: LinearSolver::Envelope,
         }
     }
 }

@@ -9,7 +9,8 @@ use faer::sparse::linalg::cholesky::{
 use faer::sparse::{SparseColMatRef, SymbolicSparseColMat, SymbolicSparseColMatRef};
 use faer::{Conj, MatMut, Par, Side};
 
-use super::StepError;
+use super::{LinearSolver, StepError};
+use crate::linalg::{EnvelopeCholesky, EnvelopeLayout};
 
 /// $y = A x$ for $A$ stored with both triangles on `pattern`.
 pub(crate) fn multiply(
@@ -77,6 +78,53 @@ impl CompactMatrix {
     }
 }
 
+/// $Ma$ and $Cv$ of the residual in one pass over the envelope of an RCM ordering (dense
+/// row slices instead of indexed entries; [`EnvelopeLayout::multiply_pair`]).
+pub(crate) struct ResidualProducts {
+    layout: EnvelopeLayout,
+    mass: Vec<f64>,
+    damping: Vec<f64>,
+    scratch: [Vec<f64>; 4],
+}
+
+impl ResidualProducts {
+    /// The envelope copies of `mass` and `damping` (values on `pattern`).
+    pub(crate) fn new(
+        pattern: SymbolicSparseColMatRef<'_, usize>,
+        mass: &[f64],
+        damping: &[f64],
+    ) -> Self {
+        let layout = EnvelopeLayout::new(pattern);
+        let (mut m, mut c) = (vec![0.0; layout.len()], vec![0.0; layout.len()]);
+        layout.gather(mass, &mut m);
+        layout.gather(damping, &mut c);
+        let n = layout.dim();
+        Self {
+            layout,
+            mass: m,
+            damping: c,
+            scratch: std::array::from_fn(|_| vec![0.0; n]),
+        }
+    }
+
+    /// `mass_times_a` = $M a$, `damping_times_v` = $C v$.
+    pub(crate) fn multiply(
+        &mut self,
+        a: &[f64],
+        v: &[f64],
+        mass_times_a: &mut [f64],
+        damping_times_v: &mut [f64],
+    ) {
+        let [wa, wv, za, zv] = &mut self.scratch;
+        self.layout.permute(a, wa);
+        self.layout.permute(v, wv);
+        self.layout
+            .multiply_pair((&self.mass, wa, za), (&self.damping, wv, zv));
+        self.layout.unpermute(za, mass_times_a);
+        self.layout.unpermute(zv, damping_times_v);
+    }
+}
+
 /// Copies and checks a system pattern: square $n\times n$, sorted, diagonal present,
 /// structurally symmetric.
 pub(crate) fn checked_pattern(
@@ -126,14 +174,62 @@ pub(crate) fn checked_pattern(
     ))
 }
 
-/// Sparse $LL^\top$ of a matrix on a fixed pattern.
-pub(crate) struct SparseLlt {
+/// $LL^\top$ of a matrix on a fixed pattern: the envelope kernel on an RCM ordering
+/// ([`EnvelopeCholesky`], default) or faer's sparse Cholesky with AMD ordering.
+pub(crate) enum SparseLlt {
+    Envelope(EnvelopeCholesky),
+    Faer(FaerLlt),
+}
+
+impl SparseLlt {
+    /// Ordering, symbolic analysis and workspace for `solver`.
+    pub(crate) fn try_new(
+        pattern: SymbolicSparseColMatRef<'_, usize>,
+        solver: LinearSolver,
+    ) -> Result<Self, StepError> {
+        Ok(match solver {
+            LinearSolver::Envelope => Self::Envelope(EnvelopeCholesky::new(pattern)),
+            LinearSolver::FaerSparse => Self::Faer(FaerLlt::try_new(pattern)?),
+        })
+    }
+
+    /// Numeric factorisation of `values` on the analysed pattern.
+    pub(crate) fn factorize(
+        &mut self,
+        pattern: SymbolicSparseColMatRef<'_, usize>,
+        values: &[f64],
+        matrix: &'static str,
+        t: f64,
+    ) -> Result<(), StepError> {
+        match self {
+            Self::Envelope(llt) => llt.factorize(values).map_err(|e| {
+                StepError::NotPositiveDefinite {
+                    matrix,
+                    index: e.index,
+                    t,
+                }
+            }),
+            Self::Faer(llt) => llt.factorize(pattern, values, matrix, t),
+        }
+    }
+
+    /// Solves $A x = b$ in place (`rhs` holds $b$ on entry, $x$ on exit).
+    pub(crate) fn solve_in_place(&mut self, rhs: &mut [f64]) {
+        match self {
+            Self::Envelope(llt) => llt.solve_in_place(rhs),
+            Self::Faer(llt) => llt.solve_in_place(rhs),
+        }
+    }
+}
+
+/// faer's sparse $LL^\top$ of a matrix on a fixed pattern.
+pub(crate) struct FaerLlt {
     symbolic: SymbolicCholesky<usize>,
     factor: Vec<f64>,
     workspace: MemBuffer,
 }
 
-impl SparseLlt {
+impl FaerLlt {
     /// Symbolic analysis (AMD ordering) and workspace for factorising and solving.
     pub(crate) fn try_new(pattern: SymbolicSparseColMatRef<'_, usize>) -> Result<Self, StepError> {
         let symbolic = factorize_symbolic_cholesky(

@@ -4,7 +4,7 @@ use faer::sparse::SymbolicSparseColMat;
 
 use super::params::{Coefficients, NewtonMode};
 use super::report::timed;
-use super::sparse::{CompactMatrix, SparseLlt, checked_pattern, multiply};
+use super::sparse::{CompactMatrix, ResidualProducts, SparseLlt, checked_pattern, multiply};
 use super::{DynamicState, DynamicSystem, DynamicsParams, StageTimers, StepError, StepReport};
 
 /// Implicit Newmark / generalised-α stepper.
@@ -35,6 +35,8 @@ pub struct Stepper {
     /// The mass entries that are not zero, for the residual's product.
     mass_compact: CompactMatrix,
     damping: Vec<f64>,
+    /// Mass and damping on the envelope of an RCM ordering: the residual's products.
+    products: ResidualProducts,
     tangent: Vec<f64>,
     jacobian: Vec<f64>,
     llt: SparseLlt,
@@ -109,11 +111,12 @@ impl Stepper {
             .map(|(m, k)| rayleigh.alpha * m + rayleigh.beta * k)
             .collect();
         system.update_active_set(&state.q);
-        let llt = SparseLlt::try_new(pattern.as_ref())?;
+        let llt = SparseLlt::try_new(pattern.as_ref(), params.linear_solver)?;
         let mut stepper = Self {
             params,
             coefficients: params.coefficients(),
             mass_compact: CompactMatrix::from_pattern(pattern.as_ref(), &mass),
+            products: ResidualProducts::new(pattern.as_ref(), &mass, &damping),
             mass,
             damping,
             jacobian: vec![0.0; nnz],
@@ -267,27 +270,30 @@ impl Stepper {
         let Coefficients {
             alpha_m, alpha_f, ..
         } = self.coefficients;
-        let pattern = self.pattern.as_ref();
         // M((1 - alpha_m) a + alpha_m a_n) in one product .
         for i in 0..self.q.len() {
             self.residual[i] = (1.0 - alpha_m) * self.a[i] + alpha_m * self.old_a[i];
         }
-        self.mass_compact
-            .multiply(&self.residual, &mut self.mass_times_a);
         if self.has_damping {
-            multiply(pattern, &self.damping, &self.v, &mut self.damping_times_v);
+            self.products.multiply(
+                &self.residual,
+                &self.v,
+                &mut self.mass_times_a,
+                &mut self.damping_times_v,
+            );
+        } else {
+            self.mass_compact
+                .multiply(&self.residual, &mut self.mass_times_a);
         }
         let mut norm: f64 = 0.0;
         let mut scale: f64 = 0.0;
         for i in 0..self.q.len() {
-            let new_level = self.damping_times_v[i] + self.force[i];
-            let r = self.mass_times_a[i] + (1.0 - alpha_f) * new_level + alpha_f * state.force[i];
+            let (ma, f, cv) = (self.mass_times_a[i], self.force[i], self.damping_times_v[i]);
+            let r = ma + (1.0 - alpha_f) * (cv + f) + alpha_f * state.force[i];
             self.residual[i] = r;
             norm = norm.max(r.abs());
-            scale = scale
-                .max(self.mass_times_a[i].abs())
-                .max(self.force[i].abs())
-                .max(self.damping_times_v[i].abs());
+            // One dependent max per entry (the three magnitudes first): not latency-bound.
+            scale = scale.max(ma.abs().max(f.abs()).max(cv.abs()));
         }
         let tolerance = self.params.residual_tolerance + self.params.relative_tolerance * scale;
         (norm, tolerance)

@@ -1,11 +1,14 @@
 //! Linear algebra of the global system: sparse symmetric factorisation with the symbolic
 //! analysis done once ([`SparseFactor`]), and the dense generalised symmetric eigenproblem
-//! ([`generalized_eigen`]) for eigenfrequencies.
+//! ([`generalized_eigen`]) for eigenfrequencies, and the envelope Cholesky of the dynamics
+//! ([`EnvelopeCholesky`], reverse Cuthill–McKee ordering).
 
 mod eigen;
+mod envelope;
 mod factor;
 
 pub use eigen::{Eigen, generalized_eigen};
+pub use envelope::{EnvelopeCholesky, EnvelopeLayout, NotPositiveDefinite};
 pub use factor::{Factorization, SparseFactor};
 
 /// A linear-algebra step failed.

@@ -1,0 +1,456 @@
+//! Envelope (skyline) Cholesky $A = LL^\top$ of a sparse symmetric matrix on a
+//! reverse Cuthill–McKee ordering.
+//!
+//! The catenary is a long, thin structure: ordered by RCM its unknowns couple only within a
+//! narrow window, so the lower envelope (row $i$ from its first non-zero column to the
+//! diagonal) is short and holds all the fill of the factor. Rows are stored contiguously,
+//! so factorisation, triangular solves and the symmetric product are dense dot products and
+//! AXPYs on slices, with no index indirection: on the EN 50318 line faster than a general
+//! sparse factor. The layout ([`EnvelopeLayout`]) is computed once per pattern.
+
+use faer::sparse::SymbolicSparseColMatRef;
+
+/// Marks a compressed-column entry of the strict upper triangle (not stored).
+const UPPER: usize = usize::MAX;
+
+/// Ordering and row layout of the lower envelope of a symmetric pattern.
+#[derive(Debug, Clone)]
+pub struct EnvelopeLayout {
+    /// `order[new] = old`.
+    order: Vec<usize>,
+    /// First stored column of each (reordered) row.
+    first: Vec<usize>,
+    /// Row `i` occupies `start[i]..start[i + 1]`, its diagonal last.
+    start: Vec<usize>,
+    /// Envelope slot of every compressed-column entry of the pattern (`UPPER` for the
+    /// entries above the diagonal of the reordered matrix).
+    slot_of_entry: Vec<usize>,
+}
+
+impl EnvelopeLayout {
+    /// The RCM ordering and envelope of a square, structurally symmetric `pattern` (rows of
+    /// every column sorted, no gaps).
+    pub fn new(pattern: SymbolicSparseColMatRef<'_, usize>) -> Self {
+        let n = pattern.ncols();
+        let col_ptr = pattern.col_ptr();
+        let row_idx = pattern.row_idx();
+        let order = reverse_cuthill_mckee(n, col_ptr, row_idx);
+        let mut position = vec![0; n];
+        for (new, &old) in order.iter().enumerate() {
+            position[old] = new;
+        }
+        let mut first: Vec<usize> = (0..n).collect();
+        for j in 0..n {
+            for &i in &row_idx[col_ptr[j]..col_ptr[j + 1]] {
+                let (r, c) = (position[i], position[j]);
+                let (r, c) = if r >= c { (r, c) } else { (c, r) };
+                first[r] = first[r].min(c);
+            }
+        }
+        let mut start = Vec::with_capacity(n + 1);
+        start.push(0);
+        for i in 0..n {
+            start.push(start[i] + i - first[i] + 1);
+        }
+        let mut slot_of_entry = Vec::with_capacity(row_idx.len());
+        for j in 0..n {
+            for &i in &row_idx[col_ptr[j]..col_ptr[j + 1]] {
+                let (r, c) = (position[i], position[j]);
+                slot_of_entry.push(if r >= c {
+                    start[r] + c - first[r]
+                } else {
+                    UPPER
+                });
+            }
+        }
+        Self {
+            order,
+            first,
+            start,
+            slot_of_entry,
+        }
+    }
+
+    /// Number of rows.
+    pub fn dim(&self) -> usize {
+        self.order.len()
+    }
+
+    /// Stored entries (lower triangle with fill, diagonal included).
+    pub fn len(&self) -> usize {
+        self.start[self.dim()]
+    }
+
+    /// Whether the matrix is empty.
+    pub fn is_empty(&self) -> bool {
+        self.dim() == 0
+    }
+
+    /// Largest distance of a stored entry from the diagonal (the half-bandwidth).
+    pub fn half_bandwidth(&self) -> usize {
+        (0..self.dim())
+            .map(|i| i - self.first[i])
+            .max()
+            .unwrap_or(0)
+    }
+
+    /// Envelope values of a matrix given on the pattern (compressed-column `values`, both
+    /// triangles; the upper one is ignored).
+    pub fn gather(&self, values: &[f64], out: &mut [f64]) {
+        out.fill(0.0);
+        for (&slot, &v) in self.slot_of_entry.iter().zip(values) {
+            if slot != UPPER {
+                out[slot] += v;
+            }
+        }
+    }
+
+    fn row<'v>(&self, values: &'v [f64], i: usize) -> &'v [f64] {
+        &values[self.start[i]..self.start[i + 1]]
+    }
+
+    /// Reorders `x` (original numbering) into `w`.
+    pub fn permute(&self, x: &[f64], w: &mut [f64]) {
+        for (w, &old) in w.iter_mut().zip(&self.order) {
+            *w = x[old];
+        }
+    }
+
+    /// Writes `w` (envelope numbering) back into `x`.
+    pub fn unpermute(&self, w: &[f64], x: &mut [f64]) {
+        for (w, &old) in w.iter().zip(&self.order) {
+            x[old] = *w;
+        }
+    }
+
+    /// $z_1 = A_1 w_1$, $z_2 = A_2 w_2$ in one pass for two symmetric matrices stored on
+    /// this envelope (all vectors in envelope numbering).
+    pub fn multiply_pair(
+        &self,
+        (a1, w1, z1): (&[f64], &[f64], &mut [f64]),
+        (a2, w2, z2): (&[f64], &[f64], &mut [f64]),
+    ) {
+        z1.fill(0.0);
+        z2.fill(0.0);
+        for i in 0..self.dim() {
+            let f = self.first[i];
+            let (r1, r2) = (self.row(a1, i), self.row(a2, i));
+            let m = r1.len() - 1;
+            let (x1, x2) = (w1[i], w2[i]);
+            // One pass over the row: the row times w (lower part of row i) and the row
+            // scaled by x_i into z (its transpose, the upper part of column i).
+            let (r1, r2) = (&r1[..m], &r2[..m]);
+            let (u1, u2) = (&w1[f..i], &w2[f..i]);
+            let (s1, s2) = {
+                let (y1, y2) = (&mut z1[f..i], &mut z2[f..i]);
+                let (mut s1, mut s2) = (0.0, 0.0);
+                for k in 0..m {
+                    s1 += r1[k] * u1[k];
+                    s2 += r2[k] * u2[k];
+                    y1[k] += x1 * r1[k];
+                    y2[k] += x2 * r2[k];
+                }
+                (s1, s2)
+            };
+            z1[i] += s1 + self.row(a1, i)[m] * x1;
+            z2[i] += s2 + self.row(a2, i)[m] * x2;
+        }
+    }
+}
+
+/// Envelope Cholesky factor (numeric values on an [`EnvelopeLayout`]).
+#[derive(Debug, Clone)]
+pub struct EnvelopeCholesky {
+    layout: EnvelopeLayout,
+    factor: Vec<f64>,
+    inverse_diagonal: Vec<f64>,
+    work: Vec<f64>,
+}
+
+/// A pivot was not positive: the matrix is not positive definite.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, thiserror::Error)]
+#[error("non-positive pivot at unknown {index}")]
+pub struct NotPositiveDefinite {
+    /// The unknown (original numbering) whose pivot failed.
+    pub index: usize,
+}
+
+impl EnvelopeCholesky {
+    /// Layout for `pattern` and storage for its factor (no numeric factorisation yet).
+    pub fn new(pattern: SymbolicSparseColMatRef<'_, usize>) -> Self {
+        let layout = EnvelopeLayout::new(pattern);
+        Self {
+            factor: vec![0.0; layout.len()],
+            inverse_diagonal: vec![0.0; layout.dim()],
+            work: vec![0.0; layout.dim()],
+            layout,
+        }
+    }
+
+    /// The layout.
+    pub fn layout(&self) -> &EnvelopeLayout {
+        &self.layout
+    }
+
+    /// Factorises the matrix of compressed-column `values` on the pattern.
+    ///
+    /// # Errors
+    /// [`NotPositiveDefinite`] at the first non-positive pivot.
+    pub fn factorize(&mut self, values: &[f64]) -> Result<(), NotPositiveDefinite> {
+        self.layout.gather(values, &mut self.factor);
+        self.factorize_gathered()
+    }
+
+    /// Factorises the matrix whose envelope values are already in the factor storage.
+    fn factorize_gathered(&mut self) -> Result<(), NotPositiveDefinite> {
+        let layout = &self.layout;
+        for i in 0..layout.dim() {
+            let fi = layout.first[i];
+            let (done, rest) = self.factor.split_at_mut(layout.start[i]);
+            let row_i = &mut rest[..i - fi + 1];
+            for j in fi..i {
+                let fj = layout.first[j];
+                let k0 = fi.max(fj);
+                let row_j = &done[layout.start[j]..layout.start[j + 1]];
+                let s = dot(&row_i[k0 - fi..j - fi], &row_j[k0 - fj..j - fj]);
+                row_i[j - fi] = (row_i[j - fi] - s) * self.inverse_diagonal[j];
+            }
+            let m = i - fi;
+            let pivot = row_i[m] - dot(&row_i[..m], &row_i[..m]);
+            if !(pivot > 0.0 && pivot.is_finite()) {
+                return Err(NotPositiveDefinite {
+                    index: layout.order[i],
+                });
+            }
+            let d = pivot.sqrt();
+            row_i[m] = d;
+            self.inverse_diagonal[i] = 1.0 / d;
+        }
+        Ok(())
+    }
+
+    /// Solves $A x = b$ in place (`rhs` holds $b$ on entry, $x$ on exit; original numbering).
+    pub fn solve_in_place(&mut self, rhs: &mut [f64]) {
+        let layout = &self.layout;
+        let w = &mut self.work;
+        layout.permute(rhs, w);
+        for i in 0..layout.dim() {
+            let fi = layout.first[i];
+            let row = layout.row(&self.factor, i);
+            let m = row.len() - 1;
+            w[i] = (w[i] - dot(&row[..m], &w[fi..i])) * self.inverse_diagonal[i];
+        }
+        for i in (0..layout.dim()).rev() {
+            let fi = layout.first[i];
+            let row = layout.row(&self.factor, i);
+            let m = row.len() - 1;
+            let x = w[i] * self.inverse_diagonal[i];
+            w[i] = x;
+            axpy(-x, &row[..m], &mut w[fi..i]);
+        }
+        layout.unpermute(w, rhs);
+    }
+}
+
+/// $\sum a_k b_k$ with four partial sums (vectorisable).
+#[inline]
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len().min(b.len());
+    let (a, b) = (&a[..n], &b[..n]);
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let tail: f64 = ca
+        .remainder()
+        .iter()
+        .zip(cb.remainder())
+        .map(|(x, y)| x * y)
+        .sum();
+    let mut s = [0.0; 4];
+    for (x, y) in ca.zip(cb) {
+        s[0] += x[0] * y[0];
+        s[1] += x[1] * y[1];
+        s[2] += x[2] * y[2];
+        s[3] += x[3] * y[3];
+    }
+    (s[0] + s[2]) + (s[1] + s[3]) + tail
+}
+
+/// $y \mathrel{+}= \alpha x$.
+#[inline]
+fn axpy(alpha: f64, x: &[f64], y: &mut [f64]) {
+    for (y, x) in y.iter_mut().zip(x) {
+        *y += alpha * x;
+    }
+}
+
+/// Reverse Cuthill–McKee ordering of the graph of a symmetric pattern (`order[new] = old`),
+/// component by component, each started from a pseudo-peripheral vertex (George–Liu).
+fn reverse_cuthill_mckee(n: usize, col_ptr: &[usize], row_idx: &[usize]) -> Vec<usize> {
+    let neighbours = |j: usize| {
+        row_idx[col_ptr[j]..col_ptr[j + 1]]
+            .iter()
+            .copied()
+            .filter(move |&i| i != j)
+    };
+    let degree: Vec<usize> = (0..n).map(|j| neighbours(j).count()).collect();
+    let mut level = vec![usize::MAX; n];
+    let mut order = Vec::with_capacity(n);
+    let mut visited = vec![false; n];
+    let mut queue = Vec::with_capacity(n);
+    // Breadth-first levels from `root` inside its component: (last level, eccentricity).
+    let bfs_levels = |root: usize, level: &mut Vec<usize>, touched: &mut Vec<usize>| {
+        for &t in touched.iter() {
+            level[t] = usize::MAX;
+        }
+        touched.clear();
+        level[root] = 0;
+        touched.push(root);
+        let mut head = 0;
+        while head < touched.len() {
+            let j = touched[head];
+            head += 1;
+            for i in neighbours(j) {
+                if level[i] == usize::MAX {
+                    level[i] = level[j] + 1;
+                    touched.push(i);
+                }
+            }
+        }
+        let depth = level[*touched.last().expect("root")];
+        let last: Vec<usize> = touched
+            .iter()
+            .copied()
+            .filter(|&t| level[t] == depth)
+            .collect();
+        (last, depth)
+    };
+    let mut touched = Vec::new();
+    for seed in 0..n {
+        if visited[seed] {
+            continue;
+        }
+        // Pseudo-peripheral root: move to a minimum-degree vertex of the last level while
+        // the eccentricity grows.
+        let mut root = seed;
+        let (mut last, mut depth) = bfs_levels(root, &mut level, &mut touched);
+        for _ in 0..8 {
+            let candidate = *last
+                .iter()
+                .min_by_key(|&&v| degree[v])
+                .expect("non-empty level");
+            let (next_last, next_depth) = bfs_levels(candidate, &mut level, &mut touched);
+            if next_depth <= depth {
+                break;
+            }
+            root = candidate;
+            last = next_last;
+            depth = next_depth;
+        }
+        // Cuthill–McKee from the root: neighbours by increasing degree.
+        queue.clear();
+        queue.push(root);
+        visited[root] = true;
+        let mut head = 0;
+        let mut fresh = Vec::new();
+        while head < queue.len() {
+            let j = queue[head];
+            head += 1;
+            fresh.clear();
+            fresh.extend(neighbours(j).filter(|&i| !visited[i]));
+            fresh.sort_by_key(|&i| (degree[i], i));
+            for &i in &fresh {
+                visited[i] = true;
+                queue.push(i);
+            }
+        }
+        order.extend(queue.iter().rev());
+    }
+    order
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use faer::sparse::{SparseColMat, Triplet};
+
+    fn product(a: &SparseColMat<usize, f64>, x: &[f64], y: &mut [f64]) {
+        y.fill(0.0);
+        for (j, xj) in x.iter().enumerate() {
+            for (i, v) in a.symbolic().row_idx_of_col(j).zip(a.val_of_col(j)) {
+                y[i] += v * xj;
+            }
+        }
+    }
+
+    /// A random-looking SPD matrix with a band structure scrambled by a permutation.
+    fn scrambled_band(n: usize, band: usize) -> SparseColMat<usize, f64> {
+        let scramble = |i: usize| (i * 7919) % n;
+        let mut triplets = Vec::new();
+        for i in 0..n {
+            let mut off_sum = 0.0;
+            for j in i.saturating_sub(band)..i {
+                let v = -(((i * 31 + j * 17) % 13) as f64 + 1.0) / 13.0;
+                off_sum += v.abs();
+                triplets.push(Triplet::new(scramble(i), scramble(j), v));
+                triplets.push(Triplet::new(scramble(j), scramble(i), v));
+            }
+            triplets.push(Triplet::new(scramble(i), scramble(i), 2.0 * band as f64 + off_sum));
+        }
+        SparseColMat::try_new_from_triplets(n, n, &triplets).unwrap()
+    }
+
+    #[test]
+    fn rcm_recovers_a_scrambled_band_and_the_factor_solves() {
+        let (n, band) = (211, 5);
+        let a = scrambled_band(n, band);
+        let mut llt = EnvelopeCholesky::new(a.symbolic());
+        assert!(
+            llt.layout().half_bandwidth() <= 2 * band,
+            "half-bandwidth {}",
+            llt.layout().half_bandwidth()
+        );
+        llt.factorize(a.val()).unwrap();
+        let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).sin()).collect();
+        let mut b = vec![0.0; n];
+        product(&a, &x, &mut b);
+        llt.solve_in_place(&mut b);
+        let error = b.iter().zip(&x).map(|(u, v)| (u - v).abs()).fold(0.0, f64::max);
+        assert!(error < 1e-12, "solve error {error}");
+    }
+
+    #[test]
+    fn envelope_product_matches_the_pattern_product() {
+        let n = 97;
+        let a = scrambled_band(n, 4);
+        let layout = EnvelopeLayout::new(a.symbolic());
+        let mut env = vec![0.0; layout.len()];
+        layout.gather(a.val(), &mut env);
+        let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.11).cos()).collect();
+        let mut expected = vec![0.0; n];
+        product(&a, &x, &mut expected);
+        let mut w = vec![0.0; n];
+        layout.permute(&x, &mut w);
+        let (mut z1, mut z2) = (vec![0.0; n], vec![0.0; n]);
+        layout.multiply_pair((&env, &w, &mut z1), (&env, &w, &mut z2));
+        let mut y = vec![0.0; n];
+        layout.unpermute(&z1, &mut y);
+        for (u, v) in y.iter().zip(&expected) {
+            assert!((u - v).abs() < 1e-12 * v.abs().max(1.0));
+        }
+        assert_eq!(z1, z2);
+    }
+
+    #[test]
+    fn an_indefinite_matrix_is_rejected_with_its_unknown() {
+        let mut a = scrambled_band(20, 2);
+        let diagonal = a
+            .symbolic()
+            .row_idx_of_col(3)
+            .position(|r| r == 3)
+            .unwrap()
+            + a.symbolic().col_ptr()[3];
+        a.val_mut()[diagonal] = -1.0;
+        let mut llt = EnvelopeCholesky::new(a.symbolic());
+        let error = llt.factorize(a.val()).unwrap_err();
+        assert_eq!(error.index, 3);
+    }
+}
