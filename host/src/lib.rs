@@ -15,5 +15,8 @@ pub mod monolithic;
 pub mod record;
 pub mod report;
 pub mod scenario;
-pub mod stats;
 pub mod study;
+
+/// Filters, EN 50318 statistics and EN 50367 verdicts (crate `contactline-stats`, shared with
+/// the catenary tests).
+pub use contactline_stats as stats;

@@ -2,11 +2,11 @@
 //! three-mass pantograph in one Newton iteration), statistics over the central analysis
 //! section (220–330 m) against seed Table 2. Heavy: ~8 000 steps on 20 582 unknowns
 //! (minutes in release). The published table is docs/validation.md, produced by
-//! `cargo run --release -p contactline --example validate_en50318`, which uses the host's
-//! statistics; the catenary crate may not depend on the host, so this test carries its own
-//! copy of the same filter (zero-phase 4th-order Butterworth, odd-extension edges, band
-//! f1–f2 = high-pass then low-pass) and checks it against the host's numbers of the
-//! baseline run (docs/validation.md) when `CATENARY_EN50318_RECORD` names a saved record.
+//! `cargo run --release -p contactline --example validate_en50318`; this test uses the same
+//! statistics code (crate `contactline-stats`, a dev-dependency: the catenary crate may not
+//! depend on the host; zero-phase 4th-order Butterworth, odd-extension edges, band f1–f2 =
+//! high-pass then low-pass). With `CATENARY_EN50318_RECORD` naming a saved record it checks
+//! that record instead of simulating.
 //!
 //! Asserted with the tolerances: σ(0–20 Hz), Fmax within 5 %; σ(0–5), σ(5–20) within
 //! 10 %; no contact loss. Known misses (docs/validation.md explains each): Fm −3.9 % (the roof
@@ -20,93 +20,22 @@ mod lumped_adapter;
 use catenary::coupling::MonolithicPantograph;
 use catenary::line::builtin_line;
 use catenary::simulation::{CatenarySimulation, PantographPlacement, SimulationConfig};
+use contactline_stats::band::FilterKind;
+use contactline_stats::contact::{ContactStatistics, window_from_positions};
 use lumped_adapter::LumpedPantograph;
 use pantograph_lumped::PantographParameters;
 
-/// One zero-phase pass pair of a 4th-order Butterworth (two biquads, pre-warped corner).
-fn butterworth(signal: &[f64], corner_hz: f64, rate_hz: f64, high_pass: bool) -> Vec<f64> {
-    let k = (std::f64::consts::PI * corner_hz / rate_hz).tan();
-    let sections: Vec<([f64; 3], [f64; 2])> = (0..2)
-        .map(|i| {
-            let inv_q = 2.0 * (std::f64::consts::PI * (2 * i + 1) as f64 / 8.0).sin();
-            let norm = 1.0 / (1.0 + k * inv_q + k * k);
-            let a = [2.0 * (k * k - 1.0) * norm, (1.0 - k * inv_q + k * k) * norm];
-            let b = if high_pass {
-                [norm, -2.0 * norm, norm]
-            } else {
-                [k * k * norm, 2.0 * k * k * norm, k * k * norm]
-            };
-            (b, a)
-        })
-        .collect();
-    let run = |x: &mut [f64]| {
-        for (b, a) in &sections {
-            // Steady state for a constant input x[0].
-            let y0 = (b[0] + b[1] + b[2]) / (1.0 + a[0] + a[1]) * x[0];
-            let mut z2 = b[2] * x[0] - a[1] * y0;
-            let mut z1 = b[1] * x[0] - a[0] * y0 + z2;
-            for v in x.iter_mut() {
-                let u = *v;
-                let y = b[0] * u + z1;
-                z1 = b[1] * u - a[0] * y + z2;
-                z2 = b[2] * u - a[1] * y;
-                *v = y;
-            }
-        }
-    };
-    let n = signal.len();
-    let pad = 9usize
-        .max((3.0 * rate_hz / corner_hz).ceil() as usize)
-        .min(n - 1);
-    let (first, last) = (signal[0], signal[n - 1]);
-    let mut ext: Vec<f64> = (1..=pad).rev().map(|i| 2.0 * first - signal[i]).collect();
-    ext.extend_from_slice(signal);
-    ext.extend((1..=pad).map(|i| 2.0 * last - signal[n - 1 - i]));
-    run(&mut ext);
-    ext.reverse();
-    run(&mut ext);
-    ext.reverse();
-    ext[pad..pad + n].to_vec()
-}
-
-fn mean_std(x: &[f64]) -> (f64, f64) {
-    let n = x.len() as f64;
-    let m = x.iter().sum::<f64>() / n;
-    (
-        m,
-        (x.iter().map(|v| (v - m).powi(2)).sum::<f64>() / n).sqrt(),
-    )
-}
-
-/// [Fm, σ, σ0–2, σ0–5, σ5–20, Fmax, Fmin], contact loss share.
+/// [Fm, σ, σ0–2, σ0–5, σ5–20, Fmax, Fmin], contact loss share, over the analysis section
+/// 220–330 m, with the host's zero-phase Butterworth statistics.
 fn statistics(x: &[f64], force: &[f64], rate: f64) -> ([f64; 7], f64) {
-    let first = x.partition_point(|&p| p < 220.0);
-    let last = x.partition_point(|&p| p < 330.0);
-    let w = first..last;
-    let f20 = butterworth(force, 20.0, rate, false);
-    let band = |lo: f64, hi: f64| {
-        let low = if lo > 0.0 {
-            butterworth(force, lo, rate, true)
-        } else {
-            force.to_vec()
-        };
-        mean_std(&butterworth(&low, hi, rate, false)[w.clone()]).1
-    };
-    let (fm, sigma) = mean_std(&f20[w.clone()]);
-    let max = f20[w.clone()].iter().copied().fold(f64::MIN, f64::max);
-    let min = f20[w.clone()].iter().copied().fold(f64::MAX, f64::min);
-    let lost = force[w.clone()].iter().filter(|&&f| f <= 0.0).count() as f64 / w.len() as f64;
+    let window = window_from_positions(x, 220.0, 330.0);
+    let s = ContactStatistics::compute(force, rate, window, FilterKind::Butterworth, None)
+        .expect("statistics of the EN 50318 record");
     (
         [
-            fm,
-            sigma,
-            band(0.0, 2.0),
-            band(0.0, 5.0),
-            band(5.0, 20.0),
-            max,
-            min,
+            s.mean, s.std, s.std_0_2, s.std_0_5, s.std_5_20, s.max, s.min,
         ],
-        lost,
+        s.loss_of_contact,
     )
 }
 

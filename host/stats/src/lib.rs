@@ -1,6 +1,10 @@
 //! Post-processing of contact-force time series: zero-phase filters, band statistics,
 //! EN 50318 statistics per pantograph and EN 50367 verdicts.
 //!
+//! A crate of its own so that the physics crates' tests (which may not depend on the host) use
+//! the same numbers as the host's reports; the host re-exports it as `contactline::stats`. No
+//! FMI here. Feature `clap` derives `clap::ValueEnum` for [`band::FilterKind`] (host CLI).
+//!
 //! The entry point is [`contact::ContactStatistics::compute`]; it filters the whole record with
 //! the chosen [`band::FilterKind`] first and only then cuts the analysis window, so filter edge
 //! transients stay outside the statistics. [`en50367::assess`] turns the statistics into verdicts.
@@ -9,6 +13,7 @@
 //! - σ is the **population** standard deviation (divide by N) over the analysis window;
 //! - band 0–f is a low-pass at f, band f₁–f₂ is a high-pass at f₁ followed by a low-pass at f₂;
 //! - loss of contact is counted on the **unfiltered** force (F ≤ 0), filtering would smear zeros.
+#![warn(missing_docs)]
 
 pub mod band;
 pub mod brickwall;

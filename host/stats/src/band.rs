@@ -14,7 +14,8 @@ use super::butterworth::{Butterworth, FilterDesignError};
 pub const BUTTERWORTH_ORDER: usize = 4;
 
 /// Which zero-phase filter realises a band.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
 pub enum FilterKind {
     /// 4th-order Butterworth sections applied forward and backward (default).
