@@ -38,6 +38,9 @@ pub enum RunError {
     /// Initialisation exchange failed.
     #[error("initialisation: {0}")]
     Initialization(MasterError),
+    /// The pantographs would leave the line during the run.
+    #[error(transparent)]
+    Track(#[from] crate::scenario::track::TrackError),
 }
 
 /// Progress reports during stepping.
@@ -231,17 +234,21 @@ pub fn run(
         catenary_ports.pantograph_count.as_deref(),
         Value::Integer(scenario.pantographs.len() as i64),
     )?;
-    for (slot, p) in catenary_ports.slots.iter().zip(&scenario.pantographs) {
-        set_if_present(
-            &mut catenary,
-            slot.offset.as_deref(),
-            Value::Real(p.offset_m),
-        )?;
+    let start_positions = scenario.start_positions_m();
+    for (slot, &x) in catenary_ports.slots.iter().zip(&start_positions) {
+        set_if_present(&mut catenary, slot.offset.as_deref(), Value::Real(x))?;
+    }
+    let sim = &scenario.simulation;
+    // The catenary integrates with the communication step (as the monolithic run does),
+    // unless the scenario says otherwise.
+    if let Some(name) = catenary_ports.time_step.as_deref()
+        && !scenario.catenary.parameters.contains_key(name)
+    {
+        catenary.set_value(name, &Value::Real(sim.step_s))?;
     }
     for (name, value) in &scenario.catenary.parameters {
         catenary.set_value(name, value)?;
     }
-    let sim = &scenario.simulation;
     let mut slaves = vec![catenary];
     for (i, (p, fmu)) in scenario
         .pantographs
@@ -332,7 +339,7 @@ pub fn run(
             force_connection,
             position_connection,
             base,
-            p.offset_m,
+            start_positions[i],
             slot.position.is_some(),
         ));
     }
@@ -369,18 +376,24 @@ pub fn run(
         .filter(|(j, (_, x))| *j == 0 || *x != Some(0.0))
         .map(|(_, support)| support)
         .collect();
+    // Stop before the first step when a pantograph would leave the line.
+    if let Some((first, last)) =
+        crate::scenario::track::line_extent(supports.iter().filter_map(|s| s.1))
+    {
+        crate::scenario::track::check_line(scenario, first, last)?;
+    }
 
     let mut series = TimeSeries::with_columns(names);
     let row_width = series.names.len();
     let record = |system: &CoupledSystem<FmuInstance>, time: f64, series: &mut TimeSeries| {
         let mut row = vec![0.0; row_width];
         row[0] = time;
-        for &(force, position, base, offset, has_position) in &columns {
+        for &(force, position, base, start_x, has_position) in &columns {
             row[base] = system.connection_value(force);
             row[base + 1] = system.connection_value(position);
             row[base + 2] = system.connection_value(position + 1);
             if !has_position {
-                row[base + 3] = offset + speed * (time - sim.start_time_s);
+                row[base + 3] = start_x + speed * (time - sim.start_time_s);
             }
         }
         for (probe, &column) in probe_columns.iter().enumerate() {
@@ -391,8 +404,11 @@ pub fn run(
     record(&system, sim.start_time_s, &mut series);
 
     let master = match sim.master {
-        MasterKind::Jacobi => Master::Jacobi,
-        MasterKind::GaussSeidel => Master::GaussSeidel { order },
+        MasterKind::Jacobi => Master::Jacobi { hold: sim.hold },
+        MasterKind::GaussSeidel => Master::GaussSeidel {
+            order,
+            hold: sim.hold,
+        },
         MasterKind::Iterative => Master::Iterative(sim.iteration.clone()),
     };
     let total_steps = scenario.step_count();

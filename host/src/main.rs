@@ -52,6 +52,9 @@ struct StudyArgs {
     /// What the runs are compared with.
     #[arg(long, value_enum, default_value = "monolithic")]
     reference: Reference,
+    /// Runs at a time (each uses one core; the machine may be shared).
+    #[arg(long, default_value_t = 2)]
+    jobs: usize,
     /// Write the Markdown table to this file as well as to stdout.
     #[arg(long, value_name = "FILE")]
     out: Option<PathBuf>,
@@ -64,9 +67,13 @@ struct RunArgs {
     /// Catenary FMU replacing the scenario's.
     #[arg(long, value_name = "FMU")]
     catenary: Option<PathBuf>,
-    /// Pantograph FMU; give it twice for two pantographs (the second 200 m behind).
+    /// Pantograph FMU; give it twice for two pantographs (the second --pantograph-spacing
+    /// behind the first).
     #[arg(long = "pantograph", value_name = "FMU")]
     pantographs: Vec<PathBuf>,
+    /// Distance between consecutive pantographs, m (default: the scenario's, else 200).
+    #[arg(long, value_name = "M")]
+    pantograph_spacing: Option<f64>,
     /// Train speed, km/h (the stop time is scaled to cover the same distance).
     #[arg(long, value_name = "KMH")]
     speed: Option<f64>,
@@ -167,12 +174,14 @@ fn run(args: &RunArgs) -> Result<()> {
     scenario.apply(&Overrides {
         catenary: args.catenary.clone(),
         pantographs: args.pantographs.clone(),
+        pantograph_spacing_m: args.pantograph_spacing,
         speed_kmh: args.speed,
         master: args.master,
         step_s: args.step,
         filter: args.filter,
         out: args.out.clone(),
     })?;
+    contactline::scenario::track::check_section(&scenario)?;
     let master_name = if args.monolithic {
         "monolithic"
     } else {
@@ -258,23 +267,50 @@ fn study(args: &StudyArgs) -> Result<()> {
         pantographs: args.pantographs.clone(),
         ..Overrides::default()
     })?;
-    let (reference, rows) = run_study(&scenario, args.reference)?;
+    contactline::scenario::track::check_section(&scenario)?;
+    let study = run_study(&scenario, args.reference, args.jobs, &|row| {
+        eprintln!(
+            "{} at {} ms: Fm {:.3} N, σ {:.3} N ({:.1} s wall)",
+            row.master,
+            row.step_s * 1e3,
+            row.stats.mean,
+            row.stats.std,
+            row.wall_time_s
+        );
+    })?;
     let reference_name = match args.reference {
-        Reference::Monolithic => "monolithic run".to_string(),
+        Reference::Monolithic => {
+            "the monolithic run at the same step (catenary internal step = communication step)"
+                .to_string()
+        }
         Reference::FineIterative => "iterative master at 0.125 ms".to_string(),
     };
     let table = format!(
-        "Scenario: {} ({} km/h, section {} m to {} m, filter {:?}; leading pantograph).\n\n{}",
+        "Scenario: {} ({} km/h, section {} m to {} m, filter {:?}; leading pantograph), \
+         contactline {} at commit {}.\n\n{}",
         scenario.title,
         scenario.simulation.speed_kmh,
         scenario.analysis.start_m,
         scenario.analysis.end_m,
         scenario.analysis.filter,
-        study_table(&reference_name, &reference, &rows)
+        env!("CARGO_PKG_VERSION"),
+        git_commit(),
+        study_table(&reference_name, &study)
     );
     print!("{table}");
     if let Some(path) = &args.out {
         std::fs::write(path, &table).with_context(|| format!("writing {}", path.display()))?;
     }
     Ok(())
+}
+
+/// The commit the working tree is at (for the study's provenance), or "unknown".
+fn git_commit() -> String {
+    std::process::Command::new("git")
+        .args(["describe", "--always", "--dirty"])
+        .output()
+        .ok()
+        .filter(|o| o.status.success())
+        .map(|o| String::from_utf8_lossy(&o.stdout).trim().to_string())
+        .unwrap_or_else(|| "unknown".into())
 }

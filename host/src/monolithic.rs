@@ -9,10 +9,11 @@
 //! replaced in-process. The record has the same columns as a co-simulation; the head velocity
 //! is the pantograph model's own.
 
-use catenary::coupling::{HeadResponse, MonolithicPantograph};
+use catenary::coupling::MonolithicPantograph;
 use catenary::line::resolve_line;
 use catenary::simulation::{CatenarySimulation, PantographPlacement, SimulationConfig};
-use pantograph_lumped::{PantographParameters, ThreeMassPantograph};
+use pantograph_lumped::PantographParameters;
+use pantograph_lumped_coupling::LumpedPantograph;
 
 use crate::cosim::{PantographColumns, Progress, RunOutcome};
 use crate::fmi::Value;
@@ -35,49 +36,9 @@ pub enum MonolithicError {
     /// The line, the pantograph parameters or the set-up are invalid.
     #[error("monolithic run: {0}")]
     Setup(String),
-}
-
-/// The lumped pantograph as a [`MonolithicPantograph`]: the force is held at the step mean
-/// (F_n + F_{n+1})/2, for which the lumped model integrates exactly.
-struct Lumped {
-    model: ThreeMassPantograph,
-    last_force: f64,
-}
-
-impl Lumped {
-    fn head_after(&self, dt: f64, end_force: f64) -> Result<f64, String> {
-        let mut trial = self.model.clone();
-        trial.set_contact_force(0.5 * (self.last_force + end_force));
-        trial.step(dt).map_err(|e| e.to_string())?;
-        Ok(trial.head_position())
-    }
-}
-
-impl MonolithicPantograph for Lumped {
-    fn static_contact_force(&self) -> f64 {
-        self.model.parameters().static_contact_force()
-    }
-    fn step_response(&mut self, dt: f64) -> Result<HeadResponse, String> {
-        let free = self.head_after(dt, 0.0)?;
-        let unit = self.head_after(dt, 1.0)?;
-        Ok(HeadResponse {
-            free_position: free,
-            compliance: free - unit,
-        })
-    }
-    fn advance(&mut self, dt: f64, force: f64) -> Result<(), String> {
-        self.model
-            .set_contact_force(0.5 * (self.last_force + force));
-        self.model.step(dt).map_err(|e| e.to_string())?;
-        self.last_force = force;
-        Ok(())
-    }
-    fn head_position(&self) -> f64 {
-        self.model.head_position()
-    }
-    fn head_velocity(&self) -> f64 {
-        self.model.head_velocity()
-    }
+    /// The pantographs would leave the line during the run.
+    #[error("monolithic run: {0}")]
+    Track(#[from] crate::scenario::track::TrackError),
 }
 
 fn number(owner: &str, name: &str, value: &Value) -> Result<f64, MonolithicError> {
@@ -92,7 +53,7 @@ fn number(owner: &str, name: &str, value: &Value) -> Result<f64, MonolithicError
     }
 }
 
-fn pantograph(scenario: &Scenario, index: usize) -> Result<Lumped, MonolithicError> {
+fn pantograph(scenario: &Scenario, index: usize) -> Result<LumpedPantograph, MonolithicError> {
     let p = &scenario.pantographs[index];
     let mut parameters = PantographParameters {
         speed: scenario.speed_m_s(),
@@ -122,12 +83,8 @@ fn pantograph(scenario: &Scenario, index: usize) -> Result<Lumped, MonolithicErr
         };
         *slot = v;
     }
-    let model = ThreeMassPantograph::try_new(parameters)
-        .map_err(|e| MonolithicError::Setup(format!("pantograph '{}': {e}", p.name)))?;
-    Ok(Lumped {
-        last_force: parameters.static_contact_force(),
-        model,
-    })
+    LumpedPantograph::try_new(parameters)
+        .map_err(|e| MonolithicError::Setup(format!("pantograph '{}': {e}", p.name)))
 }
 
 /// Runs `scenario` monolithically; a failing step ends the run early (see
@@ -162,12 +119,17 @@ pub fn run(
     }
     let line = resolve_line(&line_name)
         .map_err(|e| MonolithicError::Setup(format!("line '{line_name}': {e}")))?;
+    if let Some((first, last)) =
+        crate::scenario::track::line_extent(line.supports.iter().map(|s| s.x))
+    {
+        crate::scenario::track::check_line(scenario, first, last)?;
+    }
     let placements = scenario
-        .pantographs
-        .iter()
+        .start_positions_m()
+        .into_iter()
         .zip(&pantographs)
-        .map(|(p, model)| PantographPlacement {
-            x0: p.offset_m,
+        .map(|(x0, model)| PantographPlacement {
+            x0,
             static_force: model.static_contact_force(),
         })
         .collect();
@@ -215,7 +177,7 @@ pub fn run(
     let mut series = TimeSeries::with_columns(names);
     let start = sim_settings.start_time_s;
     let record = |sim: &mut CatenarySimulation,
-                  pantographs: &[Lumped],
+                  pantographs: &[LumpedPantograph],
                   time: f64,
                   series: &mut TimeSeries| {
         let mut row = vec![time];

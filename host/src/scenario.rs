@@ -14,6 +14,7 @@ use serde::{Deserialize, Serialize};
 use crate::stats::band::FilterKind;
 
 pub mod overrides;
+pub mod track;
 
 /// Why a scenario cannot be used.
 #[derive(Debug, thiserror::Error)]
@@ -68,6 +69,29 @@ impl MasterKind {
     }
 }
 
+/// How the explicit masters (Jacobi, Gauss-Seidel) hold an input over a communication step.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default, clap::ValueEnum)]
+#[serde(rename_all = "kebab-case")]
+pub enum Hold {
+    /// The newest output sample, held constant (the textbook zero-order hold).
+    Sample,
+    /// The iterative master's hold rules (force at the step mean, position at its start value,
+    /// velocity at the position secant), each value not yet computed in this step predicted by
+    /// linear extrapolation from the last two communication points.
+    #[default]
+    Extrapolated,
+}
+
+impl Hold {
+    /// Name as written in files and on the command line.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Hold::Sample => "sample",
+            Hold::Extrapolated => "extrapolated",
+        }
+    }
+}
+
 /// Convergence settings of the iterative master.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
@@ -113,6 +137,9 @@ pub struct Simulation {
     /// Master algorithm.
     #[serde(default)]
     pub master: MasterKind,
+    /// Input hold of the Jacobi and Gauss-Seidel masters.
+    #[serde(default)]
+    pub hold: Hold,
     /// Iterative-master settings.
     #[serde(default)]
     pub iteration: Iteration,
@@ -148,6 +175,9 @@ pub struct CatenaryNames {
     pub pantograph_count: String,
     /// Optional parameter: train speed (m/s).
     pub speed: String,
+    /// Optional parameter: the catenary's internal time step (s); set to the communication
+    /// step unless given in `[catenary.parameters]`.
+    pub time_step: String,
     /// Optional outputs: uplift of support `{j}` (1-based), m.
     pub support_uplift: String,
     /// Optional parameters/outputs: position of support `{j}`, m.
@@ -166,6 +196,7 @@ impl Default for CatenaryNames {
             static_force: "pantograph[{i}].static_force".into(),
             pantograph_count: "pantograph_count".into(),
             speed: "speed".into(),
+            time_step: "time_step".into(),
             support_uplift: "support[{j}].uplift".into(),
             support_position: "support[{j}].x".into(),
         }
@@ -216,15 +247,36 @@ pub struct Pantograph {
     pub name: String,
     /// Path of the FMU.
     pub fmu: PathBuf,
-    /// Position along the track relative to the leading pantograph, m (≤ 0 for trailing ones).
+    /// Distance behind the leading pantograph along the track, m (0 for the leading one,
+    /// increasing down the list); default: its index times `[train] pantograph_spacing_m`.
     #[serde(default)]
-    pub offset_m: f64,
+    pub behind_m: Option<f64>,
     /// Parameters set before initialisation.
     #[serde(default)]
     pub parameters: BTreeMap<String, ParameterValue>,
     /// Interface variable names.
     #[serde(default)]
     pub variables: PantographNames,
+}
+
+/// Where the pantographs are on the train and where the train starts.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Train {
+    /// Distance between consecutive pantographs that do not give `behind_m`, m.
+    pub pantograph_spacing_m: f64,
+    /// Track x of the leading pantograph at the start time, m; default: the rearmost
+    /// pantograph starts at x = 0 (the start of our lines).
+    pub leading_start_m: Option<f64>,
+}
+
+impl Default for Train {
+    fn default() -> Self {
+        Self {
+            pantograph_spacing_m: DEFAULT_PANTOGRAPH_SPACING_M,
+            leading_start_m: None,
+        }
+    }
 }
 
 /// What is analysed.
@@ -267,6 +319,9 @@ pub struct Scenario {
     /// Pantograph FMUs, leading first.
     #[serde(rename = "pantograph")]
     pub pantographs: Vec<Pantograph>,
+    /// Pantograph spacing and start position.
+    #[serde(default)]
+    pub train: Train,
     /// Analysis section and filter.
     pub analysis: Analysis,
     /// Output directory.
@@ -277,9 +332,9 @@ pub struct Scenario {
 /// directory.
 pub const BUILTIN_DEFAULT: &str = include_str!("scenario/default.toml");
 
-/// Spacing given to extra pantographs added on the command line, m (EN 50318 double-pantograph
-/// case; recalled-unverified value of reference/en50318.toml, an assumption).
-pub const EXTRA_PANTOGRAPH_SPACING_M: f64 = 200.0;
+/// Default distance between consecutive pantographs, m (EN 50318 double-pantograph case;
+/// recalled-unverified value of reference/en50318.toml, an assumption).
+pub const DEFAULT_PANTOGRAPH_SPACING_M: f64 = 200.0;
 
 impl Scenario {
     /// Reads a scenario file; relative paths become relative to its directory.
@@ -335,6 +390,41 @@ impl Scenario {
         ((s.stop_time_s - s.start_time_s) / s.step_s).round() as usize
     }
 
+    /// Distance of pantograph `index` behind the leading one, m.
+    pub fn behind_m(&self, index: usize) -> f64 {
+        self.pantographs[index]
+            .behind_m
+            .unwrap_or(index as f64 * self.train.pantograph_spacing_m)
+    }
+
+    /// Track x of the leading pantograph at the start time, m.
+    pub fn leading_start_m(&self) -> f64 {
+        self.train.leading_start_m.unwrap_or_else(|| {
+            (0..self.pantographs.len())
+                .map(|i| self.behind_m(i))
+                .fold(0.0, f64::max)
+        })
+    }
+
+    /// Track x of every pantograph at the start time, m, leading first (what the catenary
+    /// gets as `pantograph[i].offset`).
+    pub fn start_positions_m(&self) -> Vec<f64> {
+        let leading = self.leading_start_m();
+        (0..self.pantographs.len())
+            .map(|i| leading - self.behind_m(i))
+            .collect()
+    }
+
+    /// Track x of every pantograph at the stop time, m, leading first.
+    pub fn stop_positions_m(&self) -> Vec<f64> {
+        let travel =
+            self.speed_m_s() * (self.simulation.stop_time_s - self.simulation.start_time_s);
+        self.start_positions_m()
+            .into_iter()
+            .map(|x| x + travel)
+            .collect()
+    }
+
     /// Train speed in m/s.
     pub fn speed_m_s(&self) -> f64 {
         self.simulation.speed_kmh / 3.6
@@ -382,6 +472,37 @@ impl Scenario {
         for (i, p) in self.pantographs.iter().enumerate() {
             if self.pantographs[..i].iter().any(|q| q.name == p.name) {
                 return invalid(format!("two pantographs are named '{}'", p.name));
+            }
+        }
+        let t = &self.train;
+        if !(t.pantograph_spacing_m.is_finite() && t.pantograph_spacing_m > 0.0) {
+            return invalid(format!(
+                "train pantograph_spacing_m = {} must be positive",
+                t.pantograph_spacing_m
+            ));
+        }
+        if let Some(x) = t.leading_start_m
+            && !x.is_finite()
+        {
+            return invalid(format!("train leading_start_m = {x} must be finite"));
+        }
+        if let Some(behind) = self.pantographs[0].behind_m
+            && behind != 0.0
+        {
+            return invalid(format!(
+                "pantograph '{}' leads, so its behind_m must be 0, not {behind}",
+                self.pantographs[0].name
+            ));
+        }
+        for i in 1..self.pantographs.len() {
+            let (ahead, this) = (self.behind_m(i - 1), self.behind_m(i));
+            if !is_after(this, ahead) {
+                return invalid(format!(
+                    "pantograph '{}' is {this} m behind the leading one, not behind pantograph \
+                     '{}' ({ahead} m): list the pantographs leading first with increasing behind_m",
+                    self.pantographs[i].name,
+                    self.pantographs[i - 1].name
+                ));
             }
         }
         let a = &self.analysis;

@@ -9,7 +9,7 @@ use std::fmt::Write;
 use crate::analysis::{AnalysisError, analyse};
 use crate::cosim::{self, RunError, RunOptions};
 use crate::monolithic::{self, MonolithicError};
-use crate::scenario::{MasterKind, Scenario, ScenarioError};
+use crate::scenario::{Hold, MasterKind, Scenario, ScenarioError};
 use crate::stats::contact::ContactStatistics;
 
 /// The steps of the study, s.
@@ -70,8 +70,8 @@ pub enum StudyError {
 /// One run of the study (leading pantograph's statistics).
 #[derive(Debug, Clone)]
 pub struct StudyRow {
-    /// Master name.
-    pub master: &'static str,
+    /// Master name (with the hold when it is not the default).
+    pub master: String,
     /// Step, s.
     pub step_s: f64,
     /// Statistics of the leading pantograph.
@@ -80,13 +80,50 @@ pub struct StudyRow {
     pub wall_time_s: f64,
 }
 
-fn run_one(base: &Scenario, master: MasterKind, step: f64) -> Result<StudyRow, StudyError> {
+/// The co-simulations of the study, in table order: every master with the default hold at
+/// every step of [`STUDY_STEPS`], then Gauss-Seidel with the sample hold (the textbook scheme,
+/// the default until the extrapolating hold) at 0.5 ms for comparison.
+pub fn study_runs() -> Vec<(MasterKind, Hold, f64)> {
+    let mut runs = Vec::new();
+    for master in [
+        MasterKind::Jacobi,
+        MasterKind::GaussSeidel,
+        MasterKind::Iterative,
+    ] {
+        for step in STUDY_STEPS {
+            runs.push((master, Hold::Extrapolated, step));
+        }
+    }
+    runs.push((MasterKind::GaussSeidel, Hold::Sample, 5e-4));
+    runs
+}
+
+fn label(master: MasterKind, hold: Hold) -> String {
+    match (master, hold) {
+        (MasterKind::Iterative, _) | (_, Hold::Extrapolated) => master.as_str().to_string(),
+        (_, Hold::Sample) => format!("{} (sample hold)", master.as_str()),
+    }
+}
+
+/// The scenario retimed to communication step `step`.
+fn at_step(base: &Scenario, step: f64) -> Result<Scenario, StudyError> {
     let mut scenario = base.clone();
-    scenario.simulation.master = master;
     scenario.apply(&crate::scenario::overrides::Overrides {
         step_s: Some(step),
         ..Default::default()
     })?;
+    Ok(scenario)
+}
+
+fn run_one(
+    base: &Scenario,
+    master: MasterKind,
+    hold: Hold,
+    step: f64,
+) -> Result<StudyRow, StudyError> {
+    let mut scenario = at_step(base, step)?;
+    scenario.simulation.master = master;
+    scenario.simulation.hold = hold;
     let (name, step_ms) = (master.as_str(), step * 1e3);
     let outcome = cosim::run(
         &scenario,
@@ -111,82 +148,178 @@ fn run_one(base: &Scenario, master: MasterKind, step: f64) -> Result<StudyRow, S
         source,
     })?;
     Ok(StudyRow {
-        master: name,
+        master: label(master, hold),
         step_s: step,
         stats: results.remove(0).stats,
         wall_time_s: outcome.wall_time_s,
     })
 }
 
-/// Runs the reference and every master at [`STUDY_STEPS`]; returns (reference, rows).
+fn run_monolithic(base: &Scenario, step: f64) -> Result<StudyRow, StudyError> {
+    let scenario = at_step(base, step)?;
+    let outcome = monolithic::run(&scenario, &mut |_: usize, _: usize, _: f64| {})?;
+    let (name, step_ms) = ("monolithic", step * 1e3);
+    if let Some(failure) = outcome.failure.clone() {
+        return Err(StudyError::Failed {
+            master: name,
+            step_ms,
+            failure,
+        });
+    }
+    let mut results = analyse(&scenario, &outcome).map_err(|source| StudyError::Analysis {
+        master: name,
+        step_ms,
+        source,
+    })?;
+    Ok(StudyRow {
+        master: name.to_string(),
+        step_s: step,
+        stats: results.remove(0).stats,
+        wall_time_s: outcome.wall_time_s,
+    })
+}
+
+/// The references and the co-simulations of a study.
+#[derive(Debug, Clone)]
+pub struct Study {
+    /// Reference runs: the monolithic run at every step of [`STUDY_STEPS`], or the one fine
+    /// iterative run.
+    pub references: Vec<StudyRow>,
+    /// Co-simulations, each with the index of its reference.
+    pub rows: Vec<(StudyRow, usize)>,
+}
+
+/// One run of the study.
+#[derive(Debug, Clone, Copy)]
+enum Job {
+    Monolithic(f64),
+    Cosimulation(MasterKind, Hold, f64),
+}
+
+/// Runs the references and every co-simulation of [`study_runs`], `workers` at a time (each
+/// run is one process-wide FMU load and uses one core), calling `done` after each run.
+///
+/// With [`Reference::Monolithic`] every step has its own monolithic run at that step, so the
+/// catenary discretisation (internal step = communication step, set by the host) is the same
+/// on both sides and the deviation is the coupling error alone.
 ///
 /// # Errors
-/// The first [`StudyError`].
+/// The first [`StudyError`] in table order.
 pub fn run_study(
     base: &Scenario,
     reference: Reference,
-) -> Result<(StudyRow, Vec<StudyRow>), StudyError> {
-    let reference_row = match reference {
-        Reference::Monolithic => {
-            let outcome = monolithic::run(base, &mut |_: usize, _: usize, _: f64| {})?;
-            let (name, step_ms) = ("monolithic", base.simulation.step_s * 1e3);
-            if let Some(failure) = outcome.failure.clone() {
-                return Err(StudyError::Failed {
-                    master: name,
-                    step_ms,
-                    failure,
-                });
-            }
-            let mut results = analyse(base, &outcome).map_err(|source| StudyError::Analysis {
-                master: name,
-                step_ms,
-                source,
-            })?;
-            StudyRow {
-                master: name,
-                step_s: base.simulation.step_s,
-                stats: results.remove(0).stats,
-                wall_time_s: outcome.wall_time_s,
-            }
-        }
-        Reference::FineIterative => run_one(base, MasterKind::Iterative, FINE_REFERENCE_STEP)?,
+    workers: usize,
+    done: &(dyn Fn(&StudyRow) + Sync),
+) -> Result<Study, StudyError> {
+    let mut jobs: Vec<Job> = match reference {
+        Reference::Monolithic => STUDY_STEPS.into_iter().map(Job::Monolithic).collect(),
+        Reference::FineIterative => vec![Job::Cosimulation(
+            MasterKind::Iterative,
+            Hold::Extrapolated,
+            FINE_REFERENCE_STEP,
+        )],
     };
+    let reference_count = jobs.len();
+    let runs = study_runs();
+    jobs.extend(
+        runs.iter()
+            .map(|&(m, h, step)| Job::Cosimulation(m, h, step)),
+    );
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let results: std::sync::Mutex<Vec<Option<Result<StudyRow, StudyError>>>> =
+        std::sync::Mutex::new((0..jobs.len()).map(|_| None).collect());
+    std::thread::scope(|scope| {
+        for _ in 0..workers.max(1) {
+            scope.spawn(|| {
+                loop {
+                    let index = next.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+                    let Some(&job) = jobs.get(index) else {
+                        break;
+                    };
+                    let result = match job {
+                        Job::Monolithic(step) => run_monolithic(base, step),
+                        Job::Cosimulation(master, hold, step) => run_one(base, master, hold, step),
+                    };
+                    if let Ok(row) = &result {
+                        done(row);
+                    }
+                    let failed = result.is_err();
+                    if let Ok(mut slots) = results.lock() {
+                        slots[index] = Some(result);
+                    }
+                    if failed {
+                        // let the other worker finish its run, start no new one
+                        next.store(jobs.len(), std::sync::atomic::Ordering::SeqCst);
+                    }
+                }
+            });
+        }
+    });
+    let slots = results
+        .into_inner()
+        .unwrap_or_else(|poisoned| poisoned.into_inner());
     let mut rows = Vec::new();
-    for master in [
-        MasterKind::Jacobi,
-        MasterKind::GaussSeidel,
-        MasterKind::Iterative,
-    ] {
-        for step in STUDY_STEPS {
-            rows.push(run_one(base, master, step)?);
+    for slot in slots {
+        match slot {
+            Some(Ok(row)) => rows.push(row),
+            Some(Err(error)) => return Err(error),
+            None => {}
         }
     }
-    Ok((reference_row, rows))
+    let references: Vec<StudyRow> = rows.drain(..reference_count).collect();
+    let rows = rows
+        .into_iter()
+        .map(|row| {
+            let index = STUDY_STEPS
+                .iter()
+                .position(|&h| h == row.step_s)
+                .filter(|_| references.len() > 1)
+                .unwrap_or(0);
+            (row, index)
+        })
+        .collect();
+    Ok(Study { references, rows })
 }
 
-/// The study as a Markdown table with deviations in % of the reference.
-pub fn study_table(reference_name: &str, reference: &StudyRow, rows: &[StudyRow]) -> String {
-    let r = &reference.stats;
+/// The study as Markdown tables: the references, then every co-simulation with its deviations
+/// in % of its reference.
+pub fn study_table(reference_name: &str, study: &Study) -> String {
     let mut md = String::new();
+    let _ = writeln!(md, "Reference: {reference_name}.\n");
     let _ = writeln!(
         md,
-        "Reference: {reference_name} — Fm {:.2} N, σ {:.2} N, max {:.2} N, min {:.2} N.\n",
-        r.mean, r.std, r.max, r.min
+        "| reference | step (ms) | Fm (N) | σ (N) | max (N) | min (N) | wall (s) |"
     );
+    let _ = writeln!(md, "|---|---:|---:|---:|---:|---:|---:|");
+    for r in &study.references {
+        let s = &r.stats;
+        let _ = writeln!(
+            md,
+            "| {} | {} | {:.3} | {:.3} | {:.2} | {:.2} | {:.1} |",
+            r.master,
+            r.step_s * 1e3,
+            s.mean,
+            s.std,
+            s.max,
+            s.min,
+            r.wall_time_s
+        );
+    }
     let _ = writeln!(
         md,
-        "| master | step (ms) | Fm (N) | σ (N) | max (N) | min (N) | ΔFm | Δσ | Δmax | Δmin | wall (s) |"
+        "\n| master | step (ms) | Fm (N) | σ (N) | max (N) | min (N) | ΔFm | Δσ | Δmax | Δmin | wall (s) |"
     );
     let _ = writeln!(
         md,
         "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
     );
     let pct = |value: f64, reference: f64| (value - reference) / reference * 100.0;
-    for row in rows {
+    for (row, reference) in &study.rows {
+        let r = &study.references[*reference].stats;
         let s = &row.stats;
         let _ = writeln!(
             md,
-            "| {} | {} | {:.2} | {:.2} | {:.2} | {:.2} | {:+.3} % | {:+.3} % | {:+.3} % | {:+.3} % | {:.2} |",
+            "| {} | {} | {:.3} | {:.3} | {:.2} | {:.2} | {:+.3} % | {:+.3} % | {:+.3} % | {:+.3} % | {:.1} |",
             row.master,
             row.step_s * 1e3,
             s.mean,

@@ -239,6 +239,8 @@ fn two_pantographs_from_the_command_line() {
             p3.to_str().unwrap(),
             "--pantograph",
             p2.to_str().unwrap(),
+            "--pantograph-spacing",
+            "20",
             "--master",
             "iterative",
             "--quiet",
@@ -253,10 +255,24 @@ fn two_pantographs_from_the_command_line() {
     let pantographs = json["pantographs"].as_array().unwrap();
     assert_eq!(pantographs.len(), 2);
     assert_eq!(pantographs[1]["name"], "pantograph2");
-    // the trailing pantograph had to travel 200 m further: 6.25 s
-    assert_eq!(json["simulated_time_s"], 6.25);
-    // same wire model under both; they differ only by the decay of the lightly damped start-up
-    // transient (the trailing one has run 4.7 s before the section, the leading one 2.5 s)
+    // the trailing pantograph starts at the line start (x = 0) and travels as far as the single
+    // one did (355.6 m, 4 s); the leading one starts 20 m ahead
+    assert_eq!(json["simulated_time_s"], 4.0);
+    let csv = std::fs::read_to_string(dir.path().join("two/timeseries.csv")).unwrap();
+    let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+    let first: Vec<f64> = csv
+        .lines()
+        .nth(1)
+        .unwrap()
+        .split(',')
+        .map(|v| v.parse().unwrap())
+        .collect();
+    let column = |name: &str| header.iter().position(|h| *h == name).unwrap();
+    assert_eq!(first[column("leading.x_m")], 20.0);
+    assert_eq!(first[column("pantograph2.x_m")], 0.0);
+    // same wire model under both (the fixture has one wire point per pantograph, no wave);
+    // they differ only by the decay of the lightly damped start-up transient (the trailing
+    // one has run 2.5 s before the section, the leading one 2.25 s)
     let (a, b) = (
         pantographs[0]["std_N"].as_f64().unwrap(),
         pantographs[1]["std_N"].as_f64().unwrap(),

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Catenary"
-  guid="{fdc3a52c-a2af-8d44-9d7b-4c3f0d2287f8}"
+  guid="{025ec582-4bd0-0a92-f7a4-60c95857abaf}"
   description="Nonlinear ANCF catenary with moving penalty contact for up to 4 pantographs"
   generationTool="contactline fmi-export 0.1.0"
   variableNamingConvention="structured"
@@ -95,7 +95,7 @@
       <Integer/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="pantograph[1].offset" valueReference="100" description="design x of the contact point at the start time (must lie on the contact wire)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pantograph[1].offset" valueReference="100" description="absolute track x of this pantograph's contact point at the start time, on the contact wire; pantograph[1] leads, so each next pantograph has a smaller x (200 m spacing: 200, 0)" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- index 13 -->
@@ -123,8 +123,8 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="pantograph[2].offset" valueReference="110" description="design x of the contact point at the start time (must lie on the contact wire)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="-200"/>
+    <ScalarVariable name="pantograph[2].offset" valueReference="110" description="absolute track x of this pantograph's contact point at the start time, on the contact wire; pantograph[1] leads, so each next pantograph has a smaller x (200 m spacing: 200, 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable name="pantograph[2].static_force" valueReference="111" description="static contact force: the catenary starts in equilibrium under it (match the pantograph)" causality="parameter" variability="fixed" initial="exact">
@@ -151,8 +151,8 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="pantograph[3].offset" valueReference="120" description="design x of the contact point at the start time (must lie on the contact wire)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="-400"/>
+    <ScalarVariable name="pantograph[3].offset" valueReference="120" description="absolute track x of this pantograph's contact point at the start time, on the contact wire; pantograph[1] leads, so each next pantograph has a smaller x (200 m spacing: 200, 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- index 27 -->
     <ScalarVariable name="pantograph[3].static_force" valueReference="121" description="static contact force: the catenary starts in equilibrium under it (match the pantograph)" causality="parameter" variability="fixed" initial="exact">
@@ -179,8 +179,8 @@
       <Real unit="m"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="pantograph[4].offset" valueReference="130" description="design x of the contact point at the start time (must lie on the contact wire)" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m" start="-600"/>
+    <ScalarVariable name="pantograph[4].offset" valueReference="130" description="absolute track x of this pantograph's contact point at the start time, on the contact wire; pantograph[1] leads, so each next pantograph has a smaller x (200 m spacing: 200, 0)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
     </ScalarVariable>
     <!-- index 34 -->
     <ScalarVariable name="pantograph[4].static_force" valueReference="131" description="static contact force: the catenary starts in equilibrium under it (match the pantograph)" causality="parameter" variability="fixed" initial="exact">

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Catenary"
-  instantiationToken="{fdc3a52c-a2af-8d44-9d7b-4c3f0d2287f8}"
+  instantiationToken="{025ec582-4bd0-0a92-f7a4-60c95857abaf}"
   description="Nonlinear ANCF catenary with moving penalty contact for up to 4 pantographs"
   generationTool="contactline fmi-export 0.1.0"
   variableNamingConvention="structured">
@@ -66,28 +66,28 @@
     <Float64 name="rayleigh_beta" valueReference="8" description="stiffness-proportional Rayleigh damping (1e-4 s: benchmark value as recalled, unverified)" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" start="0.0001"/>
     <Float64 name="time_step" valueReference="9" description="internal time step; the communication step must be a whole multiple of it" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-6" start="0.0005"/>
     <Int32 name="support_count" valueReference="10" description="number of supports of the line (support[j] outputs beyond it are 0)" causality="output" variability="discrete" initial="calculated"/>
-    <Float64 name="pantograph[1].offset" valueReference="100" description="design x of the contact point at the start time (must lie on the contact wire)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
+    <Float64 name="pantograph[1].offset" valueReference="100" description="absolute track x of this pantograph's contact point at the start time, on the contact wire; pantograph[1] leads, so each next pantograph has a smaller x (200 m spacing: 200, 0)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
     <Float64 name="pantograph[1].static_force" valueReference="101" description="static contact force: the catenary starts in equilibrium under it (match the pantograph)" causality="parameter" variability="fixed" initial="exact" unit="N" min="0" start="169"/>
     <Float64 name="pantograph[1].head_position" valueReference="102" description="collector head displacement from its initial static position, up positive" causality="input" variability="continuous" unit="m" start="0"/>
     <Float64 name="pantograph[1].head_velocity" valueReference="103" description="collector head velocity (extrapolation inside the step)" causality="input" variability="continuous" unit="m/s" start="0"/>
     <Float64 name="pantograph[1].contact_force" valueReference="104" description="penalty contact force, positive when the wire pushes the collector down" causality="output" variability="continuous" initial="calculated" unit="N"/>
     <Float64 name="pantograph[1].wire_height" valueReference="105" description="contact-wire height at the contact point" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="pantograph[1].x" valueReference="106" description="design x of the contact point" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="pantograph[2].offset" valueReference="110" description="design x of the contact point at the start time (must lie on the contact wire)" causality="parameter" variability="fixed" initial="exact" unit="m" start="-200"/>
+    <Float64 name="pantograph[2].offset" valueReference="110" description="absolute track x of this pantograph's contact point at the start time, on the contact wire; pantograph[1] leads, so each next pantograph has a smaller x (200 m spacing: 200, 0)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
     <Float64 name="pantograph[2].static_force" valueReference="111" description="static contact force: the catenary starts in equilibrium under it (match the pantograph)" causality="parameter" variability="fixed" initial="exact" unit="N" min="0" start="169"/>
     <Float64 name="pantograph[2].head_position" valueReference="112" description="collector head displacement from its initial static position, up positive" causality="input" variability="continuous" unit="m" start="0"/>
     <Float64 name="pantograph[2].head_velocity" valueReference="113" description="collector head velocity (extrapolation inside the step)" causality="input" variability="continuous" unit="m/s" start="0"/>
     <Float64 name="pantograph[2].contact_force" valueReference="114" description="penalty contact force, positive when the wire pushes the collector down" causality="output" variability="continuous" initial="calculated" unit="N"/>
     <Float64 name="pantograph[2].wire_height" valueReference="115" description="contact-wire height at the contact point" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="pantograph[2].x" valueReference="116" description="design x of the contact point" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="pantograph[3].offset" valueReference="120" description="design x of the contact point at the start time (must lie on the contact wire)" causality="parameter" variability="fixed" initial="exact" unit="m" start="-400"/>
+    <Float64 name="pantograph[3].offset" valueReference="120" description="absolute track x of this pantograph's contact point at the start time, on the contact wire; pantograph[1] leads, so each next pantograph has a smaller x (200 m spacing: 200, 0)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
     <Float64 name="pantograph[3].static_force" valueReference="121" description="static contact force: the catenary starts in equilibrium under it (match the pantograph)" causality="parameter" variability="fixed" initial="exact" unit="N" min="0" start="169"/>
     <Float64 name="pantograph[3].head_position" valueReference="122" description="collector head displacement from its initial static position, up positive" causality="input" variability="continuous" unit="m" start="0"/>
     <Float64 name="pantograph[3].head_velocity" valueReference="123" description="collector head velocity (extrapolation inside the step)" causality="input" variability="continuous" unit="m/s" start="0"/>
     <Float64 name="pantograph[3].contact_force" valueReference="124" description="penalty contact force, positive when the wire pushes the collector down" causality="output" variability="continuous" initial="calculated" unit="N"/>
     <Float64 name="pantograph[3].wire_height" valueReference="125" description="contact-wire height at the contact point" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="pantograph[3].x" valueReference="126" description="design x of the contact point" causality="output" variability="continuous" initial="calculated" unit="m"/>
-    <Float64 name="pantograph[4].offset" valueReference="130" description="design x of the contact point at the start time (must lie on the contact wire)" causality="parameter" variability="fixed" initial="exact" unit="m" start="-600"/>
+    <Float64 name="pantograph[4].offset" valueReference="130" description="absolute track x of this pantograph's contact point at the start time, on the contact wire; pantograph[1] leads, so each next pantograph has a smaller x (200 m spacing: 200, 0)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
     <Float64 name="pantograph[4].static_force" valueReference="131" description="static contact force: the catenary starts in equilibrium under it (match the pantograph)" causality="parameter" variability="fixed" initial="exact" unit="N" min="0" start="169"/>
     <Float64 name="pantograph[4].head_position" valueReference="132" description="collector head displacement from its initial static position, up positive" causality="input" variability="continuous" unit="m" start="0"/>
     <Float64 name="pantograph[4].head_velocity" valueReference="133" description="collector head velocity (extrapolation inside the step)" causality="input" variability="continuous" unit="m/s" start="0"/>

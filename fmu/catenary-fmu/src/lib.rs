@@ -4,7 +4,8 @@
 //! (1-based, `pantograph[1]` leads, up to [`MAX_PANTOGRAPHS`]) inputs `head_position` and
 //! `head_velocity`, outputs `contact_force`, `wire_height` and `x`; per support (up to
 //! [`MAX_SUPPORTS`]) outputs `x` and `uplift`; parameters `line`, `speed`,
-//! `pantograph_count`, `pantograph[i].offset`, `pantograph[i].static_force`,
+//! `pantograph_count`, `pantograph[i].offset` (absolute track x of the contact point at the
+//! start time; pantograph[1] leads, so the offsets decrease), `pantograph[i].static_force`,
 //! `contact_stiffness`, tension overrides, Rayleigh damping and the internal `time_step`.
 //!
 //! `exit_initialization` builds the line and its static equilibrium under the static contact
@@ -78,8 +79,8 @@ macro_rules! pantograph_variables {
     ($($i:literal => $b:expr),*) => {
         [$(
             Variable::float64($b + vr::OFFSET, concat!("pantograph[", $i, "].offset"),
-                "design x of the contact point at the start time (must lie on the contact wire)")
-                .parameter().start_f64(0.0 - 200.0 * ($i as f64 - 1.0)).unit("m"),
+                "absolute track x of this pantograph's contact point at the start time, on the contact wire; pantograph[1] leads, so each next pantograph has a smaller x (200 m spacing: 200, 0)")
+                .parameter().start_f64(0.0).unit("m"),
             Variable::float64($b + vr::STATIC_FORCE, concat!("pantograph[", $i, "].static_force"),
                 "static contact force: the catenary starts in equilibrium under it (match the pantograph)")
                 .parameter().start_f64(169.0).unit("N").min(0.0),
@@ -282,7 +283,7 @@ impl Default for CatenarySettings {
             rayleigh_alpha: 0.0125,
             rayleigh_beta: 1e-4,
             time_step: 5e-4,
-            offsets: [0.0, -200.0, -400.0, -600.0],
+            offsets: [0.0; MAX_PANTOGRAPHS],
             static_forces: [169.0; MAX_PANTOGRAPHS],
             heads: [(0.0, 0.0); MAX_PANTOGRAPHS],
         }
@@ -334,7 +335,21 @@ impl CatenarySettings {
                 format!("must be 1 to {MAX_PANTOGRAPHS}, got {count}"),
             ));
         }
-        let placements = (0..count as usize)
+        let count = count as usize;
+        for i in 1..count {
+            let (ahead, this) = (self.offsets[i - 1], self.offsets[i]);
+            if this.partial_cmp(&ahead) != Some(std::cmp::Ordering::Less) {
+                return Err(invalid(
+                    format!("pantograph[{}].offset", i + 1),
+                    format!(
+                        "{this} m is not behind pantograph[{i}].offset = {ahead} m: offsets are \
+                         absolute track x at the start time and pantograph[1] leads, so they \
+                         must decrease"
+                    ),
+                ));
+            }
+        }
+        let placements = (0..count)
             .map(|i| PantographPlacement {
                 x0: self.offsets[i],
                 static_force: self.static_forces[i],

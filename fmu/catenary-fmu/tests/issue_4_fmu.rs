@@ -101,3 +101,31 @@ fn bad_parameters_and_inputs_are_errors_naming_the_variable() {
     assert!(e.contains("multiple of time_step"), "{e}");
     fmu.do_step(0.0, 5e-4).unwrap();
 }
+
+/// Offsets are absolute track x at the start time with pantograph[1] leading: two pantographs
+/// start where they are put, and an order that is not decreasing is an error naming both.
+#[test]
+fn two_pantographs_use_absolute_decreasing_offsets() {
+    const P2: u32 = vr::PANTOGRAPH + 10;
+    let mut fmu = wire_fmu(50.0, 40.0);
+    fmu.set_i32(vr::PANTOGRAPH_COUNT, 2).unwrap();
+    fmu.set_f64(P2 + vr::OFFSET, 15.0).unwrap();
+    fmu.set_f64(P2 + vr::STATIC_FORCE, 100.0).unwrap();
+    fmu.enter_initialization(0.0).unwrap();
+    fmu.exit_initialization().unwrap();
+    assert_eq!(fmu.get_f64(P1 + vr::X).unwrap(), 40.0);
+    assert_eq!(fmu.get_f64(P2 + vr::X).unwrap(), 15.0);
+    assert!((fmu.get_f64(P2 + vr::CONTACT_FORCE).unwrap() - 100.0).abs() < 1e-9);
+    fmu.do_step(0.0, 1e-3).unwrap();
+    assert!((fmu.get_f64(P2 + vr::X).unwrap() - (15.0 + 50.0 * 1e-3)).abs() < 1e-12);
+
+    let mut fmu = wire_fmu(50.0, 15.0);
+    fmu.set_i32(vr::PANTOGRAPH_COUNT, 2).unwrap();
+    fmu.set_f64(P2 + vr::OFFSET, 40.0).unwrap();
+    fmu.enter_initialization(0.0).unwrap();
+    let e = invalid_name(fmu.exit_initialization().unwrap_err());
+    assert!(
+        e.starts_with("pantograph[2].offset:") && e.contains("40 m") && e.contains("15 m"),
+        "{e}"
+    );
+}

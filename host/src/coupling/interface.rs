@@ -97,6 +97,8 @@ pub struct CatenaryPorts {
     pub pantograph_count: Option<String>,
     /// Name of the speed parameter if present.
     pub speed: Option<String>,
+    /// Name of the internal time-step parameter if present.
+    pub time_step: Option<String>,
 }
 
 fn check(
@@ -275,5 +277,6 @@ pub fn resolve_catenary(
         support_positions,
         pantograph_count: present(&names.pantograph_count),
         speed: present(&names.speed),
+        time_step: present(&names.time_step),
     })
 }

@@ -81,6 +81,8 @@ pub struct CoupledSystem<S: Slave> {
     inputs: Vec<Vec<(u32, usize)>>,
     values: Vec<f64>,
     read_scratch: Vec<f64>,
+    /// Connection values at the previous communication point (for extrapolating holds).
+    previous: Option<Vec<f64>>,
 }
 
 impl<S: Slave> CoupledSystem<S> {
@@ -125,7 +127,18 @@ impl<S: Slave> CoupledSystem<S> {
             inputs,
             values: vec![0.0; next],
             read_scratch: vec![0.0; widest],
+            previous: None,
         }
+    }
+
+    /// Takes the connection values a master stored at the previous communication point.
+    pub fn take_previous_values(&mut self) -> Option<Vec<f64>> {
+        self.previous.take()
+    }
+
+    /// Stores the connection values of this communication point for the next step.
+    pub fn set_previous_values(&mut self, values: Vec<f64>) {
+        self.previous = Some(values);
     }
 
     /// The connections.

@@ -2,7 +2,7 @@
 
 use crate::coupling::slave::Slave;
 use crate::coupling::system::{CoupledSystem, Role};
-use crate::scenario::Iteration;
+use crate::scenario::{Hold, Iteration};
 
 use super::{MasterError, StepReport};
 
@@ -45,8 +45,17 @@ pub(super) fn step<S: Slave>(
     for slave in &mut system.slaves {
         slave.save().map_err(|e| at(e.into()))?;
     }
-    // First pass: inputs at their start values (a Jacobi predictor).
-    let mut held = start.clone();
+    // First pass: the extrapolating Jacobi predictor (fewer passes than the start values).
+    let previous = system.take_previous_values();
+    let mut held = super::hold::held_values(
+        system,
+        Hold::Extrapolated,
+        &start,
+        previous.as_deref(),
+        &vec![false; system.slaves.len()],
+        step,
+    );
+    system.set_previous_values(start.clone());
     let mut worst = (String::new(), f64::INFINITY, 0.0);
     for pass in 1..=settings.max_iterations {
         if pass > 1 {

@@ -7,6 +7,8 @@
 //! - **Jacobi**: every slave gets the outputs at t_n, all step, all outputs are read.
 //! - **Gauss-Seidel**: slaves step in a fixed order (catenary first); each gets the newest
 //!   outputs, including those just produced at t_{n+1} by slaves earlier in the order.
+//! - Both hold their inputs as [`Hold`] says: the newest sample (`sample`), or the iterative
+//!   master's hold rules with values not yet computed extrapolated (`extrapolated`, default).
 //! - **Iterative**: the step is repeated from the saved FMU states until the coupling values
 //!   are consistent: forces held at the step mean (F_n + F_{n+1})/2, positions at their start
 //!   value and velocities at the position secant (x_{n+1} − x_n)/h, so a slave that extrapolates
@@ -14,12 +16,13 @@
 //!   changes between two passes by at most atol(role) + rtol·|value|.
 
 mod gauss_seidel;
+mod hold;
 mod iterative;
 mod jacobi;
 
 use crate::coupling::slave::Slave;
 use crate::coupling::system::{CoupledSystem, SystemError};
-use crate::scenario::Iteration;
+use crate::scenario::{Hold, Iteration};
 
 /// A master could not advance the system.
 #[derive(Debug, thiserror::Error)]
@@ -63,11 +66,16 @@ pub struct StepReport {
 #[derive(Debug, Clone, PartialEq)]
 pub enum Master {
     /// Parallel (Jacobi) exchange.
-    Jacobi,
+    Jacobi {
+        /// Input hold.
+        hold: Hold,
+    },
     /// Sequential exchange in the given slave order.
     GaussSeidel {
         /// Slave indices in stepping order.
         order: Vec<usize>,
+        /// Input hold.
+        hold: Hold,
     },
     /// Repeated steps with rollback.
     Iterative(Iteration),
@@ -86,9 +94,9 @@ impl Master {
     ) -> Result<StepReport, MasterError> {
         let at = |source| MasterError::System { time, source };
         match self {
-            Master::Jacobi => jacobi::step(system, time, step).map_err(at),
-            Master::GaussSeidel { order } => {
-                gauss_seidel::step(system, order, time, step).map_err(at)
+            Master::Jacobi { hold } => jacobi::step(system, *hold, time, step).map_err(at),
+            Master::GaussSeidel { order, hold } => {
+                gauss_seidel::step(system, order, *hold, time, step).map_err(at)
             }
             Master::Iterative(settings) => iterative::step(system, settings, time, step),
         }

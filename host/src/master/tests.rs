@@ -6,7 +6,7 @@
 use crate::coupling::slave::Slave;
 use crate::coupling::system::{Connection, CoupledSystem, Port, Role};
 use crate::fmi::FmuError;
-use crate::scenario::Iteration;
+use crate::scenario::{Hold, Iteration};
 
 use super::{Master, MasterError, initialize, run_steps};
 
@@ -226,12 +226,41 @@ fn system(mass: Mass, stiffness: f64) -> CoupledSystem<Unit> {
 const MASS: f64 = 10.0;
 const STIFFNESS: f64 = 1000.0; // ω = 10 rad/s
 
-fn masters() -> [(&'static str, Master); 3] {
+fn gauss_seidel(hold: Hold) -> Master {
+    Master::GaussSeidel {
+        order: vec![0, 1],
+        hold,
+    }
+}
+
+fn masters() -> [(&'static str, Master); 5] {
     [
-        ("jacobi", Master::Jacobi),
-        ("gauss-seidel", Master::GaussSeidel { order: vec![0, 1] }),
-        ("iterative", Master::Iterative(Iteration::default())),
+        ("jacobi sample", Master::Jacobi { hold: Hold::Sample }),
+        ("gauss-seidel sample", gauss_seidel(Hold::Sample)),
+        (
+            "jacobi extrapolated",
+            Master::Jacobi {
+                hold: Hold::Extrapolated,
+            },
+        ),
+        (
+            "gauss-seidel extrapolated",
+            gauss_seidel(Hold::Extrapolated),
+        ),
+        ("iterative", Master::Iterative(tight_iteration())),
     ]
+}
+
+/// Tolerances far below the coupling error of this small oscillator (10 N force amplitude),
+/// so that the convergence order, not the stopping rule, shows.
+fn tight_iteration() -> Iteration {
+    Iteration {
+        relative_tolerance: 1e-12,
+        force_tolerance_n: 1e-9,
+        position_tolerance_m: 1e-12,
+        velocity_tolerance_m_s: 1e-10,
+        max_iterations: 30,
+    }
 }
 
 /// Largest |x − x0 cos ωt| over 1 s at step h, and the times seen.
@@ -259,11 +288,13 @@ fn every_master_converges_to_the_exact_solution_with_its_order() {
         let (coarse, _, _) = run(&master, 2e-3);
         let (fine, _, passes) = run(&master, 1e-3);
         let ratio = coarse / fine;
-        // Explicit coupling is first order, the iterative hold rules second order.
-        let (expected_ratio, accuracy) = if name == "iterative" {
-            (4.0, 2e-3)
-        } else {
+        eprintln!("{name}: error {fine:e} at 1 ms, ratio {ratio}, passes {passes}");
+        // Explicit coupling with sample holds is first order; the iterative hold rules, and
+        // the extrapolating holds that predict them, are second order.
+        let (expected_ratio, accuracy) = if name.ends_with("sample") {
             (2.0, 6e-2)
+        } else {
+            (4.0, 2e-3)
         };
         assert!(
             (ratio - expected_ratio).abs() < 0.4,
@@ -278,8 +309,8 @@ fn every_master_converges_to_the_exact_solution_with_its_order() {
 
 #[test]
 fn gauss_seidel_is_more_accurate_than_jacobi_here() {
-    let (jacobi, _, _) = run(&Master::Jacobi, 1e-3);
-    let (gauss_seidel, _, _) = run(&Master::GaussSeidel { order: vec![0, 1] }, 1e-3);
+    let (jacobi, _, _) = run(&Master::Jacobi { hold: Hold::Sample }, 1e-3);
+    let (gauss_seidel, _, _) = run(&gauss_seidel(Hold::Sample), 1e-3);
     let (iterative, _, _) = run(&Master::Iterative(Iteration::default()), 1e-3);
     assert!(gauss_seidel < jacobi, "{gauss_seidel:e} vs {jacobi:e}");
     assert!(
@@ -294,7 +325,10 @@ fn communication_points_are_t0_plus_n_h_without_drift() {
     let mut sys = system(Mass::new(MASS), STIFFNESS);
     initialize(&mut sys, &[0, 1], 0.3).unwrap();
     let mut times = Vec::new();
-    run_steps(&Master::Jacobi, &mut sys, 0.3, h, 10_000, |_, n, t, _| {
+    let jacobi = Master::Jacobi {
+        hold: Hold::Extrapolated,
+    };
+    run_steps(&jacobi, &mut sys, 0.3, h, 10_000, |_, n, t, _| {
         times.push((n, t));
         true
     })
@@ -350,7 +384,7 @@ fn nan_output_is_caught_with_variable_and_time() {
     let mut sys = system(mass, STIFFNESS);
     initialize(&mut sys, &[0, 1], 0.0).unwrap();
     let err = run_steps(
-        &Master::GaussSeidel { order: vec![0, 1] },
+        &gauss_seidel(Hold::Extrapolated),
         &mut sys,
         0.0,
         1e-3,

@@ -86,13 +86,15 @@ pub fn report(
         "| catenary FMU | `{}` |",
         scenario.catenary.fmu.display()
     );
-    for p in &scenario.pantographs {
+    let starts = scenario.start_positions_m();
+    for (i, p) in scenario.pantographs.iter().enumerate() {
         let _ = writeln!(
             md,
-            "| pantograph `{}` | `{}`, offset {} m |",
+            "| pantograph `{}` | `{}`, starts at x = {} m ({} m behind the leading one) |",
             p.name,
             p.fmu.display(),
-            p.offset_m
+            starts[i],
+            scenario.behind_m(i)
         );
     }
     let a = &scenario.analysis;

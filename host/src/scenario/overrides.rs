@@ -4,9 +4,7 @@ use std::path::PathBuf;
 
 use crate::stats::band::FilterKind;
 
-use super::{
-    EXTRA_PANTOGRAPH_SPACING_M, MasterKind, Pantograph, PantographNames, Scenario, ScenarioError,
-};
+use super::{MasterKind, Pantograph, PantographNames, Scenario, ScenarioError};
 
 /// Values given on the command line; None/empty = keep the scenario's.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -14,8 +12,10 @@ pub struct Overrides {
     /// Catenary FMU.
     pub catenary: Option<PathBuf>,
     /// Pantograph FMUs: the list replaces the scenario's FMUs in order; extra entries add
-    /// pantographs spaced [`EXTRA_PANTOGRAPH_SPACING_M`] behind each other; fewer drop the rest.
+    /// pantographs `[train] pantograph_spacing_m` behind each other; fewer drop the rest.
     pub pantographs: Vec<PathBuf>,
+    /// Distance between consecutive pantographs without their own `behind_m`, m.
+    pub pantograph_spacing_m: Option<f64>,
     /// Speed, km/h. With a new speed, step or pantograph list the stop time is recomputed so
     /// that the last pantograph reaches the same position as before, in whole steps.
     pub speed_kmh: Option<f64>,
@@ -35,11 +35,14 @@ impl Scenario {
     /// # Errors
     /// [`ScenarioError::Invalid`] when the result is inconsistent (e.g. a negative speed).
     pub fn apply(&mut self, overrides: &Overrides) -> Result<(), ScenarioError> {
-        // Position the last pantograph reaches at the stop time; kept when retiming.
-        let lowest_offset =
-            |s: &Scenario| s.pantographs.iter().map(|p| p.offset_m).fold(0.0, f64::min);
+        // Position the rearmost pantograph reaches at the stop time; kept when retiming.
+        let rearmost_start = |s: &Scenario| {
+            s.start_positions_m()
+                .into_iter()
+                .fold(f64::INFINITY, f64::min)
+        };
         let reach = self.speed_m_s() * (self.simulation.stop_time_s - self.simulation.start_time_s)
-            + lowest_offset(self);
+            + rearmost_start(self);
         if let Some(path) = &overrides.catenary {
             self.catenary.fmu = path.clone();
         }
@@ -51,23 +54,27 @@ impl Scenario {
                     None => self.pantographs.push(Pantograph {
                         name: format!("pantograph{}", i + 1),
                         fmu: path.clone(),
-                        offset_m: -(i as f64) * EXTRA_PANTOGRAPH_SPACING_M,
+                        behind_m: None,
                         parameters: Default::default(),
                         variables: PantographNames::default(),
                     }),
                 }
             }
         }
+        if let Some(spacing) = overrides.pantograph_spacing_m {
+            self.train.pantograph_spacing_m = spacing;
+        }
         if let Some(speed) = overrides.speed_kmh {
             self.simulation.speed_kmh = speed;
         }
-        let duration = (reach - lowest_offset(self)) / self.speed_m_s();
+        let duration = (reach - rearmost_start(self)) / self.speed_m_s();
         let sim = &mut self.simulation;
         if let Some(step) = overrides.step_s {
             sim.step_s = step;
         }
         let retimed = overrides.speed_kmh.is_some()
             || overrides.step_s.is_some()
+            || overrides.pantograph_spacing_m.is_some()
             || !overrides.pantographs.is_empty();
         if retimed && sim.step_s > 0.0 && duration.is_finite() {
             let steps = (duration / sim.step_s - 1e-9).ceil().max(1.0);

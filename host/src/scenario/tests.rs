@@ -133,12 +133,15 @@ fn overrides_replace_fmus_add_pantographs_and_keep_whole_steps() {
     assert_eq!(s.pantographs[0].name, "leading");
     assert_eq!(s.pantographs[0].fmu, Path::new("a.fmu"));
     assert_eq!(s.pantographs[1].fmu, Path::new("b.fmu"));
-    assert_eq!(s.pantographs[1].offset_m, -200.0);
+    assert_eq!(s.pantographs[1].behind_m, None);
+    assert_eq!(s.behind_m(1), 200.0);
+    // the leading one starts 200 m ahead of the trailing one, which starts at the line start
+    assert_eq!(s.start_positions_m(), vec![200.0, 0.0]);
     assert_eq!(s.simulation.master, MasterKind::Iterative);
-    // 4 s at 320 km/h takes the leading pantograph to 355.6 m; the trailing one, 200 m behind,
-    // gets there at 250 km/h after 8 s = 32000 steps of 0.25 ms
-    assert_eq!(s.step_count(), 32000);
-    assert!((s.simulation.stop_time_s - 8.0).abs() < 1e-9);
+    // 4 s at 320 km/h takes the single pantograph to 355.6 m; the trailing one, starting at
+    // 0 m, gets there at 250 km/h after 5.12 s = 20480 steps of 0.25 ms
+    assert_eq!(s.step_count(), 20480);
+    assert!((s.simulation.stop_time_s - 5.12).abs() < 1e-9);
     let err = s
         .apply(&Overrides {
             speed_kmh: Some(-3.0),
@@ -147,6 +150,43 @@ fn overrides_replace_fmus_add_pantographs_and_keep_whole_steps() {
         .unwrap_err();
     assert!(
         err.to_string().contains("speed_kmh = -3 must be positive"),
+        "{err}"
+    );
+}
+
+#[test]
+fn pantograph_positions_follow_spacing_behind_and_leading_start() {
+    let two = MINIMAL.replace(
+        "[analysis]",
+        "[[pantograph]]\nname = \"b\"\nfmu = \"p.fmu\"\n[[pantograph]]\nname = \"c\"\nfmu = \"p.fmu\"\nbehind_m = 150.0\n[train]\npantograph_spacing_m = 60.0\n[analysis]",
+    );
+    let s = parse(&two).unwrap();
+    assert_eq!(
+        (0..3).map(|i| s.behind_m(i)).collect::<Vec<_>>(),
+        vec![0.0, 60.0, 150.0]
+    );
+    assert_eq!(s.start_positions_m(), vec![150.0, 90.0, 0.0]);
+    let placed = two.replace("[analysis]", "leading_start_m = 400.0\n[analysis]");
+    assert_eq!(
+        parse(&placed).unwrap().start_positions_m(),
+        vec![400.0, 340.0, 250.0]
+    );
+    let unordered = two.replace("behind_m = 150.0", "behind_m = 30.0");
+    let err = parse(&unordered).unwrap_err().to_string();
+    assert!(
+        err.contains("'c' is 30 m behind the leading one, not behind pantograph 'b' (60 m)"),
+        "{err}"
+    );
+    let spacing = two.replace("pantograph_spacing_m = 60.0", "pantograph_spacing_m = -5.0");
+    let err = parse(&spacing).unwrap_err().to_string();
+    assert!(
+        err.contains("pantograph_spacing_m = -5 must be positive"),
+        "{err}"
+    );
+    let leading_behind = MINIMAL.replace("name = \"a\"", "name = \"a\"\nbehind_m = 3.0");
+    let err = parse(&leading_behind).unwrap_err().to_string();
+    assert!(
+        err.contains("'a' leads, so its behind_m must be 0"),
         "{err}"
     );
 }
