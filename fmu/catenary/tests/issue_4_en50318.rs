@@ -14,16 +14,13 @@
 //! +6.4 % (band-edge filter sensitivity) — they are held within ±3 % of the documented values
 //! so that a change of the model shows up, not passed off as meeting the target.
 
-#[path = "support/lumped_adapter.rs"]
-mod lumped_adapter;
-
 use catenary::coupling::MonolithicPantograph;
 use catenary::line::builtin_line;
 use catenary::simulation::{CatenarySimulation, PantographPlacement, SimulationConfig};
 use contactline_stats::band::FilterKind;
 use contactline_stats::contact::{ContactStatistics, window_from_positions};
-use lumped_adapter::LumpedPantograph;
 use pantograph_lumped::PantographParameters;
+use pantograph_lumped_coupling::LumpedPantograph;
 
 /// [Fm, σ, σ0–2, σ0–5, σ5–20, Fmax, Fmin], contact loss share, over the analysis section
 /// 220–330 m, with the host's zero-phase Butterworth statistics.

@@ -35,8 +35,7 @@
 //!
 //! `cargo xtask validate` builds the FMUs and the host and runs `--suite docs/validation.md`.
 
-#[path = "../../../fmu/catenary/tests/support/lumped_adapter.rs"]
-mod lumped_adapter;
+use pantograph_lumped_coupling as lumped_adapter;
 mod options;
 mod report;
 mod run;
