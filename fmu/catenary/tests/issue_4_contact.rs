@@ -96,18 +96,32 @@ fn restoring_a_saved_state_reproduces_the_run_bit_for_bit() {
             .collect()
     };
     // The uninterrupted run reuses an older modified-Newton factorisation; a restore starts
-    // from a fresh one, so the two agree to the Newton tolerance, and any two continuations
-    // from the same snapshot agree bit for bit.
+    // from a fresh one, so the two stop at different iterates inside the Newton tolerance
+    // and any two continuations from the same snapshot agree bit for bit.
     let uninterrupted = run(&mut sim);
     sim.restore_state(&saved).unwrap();
     let first = run(&mut sim);
     sim.restore_state(&saved).unwrap();
     let second = run(&mut sim);
     assert_eq!(first, second);
+    // Bound from the tolerance: a step is accepted at |R|∞ <= τ = τ_abs + τ_rel·scale, where
+    // the scale is the largest entry of Ma, f, Cv, at least the contact's share of the
+    // nodal force. The contact force F = k_c·g is balanced by the wire's nodal forces, so
+    // an unbalance of up to τ on the contact element's coordinates moves F by at most ~τ;
+    // 2τ (both runs within τ of the exact solution) with τ at the largest contact force.
+    let p = config.dynamics;
+    let largest = uninterrupted
+        .iter()
+        .map(|f| f64::from_bits(*f).abs())
+        .fold(0.0, f64::max);
+    let bound = 2.0 * (p.residual_tolerance + p.relative_tolerance * largest);
+    let mut worst: f64 = 0.0;
     for (a, b) in uninterrupted.iter().zip(&first) {
         let (a, b) = (f64::from_bits(*a), f64::from_bits(*b));
-        assert!((a - b).abs() < 1e-4, "{a} vs {b}");
+        worst = worst.max((a - b).abs());
+        assert!((a - b).abs() <= bound, "{a} vs {b}: bound {bound} N");
     }
+    eprintln!("restored vs uninterrupted contact force: worst {worst:.3e} N, bound {bound:.3e} N");
     // A snapshot of another simulation does not fit.
     let other = CatenarySimulation::try_new(&wire_config(50.0, &[(5.0, 100.0), (9.0, 100.0)]))
         .unwrap()

@@ -40,7 +40,9 @@
 //! # let pattern = SymbolicSparseColMat::new_checked(1, 1, vec![0, 1], None, vec![0]);
 //! let mut system = Oscillator { pattern, k: 4.0 * std::f64::consts::PI.powi(2) }; // 1 Hz
 //! let mut state = DynamicState::at_rest(0.0, vec![1.0]);
-//! let mut stepper = Stepper::try_new(&mut system, DynamicsParams::default(), &mut state)?;
+//! // Tight relative tolerance for a 1e-5 check (the default 1e-3 accepts ~1e-3 of the forces).
+//! let params = DynamicsParams { relative_tolerance: 1e-10, ..DynamicsParams::default() };
+//! let mut stepper = Stepper::try_new(&mut system, params, &mut state)?;
 //! for _ in 0..2000 {
 //!     stepper.step(&mut system, &mut state)?; // one period of 1 s
 //! }

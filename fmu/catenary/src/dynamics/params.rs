@@ -76,10 +76,10 @@ pub struct DynamicsParams {
     /// ~1e-5 N at x = 1 km (0.25 m elements, EA = 1.44e7 N).
     pub residual_tolerance: f64,
     /// Relative residual tolerance, times the largest of $\|Ma\|_\infty$, $\|f\|_\infty$,
-    /// $\|C v\|_\infty$ (default 1e-5); the two tolerances add. On the EN 50318 line under a
-    /// 170 N moving uplift the scale is ~100 N, so ~1e-3 N is accepted: the contact-wire
-    /// height under the load moves by < 0.01 µm against 1e-4 N alone, with 10 % fewer
-    /// iterations (`benches/dynamics_solver.rs`, docs/performance.md "Dynamics solver").
+    /// $\|C v\|_\infty$ (default 1e-3); the two tolerances add. On the EN 50318 line under a
+    /// 170 N moving uplift the scale is ~100 N, so ~0.1 N is accepted: the contact-wire
+    /// height under the load moves by ~0.2 µm against 1e-5, with ~30 % fewer iterations, and
+    /// the EN 50318 contact-force statistics by < 0.05 % (docs/performance.md).
     pub relative_tolerance: f64,
     /// Modified Newton refactorises when the residual falls by less than this factor per
     /// iteration (default 0.5: on EN 50318 a factorisation costs about three force-only
@@ -111,7 +111,7 @@ impl Default for DynamicsParams {
             newton: NewtonMode::Modified,
             max_iterations: 25,
             residual_tolerance: 1e-4,
-            relative_tolerance: 1e-5,
+            relative_tolerance: 1e-3,
             slow_convergence_ratio: 0.5,
             refactor_on_active_set_change: false,
             consistent_initial_acceleration: true,
