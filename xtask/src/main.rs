@@ -16,7 +16,8 @@ mod workspace;
 
 use anyhow::Result;
 
-const USAGE: &str = "usage: cargo xtask <fmus | xml [Model …] | test | demo [host args] | validate [suite args]>";
+const USAGE: &str =
+    "usage: cargo xtask <fmus | xml [Model …] | test | demo [host args] | validate [suite args]>";
 
 fn main() -> Result<()> {
     let args: Vec<String> = std::env::args().skip(1).collect();

@@ -108,34 +108,38 @@ fn missing(results: &SuiteResults, key: &str) -> String {
     }
 }
 
-/// Which sensitivity row moves statistic `index` the most, and whether it closes the miss.
-fn explanation(results: &SuiteResults, base: &Stats, index: usize) -> String {
+/// Which sensitivity row moves statistic `index` the most (relative to the baseline run), and
+/// whether that change applied to `model` would close its miss.
+fn explanation(results: &SuiteResults, model: &Stats, index: usize) -> String {
     let (name, target) = TARGET[index];
+    let Some((_, base)) = run_of(results, "baseline") else {
+        return String::new();
+    };
+    let base_value = base.butterworth.table2()[index];
     let best = results
         .values()
         .filter(|(job, _)| job.group == Group::Sensitivity)
         .filter_map(|(job, outcome)| match outcome {
-            Outcome::Run(r) => Some((job, r.butterworth.table2()[index])),
+            Outcome::Run(r) => Some((job, error(r.butterworth.table2()[index], base_value))),
             _ => None,
         })
-        .max_by(|a, b| {
-            let change = |v: f64| (v - base.table2()[index]).abs();
-            change(a.1).total_cmp(&change(b.1))
-        });
-    let Some((job, value)) = best else {
+        .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()));
+    let Some((job, change)) = best else {
         return String::new();
     };
-    let verdict = if error(value, target).abs() <= TOLERANCE[index] {
-        "it alone would close the gap"
-    } else if (value - target).abs() < (base.table2()[index] - target).abs() {
+    let value = model.table2()[index];
+    let moved = value * (1.0 + change);
+    let verdict = if error(moved, target).abs() <= TOLERANCE[index] {
+        "that change alone would bring it within tolerance"
+    } else if (moved - target).abs() < (value - target).abs() {
         "towards the target, not enough to close the gap"
     } else {
         "away from the target"
     };
     format!(
-        "; the sensitivity row that moves {name} most is *{}* ({:+.1} %, {verdict})",
+        "; the sensitivity row that moves {name} most is *{}* ({:+.1} % from the baseline; {verdict})",
         job.label,
-        100.0 * error(value, base.table2()[index])
+        100.0 * change
     )
 }
 
@@ -397,14 +401,26 @@ fn statics_table(statics: &Result<Vec<StaticsRow>, String>, s: &mut String) {
     );
 }
 
-fn runs_table(results: &SuiteResults, suite_wall: f64, o: &SuiteOptions, s: &mut String) {
-    let _ = writeln!(
+fn runs_table(results: &SuiteResults, timing: &Timing, o: &SuiteOptions, s: &mut String) {
+    let _ = write!(
         s,
-        "## Runs\n\nSuite wall time {:.1} min, {} runs, {} at a time (each `nice -n 10`) on the shared machine.\n",
-        suite_wall / 60.0,
+        "## Runs\n\nSuite wall time {:.1} min, {} runs, {} at a time (each `nice -n 10`) on the shared machine",
+        timing.wall_s / 60.0,
         results.len(),
         o.jobs
     );
+    if timing.reused > 0 {
+        let _ = write!(
+            s,
+            "; {} of the runs reused from the results of an earlier invocation (`--work DIR --reuse`{})",
+            timing.reused,
+            timing.earlier_wall_s.map_or(String::new(), |w| format!(
+                ", which took {:.1} min",
+                w / 60.0
+            ))
+        );
+    }
+    s.push_str(".\n\n");
     s.push_str("| run | options | unknowns | steps × Δt | wall (s) | wall / simulated |\n|---|---|---|---|---|---|\n");
     for (key, (job, outcome)) in results {
         match outcome {
@@ -437,11 +453,21 @@ fn runs_table(results: &SuiteResults, suite_wall: f64, o: &SuiteOptions, s: &mut
     }
 }
 
+/// Wall time of the suite.
+pub struct Timing {
+    /// This invocation (s).
+    pub wall_s: f64,
+    /// Runs taken from an earlier invocation's results.
+    pub reused: usize,
+    /// The wall time of the invocation that ran them, if it recorded one (s).
+    pub earlier_wall_s: Option<f64>,
+}
+
 /// The generated block (without the markers).
 pub fn generate(
     results: &SuiteResults,
     statics: Result<Vec<StaticsRow>, String>,
-    suite_wall: f64,
+    timing: &Timing,
     o: &SuiteOptions,
 ) -> String {
     let mut s = String::new();
@@ -461,7 +487,7 @@ pub fn generate(
         "## Numerics: mesh and time step\n\n",
         &mut s,
     );
-    runs_table(results, suite_wall, o, &mut s);
+    runs_table(results, timing, o, &mut s);
     s
 }
 

@@ -485,11 +485,13 @@ pub fn run(o: &SuiteOptions) -> Result<()> {
     let mut running: Vec<Running> = Vec::new();
     let mut statics = None;
     let mut failed = 0;
+    let mut reused = 0;
     loop {
         while running.len() < o.jobs {
             let Some(job) = queue.pop_front() else { break };
             if o.reuse && result_path(&job, &work).is_file() {
                 log(start, &format!("reuse {} from {}", job.key, work.display()));
+                reused += 1;
                 let follow = o.limit.is_none();
                 if finish(job, None, &work, &mut results, &mut queue, follow, start).is_some() {
                     failed += 1;
@@ -538,12 +540,19 @@ pub fn run(o: &SuiteOptions) -> Result<()> {
         }
     }
     let suite_wall = start.elapsed().as_secs_f64();
-    let text = report::generate(
-        &results,
-        statics.unwrap_or_else(|| Err("not run".into())),
-        suite_wall,
-        o,
-    );
+    let wall_file = work.join("suite_wall_s");
+    let timing = report::Timing {
+        wall_s: suite_wall,
+        reused,
+        earlier_wall_s: std::fs::read_to_string(&wall_file)
+            .ok()
+            .and_then(|t| t.trim().parse().ok()),
+    };
+    if reused == 0 {
+        std::fs::write(&wall_file, format!("{suite_wall}"))?;
+    }
+    let statics = statics.unwrap_or_else(|| Err("not run".into()));
+    let text = report::generate(&results, statics, &timing, o);
     report::splice_into(Path::new(&o.out), &text)?;
     log(
         start,
