@@ -14,7 +14,7 @@ use contactline::analysis::{PantographResult, analyse};
 use contactline::cosim::{self, RunOptions};
 use contactline::report::{RunInfo, write_results};
 use contactline::scenario::overrides::Overrides;
-use contactline::scenario::{MasterKind, Scenario};
+use contactline::scenario::{Hold, MasterKind, Scenario};
 use contactline::stats::band::FilterKind;
 use contactline::study::{Reference, run_study, study_table};
 
@@ -80,6 +80,9 @@ struct RunArgs {
     /// Co-simulation master.
     #[arg(long, value_enum)]
     master: Option<MasterKind>,
+    /// Input hold of the jacobi and gauss-seidel masters.
+    #[arg(long, value_enum)]
+    hold: Option<Hold>,
     /// Communication step, s.
     #[arg(long, value_name = "S")]
     step: Option<f64>,
@@ -177,6 +180,7 @@ fn run(args: &RunArgs) -> Result<()> {
         pantograph_spacing_m: args.pantograph_spacing,
         speed_kmh: args.speed,
         master: args.master,
+        hold: args.hold,
         step_s: args.step,
         filter: args.filter,
         out: args.out.clone(),
@@ -268,16 +272,6 @@ fn study(args: &StudyArgs) -> Result<()> {
         ..Overrides::default()
     })?;
     contactline::scenario::track::check_section(&scenario)?;
-    let study = run_study(&scenario, args.reference, args.jobs, &|row| {
-        eprintln!(
-            "{} at {} ms: Fm {:.3} N, σ {:.3} N ({:.1} s wall)",
-            row.master,
-            row.step_s * 1e3,
-            row.stats.mean,
-            row.stats.std,
-            row.wall_time_s
-        );
-    })?;
     let reference_name = match args.reference {
         Reference::Monolithic => {
             "the monolithic run at the same step (catenary internal step = communication step)"
@@ -285,18 +279,52 @@ fn study(args: &StudyArgs) -> Result<()> {
         }
         Reference::FineIterative => "iterative master at 0.125 ms".to_string(),
     };
-    let table = format!(
-        "Scenario: {} ({} km/h, section {} m to {} m, filter {:?}; leading pantograph), \
-         contactline {} at commit {}.\n\n{}",
-        scenario.title,
-        scenario.simulation.speed_kmh,
-        scenario.analysis.start_m,
-        scenario.analysis.end_m,
-        scenario.analysis.filter,
-        env!("CARGO_PKG_VERSION"),
-        git_commit(),
-        study_table(&reference_name, &study)
-    );
+    let render = |study: &contactline::study::Study, complete: bool| {
+        format!(
+            "Scenario: {} ({} km/h, section {} m to {} m, filter {:?}; leading pantograph), \
+             contactline {} at `{}`{}.\n\n{}",
+            scenario.title,
+            scenario.simulation.speed_kmh,
+            scenario.analysis.start_m,
+            scenario.analysis.end_m,
+            scenario.analysis.filter,
+            env!("CARGO_PKG_VERSION"),
+            git_commit(),
+            if complete {
+                String::new()
+            } else {
+                format!(
+                    " — PARTIAL: {} of {} runs so far",
+                    study.references.len() + study.rows.len(),
+                    contactline::study::study_runs().len()
+                        + match args.reference {
+                            Reference::Monolithic => contactline::study::STUDY_STEPS.len(),
+                            Reference::FineIterative => 1,
+                        }
+                )
+            },
+            study_table(&reference_name, study)
+        )
+    };
+    let study = run_study(&scenario, args.reference, args.jobs, &|row, partial| {
+        let s = &row.stats;
+        eprintln!(
+            "{} at {} ms: Fm {:.3} N, σ {:.3} N, max {:.2} N, min {:.2} N ({:.1} s wall)",
+            row.master,
+            row.step_s * 1e3,
+            s.mean,
+            s.std,
+            s.max,
+            s.min,
+            row.wall_time_s
+        );
+        if let Some(path) = &args.out
+            && let Err(error) = std::fs::write(path, render(partial, false))
+        {
+            eprintln!("cannot write {}: {error}", path.display());
+        }
+    })?;
+    let table = render(&study, true);
     print!("{table}");
     if let Some(path) = &args.out {
         std::fs::write(path, &table).with_context(|| format!("writing {}", path.display()))?;

@@ -196,8 +196,49 @@ enum Job {
     Cosimulation(MasterKind, Hold, f64),
 }
 
-/// Runs the references and every co-simulation of [`study_runs`], `workers` at a time (each
-/// run is one process-wide FMU load and uses one core), calling `done` after each run.
+/// Order in which the runs are started: the goal's runs first (monolithic and gauss-seidel at
+/// 0.5 ms), the most expensive (iterative at 0.25 ms) last, so that a study cut short by the
+/// clock still has the important rows (the table is rewritten after every run).
+fn priority(job: &Job) -> (u8, u8) {
+    let step_rank = |h: f64| match h {
+        h if h == 5e-4 => 0,
+        h if h == 2.5e-4 => 1,
+        _ => 2,
+    };
+    match *job {
+        Job::Monolithic(h) => (0, step_rank(h)),
+        Job::Cosimulation(MasterKind::GaussSeidel, Hold::Extrapolated, h) => (1, step_rank(h)),
+        Job::Cosimulation(MasterKind::Jacobi, _, h) => (2, step_rank(h)),
+        Job::Cosimulation(MasterKind::Iterative, _, h) if h == 2.5e-4 => (5, 0),
+        Job::Cosimulation(MasterKind::Iterative, _, h) => (3, step_rank(h)),
+        Job::Cosimulation(_, _, h) => (4, step_rank(h)),
+    }
+}
+
+/// The completed runs as a [`Study`] (rows without a completed reference are left out).
+fn assemble(slots: &[Option<Result<StudyRow, StudyError>>], reference_count: usize) -> Study {
+    let done = |slot: &Option<Result<StudyRow, StudyError>>| match slot {
+        Some(Ok(row)) => Some(row.clone()),
+        _ => None,
+    };
+    let references: Vec<StudyRow> = slots[..reference_count].iter().filter_map(done).collect();
+    let rows = slots[reference_count..]
+        .iter()
+        .filter_map(done)
+        .filter_map(|row| {
+            let index = if reference_count == 1 {
+                (!references.is_empty()).then_some(0)
+            } else {
+                references.iter().position(|r| r.step_s == row.step_s)
+            }?;
+            Some((row, index))
+        })
+        .collect();
+    Study { references, rows }
+}
+
+/// Runs the references and every co-simulation of [`study_runs`], `workers` at a time (in the
+/// order of [`priority`]), calling `progress` with the study so far after each run.
 ///
 /// With [`Reference::Monolithic`] every step has its own monolithic run at that step, so the
 /// catenary discretisation (internal step = communication step, set by the host) is the same
@@ -209,7 +250,7 @@ pub fn run_study(
     base: &Scenario,
     reference: Reference,
     workers: usize,
-    done: &(dyn Fn(&StudyRow) + Sync),
+    progress: &(dyn Fn(&StudyRow, &Study) + Sync),
 ) -> Result<Study, StudyError> {
     let mut jobs: Vec<Job> = match reference {
         Reference::Monolithic => STUDY_STEPS.into_iter().map(Job::Monolithic).collect(),
@@ -220,11 +261,13 @@ pub fn run_study(
         )],
     };
     let reference_count = jobs.len();
-    let runs = study_runs();
     jobs.extend(
-        runs.iter()
-            .map(|&(m, h, step)| Job::Cosimulation(m, h, step)),
+        study_runs()
+            .into_iter()
+            .map(|(m, h, step)| Job::Cosimulation(m, h, step)),
     );
+    let mut order: Vec<usize> = (0..jobs.len()).collect();
+    order.sort_by_key(|&j| priority(&jobs[j]));
     let next = std::sync::atomic::AtomicUsize::new(0);
     let results: std::sync::Mutex<Vec<Option<Result<StudyRow, StudyError>>>> =
         std::sync::Mutex::new((0..jobs.len()).map(|_| None).collect());
@@ -232,20 +275,21 @@ pub fn run_study(
         for _ in 0..workers.max(1) {
             scope.spawn(|| {
                 loop {
-                    let index = next.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
-                    let Some(&job) = jobs.get(index) else {
+                    let started = next.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+                    let Some(&index) = order.get(started) else {
                         break;
                     };
-                    let result = match job {
+                    let result = match jobs[index] {
                         Job::Monolithic(step) => run_monolithic(base, step),
                         Job::Cosimulation(master, hold, step) => run_one(base, master, hold, step),
                     };
-                    if let Ok(row) = &result {
-                        done(row);
-                    }
                     let failed = result.is_err();
                     if let Ok(mut slots) = results.lock() {
+                        let row = result.as_ref().ok().cloned();
                         slots[index] = Some(result);
+                        if let Some(row) = row {
+                            progress(&row, &assemble(&slots, reference_count));
+                        }
                     }
                     if failed {
                         // let the other worker finish its run, start no new one
@@ -255,30 +299,15 @@ pub fn run_study(
             });
         }
     });
-    let slots = results
+    let mut slots = results
         .into_inner()
         .unwrap_or_else(|poisoned| poisoned.into_inner());
-    let mut rows = Vec::new();
-    for slot in slots {
-        match slot {
-            Some(Ok(row)) => rows.push(row),
-            Some(Err(error)) => return Err(error),
-            None => {}
-        }
+    if let Some(index) = slots.iter().position(|s| matches!(s, Some(Err(_))))
+        && let Some(Err(error)) = slots[index].take()
+    {
+        return Err(error);
     }
-    let references: Vec<StudyRow> = rows.drain(..reference_count).collect();
-    let rows = rows
-        .into_iter()
-        .map(|row| {
-            let index = STUDY_STEPS
-                .iter()
-                .position(|&h| h == row.step_s)
-                .filter(|_| references.len() > 1)
-                .unwrap_or(0);
-            (row, index)
-        })
-        .collect();
-    Ok(Study { references, rows })
+    Ok(assemble(&slots, reference_count))
 }
 
 /// The study as Markdown tables: the references, then every co-simulation with its deviations

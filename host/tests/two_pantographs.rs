@@ -143,14 +143,20 @@ fn trailing_pantograph_runs_in_the_wave_of_the_leading_one() {
         panic!("expected two pantographs, got {two:?}");
     };
     let (_, alone_mean, alone_std, _) = &alone[0];
-    // The mean contact force is the pantograph's own static + aerodynamic force (169 N static,
-    // PantographLumped default); the wire only redistributes it in time.
+    // The mean contact force is about the pantograph's own static + aerodynamic force (169 N
+    // static, PantographLumped default); over a single 55 m span (0.62 s) the 0–2 Hz motion
+    // does not average out, so the means of the three runs differ by a few % (measured: 171.7,
+    // 166.7 and 164.6 N).
     for mean in [lead_mean, trail_mean, alone_mean] {
         assert!((150.0..190.0).contains(mean), "Fm {mean} N");
     }
-    assert!((lead_mean - trail_mean).abs() < 0.02 * lead_mean);
+    assert!(
+        (lead_mean - trail_mean).abs() < 0.05 * lead_mean,
+        "Fm {lead_mean} N vs {trail_mean} N"
+    );
     // Dynamics are real and the trailing pantograph's differ from the same pantograph alone
-    // over the same span (the leading one's wave), by more than the co-simulation error.
+    // over the same span (the leading one's wave), by far more than the co-simulation error
+    // (measured: σ 78.2 N trailing, 48.2 N alone, +62 %; leading 58.1 N).
     for std in [lead_std, trail_std, alone_std] {
         assert!(*std > 5.0, "σ {std} N");
     }

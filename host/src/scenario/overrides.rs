@@ -4,7 +4,7 @@ use std::path::PathBuf;
 
 use crate::stats::band::FilterKind;
 
-use super::{MasterKind, Pantograph, PantographNames, Scenario, ScenarioError};
+use super::{Hold, MasterKind, Pantograph, PantographNames, Scenario, ScenarioError};
 
 /// Values given on the command line; None/empty = keep the scenario's.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -21,6 +21,8 @@ pub struct Overrides {
     pub speed_kmh: Option<f64>,
     /// Master.
     pub master: Option<MasterKind>,
+    /// Input hold of the explicit masters.
+    pub hold: Option<Hold>,
     /// Communication step, s; the stop time is rounded up to a whole number of steps.
     pub step_s: Option<f64>,
     /// Filter kind.
@@ -82,6 +84,9 @@ impl Scenario {
         }
         if let Some(master) = overrides.master {
             sim.master = master;
+        }
+        if let Some(hold) = overrides.hold {
+            sim.hold = hold;
         }
         if let Some(filter) = overrides.filter {
             self.analysis.filter = filter;
