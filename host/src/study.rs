@@ -200,10 +200,14 @@ enum Job {
 /// 0.5 ms), the most expensive (iterative at 0.25 ms) last, so that a study cut short by the
 /// clock still has the important rows (the table is rewritten after every run).
 fn priority(job: &Job) -> (u8, u8) {
-    let step_rank = |h: f64| match h {
-        h if h == 5e-4 => 0,
-        h if h == 2.5e-4 => 1,
-        _ => 2,
+    let step_rank = |h: f64| {
+        if h == 5e-4 {
+            0
+        } else if h == 2.5e-4 {
+            1
+        } else {
+            2
+        }
     };
     match *job {
         Job::Monolithic(h) => (0, step_rank(h)),
