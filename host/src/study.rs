@@ -213,8 +213,10 @@ fn priority(job: &Job) -> (u8, u8) {
         Job::Monolithic(h) => (0, step_rank(h)),
         Job::Cosimulation(MasterKind::GaussSeidel, Hold::Extrapolated, h) => (1, step_rank(h)),
         Job::Cosimulation(MasterKind::Jacobi, _, h) => (2, step_rank(h)),
-        Job::Cosimulation(MasterKind::Iterative, _, h) if h == 2.5e-4 => (5, 0),
-        Job::Cosimulation(MasterKind::Iterative, _, h) => (3, step_rank(h)),
+        Job::Cosimulation(MasterKind::Iterative, _, h) => match step_rank(h) {
+            1 => (5, 0),
+            rank => (3, rank),
+        },
         Job::Cosimulation(_, _, h) => (4, step_rank(h)),
     }
 }
