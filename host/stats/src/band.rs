@@ -8,7 +8,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::brickwall;
-use super::butterworth::{Butterworth, FilterDesignError};
+use super::butterworth::{Butterworth, FilterDesignError, Pass};
 
 /// Butterworth order used for every band (applied forward and backward: 8th-order magnitude).
 pub const BUTTERWORTH_ORDER: usize = 4;
@@ -92,10 +92,12 @@ pub fn filter_band(
             ))
         }
         FilterKind::Butterworth => {
-            let low_pass = Butterworth::low_pass(BUTTERWORTH_ORDER, band.high_hz, sample_rate_hz)?;
+            let design = |pass, corner_hz| {
+                Butterworth::design(pass, BUTTERWORTH_ORDER, corner_hz, sample_rate_hz)
+            };
+            let low_pass = design(Pass::Low, band.high_hz)?;
             if band.low_hz > 0.0 {
-                let high_pass =
-                    Butterworth::high_pass(BUTTERWORTH_ORDER, band.low_hz, sample_rate_hz)?;
+                let high_pass = design(Pass::High, band.low_hz)?;
                 Ok(low_pass.filtfilt(&high_pass.filtfilt(signal)))
             } else {
                 Ok(low_pass.filtfilt(signal))

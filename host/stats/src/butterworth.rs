@@ -2,7 +2,7 @@
 //! designed by the bilinear transform with frequency pre-warping, and applied forward and
 //! backward (zero phase, squared magnitude response).
 //!
-//! Entry points: [`Butterworth::low_pass`] / [`Butterworth::high_pass`] to design, then
+//! Entry points: [`Butterworth::design`] (low- or high-pass, [`Pass`]), then
 //! [`Butterworth::filtfilt`]. Edges are handled as in SciPy's `sosfiltfilt`: odd extension of
 //! the signal at both ends and section states started at their steady state for the first sample.
 
@@ -81,31 +81,11 @@ pub struct Butterworth {
 }
 
 impl Butterworth {
-    /// Designs a low-pass of `order` (even) with −3 dB at `corner_hz` (single pass).
+    /// Designs a `pass` filter of `order` (even) with −3 dB at `corner_hz` (single pass).
     ///
     /// # Errors
     /// [`FilterDesignError`] for an odd/unsupported order or a corner outside (0, f_s/2).
-    pub fn low_pass(
-        order: usize,
-        corner_hz: f64,
-        sample_rate_hz: f64,
-    ) -> Result<Self, FilterDesignError> {
-        Self::design(Pass::Low, order, corner_hz, sample_rate_hz)
-    }
-
-    /// Designs a high-pass of `order` (even) with −3 dB at `corner_hz` (single pass).
-    ///
-    /// # Errors
-    /// [`FilterDesignError`] for an odd/unsupported order or a corner outside (0, f_s/2).
-    pub fn high_pass(
-        order: usize,
-        corner_hz: f64,
-        sample_rate_hz: f64,
-    ) -> Result<Self, FilterDesignError> {
-        Self::design(Pass::High, order, corner_hz, sample_rate_hz)
-    }
-
-    fn design(
+    pub fn design(
         pass: Pass,
         order: usize,
         corner_hz: f64,

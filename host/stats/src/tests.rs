@@ -3,7 +3,7 @@
 use std::f64::consts::PI;
 
 use super::band::{Band, FilterKind, filter_band};
-use super::butterworth::{Butterworth, FilterDesignError};
+use super::butterworth::{Butterworth, FilterDesignError, Pass};
 use super::contact::{ContactStatistics, mean_and_population_std, window_from_positions};
 use super::en50367::{Outcome, assess, mean_force_band};
 use super::spectrum::amplitude_spectrum;
@@ -39,11 +39,11 @@ fn amplitude_at(x: &[f64], start: usize, end: usize, frequency: f64) -> f64 {
 }
 
 fn lp(fc: f64) -> Butterworth {
-    Butterworth::low_pass(4, fc, FS).unwrap()
+    Butterworth::design(Pass::Low, 4, fc, FS).unwrap()
 }
 
 fn hp(fc: f64) -> Butterworth {
-    Butterworth::high_pass(4, fc, FS).unwrap()
+    Butterworth::design(Pass::High, 4, fc, FS).unwrap()
 }
 
 /// Analytic 4th-order Butterworth design quantities, independent of the code under test.
@@ -123,11 +123,11 @@ fn filtfilt_keeps_a_constant_exactly_including_the_edges() {
 #[test]
 fn filter_design_rejects_odd_order_and_corner_above_nyquist() {
     assert_eq!(
-        Butterworth::low_pass(3, 20.0, FS),
+        Butterworth::design(Pass::Low, 3, 20.0, FS),
         Err(FilterDesignError::Order(3))
     );
     assert!(matches!(
-        Butterworth::low_pass(4, 1500.0, FS),
+        Butterworth::design(Pass::Low, 4, 1500.0, FS),
         Err(FilterDesignError::Corner { .. })
     ));
     assert!(matches!(
@@ -139,13 +139,21 @@ fn filter_design_rejects_odd_order_and_corner_above_nyquist() {
 /// Window used by the statistics tests: 4..16 s of a 20 s record.
 const WINDOW: std::ops::Range<usize> = 8_000..32_000;
 
-#[test]
-fn sines_in_and_out_of_band_give_exact_butterworth_sigmas() {
-    // 169 N mean, 30 N at 1.5 Hz, 20 N at 10 Hz, 15 N at 60 Hz.
+/// (amplitude N, frequency Hz) of the sines over a 169 N mean in the statistics tests: one line
+/// in every band and one above 20 Hz.
+type Parts = [(f64, f64); 3];
+
+/// Statistics with `kind` of 169 N + 30 N at 1.5 Hz + 20 N at 10 Hz + 15 N at 60 Hz (20 s).
+fn three_sines_statistics(kind: FilterKind) -> (Parts, ContactStatistics) {
     let parts = [(30.0, 1.5), (20.0, 10.0), (15.0, 60.0)];
     let force = sines(169.0, &parts, 20.0);
-    let stats =
-        ContactStatistics::compute(&force, FS, WINDOW, FilterKind::Butterworth, None).unwrap();
+    let stats = ContactStatistics::compute(&force, FS, WINDOW, kind, None).unwrap();
+    (parts, stats)
+}
+
+#[test]
+fn sines_in_and_out_of_band_give_exact_butterworth_sigmas() {
+    let (parts, stats) = three_sines_statistics(FilterKind::Butterworth);
     let sigma = |gain: &dyn Fn(f64) -> f64| {
         (parts
             .iter()
@@ -176,10 +184,7 @@ fn sines_in_and_out_of_band_give_exact_butterworth_sigmas() {
 
 #[test]
 fn brick_wall_sigmas_are_exact_for_whole_period_sines() {
-    let parts = [(30.0, 1.5), (20.0, 10.0), (15.0, 60.0)];
-    let force = sines(169.0, &parts, 20.0);
-    let stats =
-        ContactStatistics::compute(&force, FS, WINDOW, FilterKind::BrickWall, None).unwrap();
+    let (_, stats) = three_sines_statistics(FilterKind::BrickWall);
     let r2 = 2f64.sqrt();
     let both = (30.0f64.powi(2) / 2.0 + 20.0f64.powi(2) / 2.0).sqrt();
     for (name, got, want) in [
