@@ -2,7 +2,7 @@
 """Couple the Catenary FMU with a pantograph FMU in OSP libcosim (PyPI `libcosimpy`, FMI 1.0
 and 2.0 co-simulation ONLY: loading an FMI 3.0 FMU crashes libcosim 0.0.6, so this script
 refuses one), and compute the EN 50318 statistics with the numpy/scipy code of
-examples/fmpy_cosim.py.
+examples/cosim_common.py.
 
 libcosim's fixed-step algorithm steps every slave from the values exchanged at t_n (Jacobi);
 time is integer nanoseconds. The system and parameters are those of examples/ecospy_cosim.py;
@@ -17,7 +17,6 @@ Example (short 3-span line):
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import time
 from pathlib import Path
@@ -26,14 +25,7 @@ import numpy as np
 from fmpy import read_model_description
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from fmpy_cosim import (  # noqa: E402  (the statistics and helpers are shared with the fmpy host)
-    compare,
-    contact_statistics,
-    default_fmu,
-    parse_assignments,
-    pantograph_static_force,
-    print_statistics,
-)
+import cosim_common as common  # noqa: E402  (shared with the other third-party scripts)
 
 from libcosimpy import CosimConstants  # noqa: E402
 from libcosimpy.CosimExecution import CosimExecution  # noqa: E402
@@ -45,39 +37,21 @@ NANOSECONDS = 1_000_000_000
 
 
 def check_fmi2(path: Path) -> None:
-    if not path.is_file():
-        raise SystemExit(f"error: FMU not found: {path} (build the FMUs with `cargo xtask fmus`)")
     version = read_model_description(str(path)).fmiVersion
     if not version.startswith("2"):
         raise SystemExit(f"error: {path} is FMI {version}; libcosim 0.0.6 only loads FMI 1.0/2.0 FMUs")
 
 
-def run(args: argparse.Namespace) -> dict:
-    catenary_fmu = (args.catenary or default_fmu(2, "Catenary")).resolve()
-    pantograph_fmu = (args.pantograph or default_fmu(2, "PantographLumped")).resolve()
+def run(args: argparse.Namespace, catenary_fmu: Path, pantograph_fmu: Path) -> common.Record:
     check_fmi2(catenary_fmu)
     check_fmi2(pantograph_fmu)
-    speed = args.speed / 3.6
-    pantograph_parameters = {k: float(v) for k, v in parse_assignments(args.pantograph_parameter).items()}
-    pantograph_parameters.setdefault("speed", speed)
-    catenary_parameters: dict = {"speed": speed, "pantograph_count": 1, "pantograph[1].offset": args.offset}
-    if args.line is not None:
-        line = args.line
-        if line.endswith(".toml") or "/" in line:
-            line = str(Path(line).resolve())
-        catenary_parameters["line"] = line
-    for name, value in parse_assignments(args.catenary_parameter).items():
-        catenary_parameters[name] = value if name == "line" else float(value)
-    if "pantograph[1].static_force" not in catenary_parameters:
-        static = pantograph_static_force(pantograph_fmu, speed, pantograph_parameters)
-        if static is not None:
-            catenary_parameters["pantograph[1].static_force"] = static
+    catenary_parameters, pantograph_parameters = common.system_parameters(args, pantograph_fmu)
 
     log_output_level(CosimLogLevel.WARNING if args.quiet else CosimLogLevel.INFO)
     step_ns = round(args.step * NANOSECONDS)
     if abs(step_ns - args.step * NANOSECONDS) > 1e-6:
         raise SystemExit("error: libcosim needs a step that is a whole number of nanoseconds")
-    steps = round((args.stop_time - args.start_time) / args.step)
+    steps = common.step_count(args.start_time, args.stop_time, args.step)
     execution = CosimExecution.from_step_size(step_size=step_ns)
     catenary = execution.add_local_slave(CosimLocalSlave(fmu_path=str(catenary_fmu), instance_name="catenary"))
     pantograph = execution.add_local_slave(
@@ -127,10 +101,10 @@ def run(args: argparse.Namespace) -> dict:
     # libcosim initialises the slaves in its first step and its observer has no values before
     # one, so the t0 sample is the static state both FMUs start in by construction: head at 0,
     # contact force = the static force, x = the offset (the other hosts read 169 - 3e-12 N).
-    static_force = catenary_parameters.get("pantograph[1].static_force")
+    static_force = catenary_parameters.get(common.STATIC_FORCE_INPUT)
     if static_force is None:  # the catenary's own default
         declared = read_model_description(str(catenary_fmu)).modelVariables
-        static_force = float(next(v.start for v in declared if v.name == "pantograph[1].static_force"))
+        static_force = float(next(v.start for v in declared if v.name == common.STATIC_FORCE_INPUT))
     t0_sample = (0.0, static_force, 0.0, args.offset)
     if not execution.step(1):
         raise SystemExit("error: libcosim step 1 failed")
@@ -157,91 +131,16 @@ def run(args: argparse.Namespace) -> dict:
             raise SystemExit(f"error: libcosim step {n + 1} failed")
         sample(n + 1)
     wall = time.perf_counter() - began
-    return {
-        "time": rows[:, 0],
-        "contact_force": rows[:, 1],
-        "head_position": rows[:, 2],
-        "x": rows[:, 3],
-        "support_x": support_x,
-        "support_uplift": uplift,
-        "wall_time_s": wall,
-        "catenary_fmu": catenary_fmu,
-        "pantograph_fmu": pantograph_fmu,
-    }
+    return common.Record.from_rows(rows, support_x, uplift, wall)
 
 
 def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--catenary", type=Path, help="FMI 2.0 Catenary FMU (default target/fmu/fmi2/Catenary.fmu)")
-    parser.add_argument("--pantograph", type=Path, help="FMI 2.0 pantograph FMU (default .../PantographLumped.fmu)")
-    parser.add_argument("--line", help="catenary `line`: built-in name (en50318) or path to a line TOML")
-    parser.add_argument("--speed", type=float, default=320.0, help="km/h (default 320)")
-    parser.add_argument("--start-time", type=float, default=0.0, help="s (libcosim starts at 0)")
-    parser.add_argument("--stop-time", type=float, default=4.0, help="s (default 4.0: the EN 50318 case)")
-    parser.add_argument("--step", type=float, default=5e-4, help="communication step, s (default 5e-4)")
-    parser.add_argument("--offset", type=float, default=0.0, help="pantograph start x on the line, m")
-    parser.add_argument("--analysis-start", type=float, default=220.0, help="m (default 220)")
-    parser.add_argument("--analysis-end", type=float, default=330.0, help="m (default 330)")
-    parser.add_argument("--filter", choices=("butterworth", "brick-wall"), default="butterworth")
-    parser.add_argument("--catenary-parameter", action="append", default=[], metavar="NAME=VALUE")
-    parser.add_argument("--pantograph-parameter", action="append", default=[], metavar="NAME=VALUE")
-    parser.add_argument("--out", type=Path, help="write stats.json and timeseries.csv here")
-    parser.add_argument("--compare", type=Path, metavar="STATS_JSON", help="stats.json to compare with")
-    parser.add_argument("--quiet", action="store_true")
-    args = parser.parse_args(argv)
+    args = common.argument_parser(__doc__, fmi_versions=(2,), default_version=2).parse_args(argv)
     if args.start_time != 0.0:
         raise SystemExit("error: this script starts libcosim at t = 0")
-
-    record = run(args)
-    stats = contact_statistics(
-        record["contact_force"],
-        record["x"],
-        1.0 / args.step,
-        args.analysis_start,
-        args.analysis_end,
-        args.filter,
-        record["support_uplift"],
-        record["support_x"],
-    )
-    simulated = record["time"][-1] - record["time"][0]
-    header = {
-        "host": "libcosimpy (OSP libcosim fixed-step master)",
-        "speed_kmh": args.speed,
-        "simulated_time_s": simulated,
-        "wall_time_s": record["wall_time_s"],
-        "master": "libcosim-fixed-step",
-        "step_s": args.step,
-        "filter": args.filter,
-        "analysis_m": [args.analysis_start, args.analysis_end],
-    }
-    if not args.quiet:
-        print(
-            f"libcosimpy: {record['catenary_fmu'].name} + {record['pantograph_fmu'].name} (FMI 2.0), "
-            f"h = {args.step} s, {simulated:.3f} s simulated in {record['wall_time_s']:.1f} s"
-        )
-        print(f"statistics over {args.analysis_start}..{args.analysis_end} m ({args.filter}):")
-        print_statistics(stats)
-    if args.out:
-        args.out.mkdir(parents=True, exist_ok=True)
-        columns = [record["time"], record["contact_force"], record["head_position"], record["x"]]
-        names = ["time_s", "contact_force_N", "head_position_m", "x_m"]
-        names += [f"support[{j + 1}].uplift_m" for j in range(record["support_uplift"].shape[1])]
-        np.savetxt(
-            args.out / "timeseries.csv",
-            np.column_stack(columns + [record["support_uplift"]]),
-            delimiter=",",
-            header=",".join(names),
-            comments="",
-            fmt="%.17g",
-        )
-        header["pantographs"] = [dict(name="leading", **stats)]
-        (args.out / "stats.json").write_text(json.dumps(header, indent=2) + "\n")
-    if args.compare:
-        reference = json.loads(args.compare.read_text())["pantographs"][0]
-        print(f"difference from {args.compare}:")
-        for key, ours, theirs, percent in compare(stats, reference):
-            print(f"  {key:<12} {ours:10.3f} {theirs:10.3f} {percent:+8.4f} %")
-    return 0
+    fmus = common.chosen_fmus(args)
+    record = run(args, *fmus)
+    return common.report(args, record, "libcosimpy (OSP libcosim fixed-step master)", "libcosim-fixed-step", fmus)
 
 
 if __name__ == "__main__":

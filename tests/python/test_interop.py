@@ -7,8 +7,8 @@ hosts agrees with the Rust host `contactline run` (issue 5, item 8).
 * Ecos (examples/ecospy_cosim.py, FMI 2.0 and 3.0) and OSP libcosim
   (examples/libcosimpy_cosim.py, FMI 2.0) against the host with `--master jacobi` (their
   fixed-step masters are Jacobi-type), same tolerance;
-* the Python statistics code against signals with known answers, so the comparison is made
-  with an independent, checked implementation.
+* the Python statistics code (examples/cosim_common.py) against signals with known answers,
+  so the comparison is made with an independent, checked implementation.
 
 The catenary is slow, so the tests use a short case: the EN 50318 line shortened to 3 spans
 (examples/lines/short-3span.toml), 320 km/h, 0.5 ms steps, the central span 55-110 m analysed
@@ -30,6 +30,7 @@ import pytest
 from conftest import FMU_DIR, ROOT
 
 sys.path.insert(0, str(ROOT / "examples"))
+import cosim_common  # noqa: E402
 import fmpy_cosim  # noqa: E402
 
 SHORT_LINE = ROOT / "examples" / "lines" / "short-3span.toml"
@@ -38,7 +39,6 @@ STEP_S = 5e-4
 GAUSS_SEIDEL_CASE = {"stop_time": 1.3, "window": (55.0, 110.0)}
 JACOBI_CASE = {"stop_time": 0.6, "window": (10.0, 50.0)}
 TOLERANCE_PCT = 0.5
-COMPARED = ["mean_N", "std_N", "std_0_2_N", "std_0_5_N", "std_5_20_N", "max_N", "min_N"]
 
 
 def fmu(version: int, model: str) -> Path:
@@ -92,6 +92,8 @@ speed_kmh = {SPEED_KMH}
 stop_time_s = {case["stop_time"]}
 step_s = {STEP_S}
 master = "{master}"
+# the third-party masters hand over the newest output sample
+hold = "sample"
 [catenary]
 fmu = "{fmu(fmi_version, "Catenary")}"
 [catenary.parameters]
@@ -99,7 +101,6 @@ line = "{SHORT_LINE}"
 [[pantograph]]
 name = "leading"
 fmu = "{fmu(fmi_version, "PantographLumped")}"
-offset_m = 0.0
 [analysis]
 start_m = {start}
 end_m = {end}
@@ -132,7 +133,7 @@ def host_jacobi(host_binary, tmp_path_factory) -> dict:
 
 def assert_agree(ours: dict, host: dict, label: str) -> None:
     """Every compared statistic within TOLERANCE_PCT of the host's; prints the table."""
-    rows = fmpy_cosim.compare(ours, host)
+    rows = cosim_common.compare(ours, host)
     print(f"\n{label} vs host:")
     for key, value, reference, percent in rows:
         print(f"  {key:<11} {value:12.6f} {reference:12.6f} {percent:+.2e} %")
@@ -165,7 +166,7 @@ def test_fmpy_alone_matches_the_host_gauss_seidel(version, host_gauss_seidel):
     record = fmpy_cosim.run(settings)
     assert len(record.time) == round(GAUSS_SEIDEL_CASE["stop_time"] / STEP_S) + 1
     assert record.contact_force[0] == pytest.approx(169.0, abs=1e-6), "both FMUs start in static equilibrium"
-    stats = fmpy_cosim.contact_statistics(
+    stats = cosim_common.contact_statistics(
         record.contact_force,
         record.position,
         1.0 / STEP_S,
@@ -260,7 +261,7 @@ def test_python_statistics_on_signals_with_known_answers():
     x = 90.0 * t  # positions along the line, m
     slow, fast, mean = 30.0, 20.0, 150.0
     force = mean + slow * np.sin(2 * np.pi * 1.0 * t) + fast * np.sin(2 * np.pi * 10.0 * t)
-    stats = fmpy_cosim.contact_statistics(force, x, fs, 90.0, 450.0)  # 1 s .. 5 s: whole periods
+    stats = cosim_common.contact_statistics(force, x, fs, 90.0, 450.0)  # 1 s .. 5 s: whole periods
     root2 = math.sqrt(2.0)
     assert stats["mean_N"] == pytest.approx(mean, abs=1e-3)
     slow_0_20 = slow * zero_phase_gain(1.0, 20.0, fs)
@@ -276,11 +277,11 @@ def test_python_statistics_on_signals_with_known_answers():
     assert stats["max_N"] == pytest.approx(np.max(force[(x >= 90) & (x < 450)]), abs=0.5)
     assert stats["loss_of_contact_pct"] == 0.0
     # A 40 Hz tone is one octave above the corner: the 8th-order zero-phase roll-off leaves 1/258.
-    tone = fmpy_cosim.contact_statistics(100.0 + 10.0 * np.sin(2 * np.pi * 40.0 * t), x, fs, 90.0, 450.0)
+    tone = cosim_common.contact_statistics(100.0 + 10.0 * np.sin(2 * np.pi * 40.0 * t), x, fs, 90.0, 450.0)
     assert tone["std_N"] == pytest.approx(10.0 * zero_phase_gain(40.0, 20.0, fs) / root2, rel=1e-3)
     # Loss of contact counts unfiltered samples with F <= 0: a sine of amplitude 2 Fm dips below
     # zero for 1/3 of each period (sin < -1/2).
-    dipping = fmpy_cosim.contact_statistics(50.0 + 100.0 * np.sin(2 * np.pi * 1.0 * t), x, fs, 90.0, 450.0)
+    dipping = cosim_common.contact_statistics(50.0 + 100.0 * np.sin(2 * np.pi * 1.0 * t), x, fs, 90.0, 450.0)
     assert dipping["loss_of_contact_pct"] == pytest.approx(100.0 / 3.0, abs=0.1)
     with pytest.raises(ValueError, match="did not cover"):
-        fmpy_cosim.contact_statistics(force, x, fs, 90.0, 1000.0)
+        cosim_common.contact_statistics(force, x, fs, 90.0, 1000.0)
