@@ -9,7 +9,7 @@
 #![warn(missing_docs)]
 
 use catenary::coupling::{HeadResponse, MonolithicPantograph};
-use pantograph_lumped::{ParameterError, PantographParameters, ThreeMassPantograph};
+use pantograph_lumped::{PantographParameters, ParameterError, ThreeMassPantograph};
 
 /// The lumped pantograph with the last end-of-step contact force.
 pub struct LumpedPantograph {
@@ -88,7 +88,11 @@ mod tests {
         let dt = 1e-3;
         for force in [120.0, 250.0, 80.0] {
             let response = pantograph.step_response(dt).unwrap();
-            assert!(response.compliance > 0.0, "compliance {}", response.compliance);
+            assert!(
+                response.compliance > 0.0,
+                "compliance {}",
+                response.compliance
+            );
             pantograph.advance(dt, force).unwrap();
             let predicted = response.free_position - response.compliance * force;
             assert!(
