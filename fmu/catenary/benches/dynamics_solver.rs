@@ -19,8 +19,8 @@ use catenary::dynamics::{
     DynamicState, DynamicSystem, DynamicsParams, LinearSolver, MovingLoad, NewtonMode, Stepper,
     StructureSystem,
 };
-use catenary::line::builtin_line;
 use catenary::linalg::EnvelopeCholesky;
+use catenary::line::builtin_line;
 use catenary::mesh::mesh_line;
 use nalgebra::Vector3;
 
@@ -220,9 +220,49 @@ fn solver_comparison(label: &str, system: &mut StructureSystem<'_>, state: &Dyna
         }
         llt.solve_in_place(y.as_mut());
     });
-    let difference = (0..n)
-        .map(|i| (x[i] - y[(i, 0)]).abs())
-        .fold(0.0, f64::max);
+    // The residual's products M a and C v (Rayleigh C = 0.0125 M + 1e-4 K): compressed
+    // columns (both triangles, mass without its structural zeros) against one pass over the
+    // lower envelope.
+    let damping: Vec<f64> = mass
+        .iter()
+        .zip(&tangent)
+        .map(|(m, k)| 0.0125 * m + 1e-4 * k)
+        .collect();
+    let (col_ptr, row_idx) = (pattern.col_ptr(), pattern.row_idx());
+    let mass_entries: Vec<(usize, usize, f64)> = (0..n)
+        .flat_map(|j| (col_ptr[j]..col_ptr[j + 1]).map(move |k| (j, k)))
+        .filter(|&(_, k)| mass[k] != 0.0)
+        .map(|(j, k)| (row_idx[k], j, mass[k]))
+        .collect();
+    let (mut ma, mut cv) = (vec![0.0; n], vec![0.0; n]);
+    let csc_products = fastest_ms(20, || {
+        ma.fill(0.0);
+        cv.fill(0.0);
+        for &(i, j, m) in &mass_entries {
+            ma[i] += m * rhs[j];
+        }
+        for j in 0..n {
+            for k in col_ptr[j]..col_ptr[j + 1] {
+                cv[row_idx[k]] += damping[k] * rhs[j];
+            }
+        }
+    });
+    let layout = envelope.layout();
+    let (mut m_env, mut c_env) = (vec![0.0; layout.len()], vec![0.0; layout.len()]);
+    layout.gather(&mass, &mut m_env);
+    layout.gather(&damping, &mut c_env);
+    let mut w = vec![0.0; n];
+    let (mut z1, mut z2) = (vec![0.0; n], vec![0.0; n]);
+    let envelope_products = fastest_ms(20, || {
+        layout.permute(&rhs, &mut w);
+        layout.multiply_pair((&m_env, &w, &mut z1), (&c_env, &w, &mut z2));
+        layout.unpermute(&z1, &mut ma);
+        layout.unpermute(&z2, &mut cv);
+    });
+    println!(
+        "  {label} residual products M a, C v (fastest call, ms): compressed columns {csc_products:.3}, envelope pair {envelope_products:.3}"
+    );
+    let difference = (0..n).map(|i| (x[i] - y[(i, 0)]).abs()).fold(0.0, f64::max);
     let size = (0..n).map(|i| x[i].abs()).fold(0.0, f64::max);
     println!(
         "  {label} linear solver (fastest call, ms): envelope (RCM, half-bandwidth {}, {} stored) factorise {env_factor:.3}, solve {env_solve:.3}; faer sparse LLT (AMD) factorise {faer_factor:.3}, solve {faer_solve:.3}; max |x_env - x_faer| / max |x| = {:.1e}",

@@ -202,13 +202,14 @@ impl SparseLlt {
         t: f64,
     ) -> Result<(), StepError> {
         match self {
-            Self::Envelope(llt) => llt.factorize(values).map_err(|e| {
-                StepError::NotPositiveDefinite {
-                    matrix,
-                    index: e.index,
-                    t,
-                }
-            }),
+            Self::Envelope(llt) => {
+                llt.factorize(values)
+                    .map_err(|e| StepError::NotPositiveDefinite {
+                        matrix,
+                        index: e.index,
+                        t,
+                    })
+            }
             Self::Faer(llt) => llt.factorize(pattern, values, matrix, t),
         }
     }

@@ -127,6 +127,33 @@ impl EnvelopeLayout {
     /// this envelope (all vectors in envelope numbering).
     pub fn multiply_pair(
         &self,
+        first: (&[f64], &[f64], &mut [f64]),
+        second: (&[f64], &[f64], &mut [f64]),
+    ) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2 (checked just above).
+            unsafe { self.multiply_pair_avx2(first, second) };
+            return;
+        }
+        self.multiply_pair_portable(first, second);
+    }
+
+    /// [`Self::multiply_pair`] compiled for AVX2: the same operations in the same order
+    /// (no fused multiply-add), so the results are identical, on wider vectors.
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn multiply_pair_avx2(
+        &self,
+        first: (&[f64], &[f64], &mut [f64]),
+        second: (&[f64], &[f64], &mut [f64]),
+    ) {
+        self.multiply_pair_portable(first, second);
+    }
+
+    #[inline(always)]
+    fn multiply_pair_portable(
+        &self,
         (a1, w1, z1): (&[f64], &[f64], &mut [f64]),
         (a2, w2, z2): (&[f64], &[f64], &mut [f64]),
     ) {
@@ -138,24 +165,48 @@ impl EnvelopeLayout {
             let m = r1.len() - 1;
             let (x1, x2) = (w1[i], w2[i]);
             // One pass over the row: the row times w (lower part of row i) and the row
-            // scaled by x_i into z (its transpose, the upper part of column i).
-            let (r1, r2) = (&r1[..m], &r2[..m]);
-            let (u1, u2) = (&w1[f..i], &w2[f..i]);
-            let (s1, s2) = {
-                let (y1, y2) = (&mut z1[f..i], &mut z2[f..i]);
-                let (mut s1, mut s2) = (0.0, 0.0);
-                for k in 0..m {
-                    s1 += r1[k] * u1[k];
-                    s2 += r2[k] * u2[k];
-                    y1[k] += x1 * r1[k];
-                    y2[k] += x2 * r2[k];
-                }
-                (s1, s2)
-            };
-            z1[i] += s1 + self.row(a1, i)[m] * x1;
-            z2[i] += s2 + self.row(a2, i)[m] * x2;
+            // scaled by x_i into z (its transpose, the upper part of column i), four lanes.
+            let (s1, s2) = pair_row(
+                (&r1[..m], &w1[f..i], &mut z1[f..i], x1),
+                (&r2[..m], &w2[f..i], &mut z2[f..i], x2),
+            );
+            z1[i] += s1 + r1[m] * x1;
+            z2[i] += s2 + r2[m] * x2;
         }
     }
+}
+
+/// For two rows `r` with vectors `u`, `y` and scalars `x`: returns $r\cdot u$ and does
+/// $y \mathrel{+}= x r$, in four lanes.
+#[inline(always)]
+fn pair_row(
+    (r1, u1, y1, x1): (&[f64], &[f64], &mut [f64], f64),
+    (r2, u2, y2, x2): (&[f64], &[f64], &mut [f64], f64),
+) -> (f64, f64) {
+    let m = r1.len();
+    let (r2, u1, u2) = (&r2[..m], &u1[..m], &u2[..m]);
+    let (y1, y2) = (&mut y1[..m], &mut y2[..m]);
+    let (mut s1, mut s2) = ([0.0; 4], [0.0; 4]);
+    let full = m - m % 4;
+    for c in (0..full).step_by(4) {
+        for l in 0..4 {
+            s1[l] += r1[c + l] * u1[c + l];
+            s2[l] += r2[c + l] * u2[c + l];
+            y1[c + l] += x1 * r1[c + l];
+            y2[c + l] += x2 * r2[c + l];
+        }
+    }
+    let (mut t1, mut t2) = (0.0, 0.0);
+    for k in full..m {
+        t1 += r1[k] * u1[k];
+        t2 += r2[k] * u2[k];
+        y1[k] += x1 * r1[k];
+        y2[k] += x2 * r2[k];
+    }
+    (
+        (s1[0] + s1[2]) + (s1[1] + s1[3]) + t1,
+        (s2[0] + s2[2]) + (s2[1] + s2[3]) + t2,
+    )
 }
 
 /// Envelope Cholesky factor (numeric values on an [`EnvelopeLayout`]).
@@ -231,6 +282,24 @@ impl EnvelopeCholesky {
 
     /// Solves $A x = b$ in place (`rhs` holds $b$ on entry, $x$ on exit; original numbering).
     pub fn solve_in_place(&mut self, rhs: &mut [f64]) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2 (checked just above).
+            unsafe { self.solve_avx2(rhs) };
+            return;
+        }
+        self.solve_portable(rhs);
+    }
+
+    /// [`Self::solve_in_place`] compiled for AVX2 (same operations, identical results).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn solve_avx2(&mut self, rhs: &mut [f64]) {
+        self.solve_portable(rhs);
+    }
+
+    #[inline(always)]
+    fn solve_portable(&mut self, rhs: &mut [f64]) {
         let layout = &self.layout;
         let w = &mut self.work;
         layout.permute(rhs, w);
@@ -253,7 +322,7 @@ impl EnvelopeCholesky {
 }
 
 /// $\sum a_k b_k$ with four partial sums (vectorisable).
-#[inline]
+#[inline(always)]
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     let n = a.len().min(b.len());
     let (a, b) = (&a[..n], &b[..n]);
@@ -275,7 +344,7 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 }
 
 /// $y \mathrel{+}= \alpha x$.
-#[inline]
+#[inline(always)]
 fn axpy(alpha: f64, x: &[f64], y: &mut [f64]) {
     for (y, x) in y.iter_mut().zip(x) {
         *y += alpha * x;
@@ -393,7 +462,11 @@ mod tests {
                 triplets.push(Triplet::new(scramble(i), scramble(j), v));
                 triplets.push(Triplet::new(scramble(j), scramble(i), v));
             }
-            triplets.push(Triplet::new(scramble(i), scramble(i), 2.0 * band as f64 + off_sum));
+            triplets.push(Triplet::new(
+                scramble(i),
+                scramble(i),
+                2.0 * band as f64 + off_sum,
+            ));
         }
         SparseColMat::try_new_from_triplets(n, n, &triplets).unwrap()
     }
@@ -413,7 +486,11 @@ mod tests {
         let mut b = vec![0.0; n];
         product(&a, &x, &mut b);
         llt.solve_in_place(&mut b);
-        let error = b.iter().zip(&x).map(|(u, v)| (u - v).abs()).fold(0.0, f64::max);
+        let error = b
+            .iter()
+            .zip(&x)
+            .map(|(u, v)| (u - v).abs())
+            .fold(0.0, f64::max);
         assert!(error < 1e-12, "solve error {error}");
     }
 
@@ -442,11 +519,7 @@ mod tests {
     #[test]
     fn an_indefinite_matrix_is_rejected_with_its_unknown() {
         let mut a = scrambled_band(20, 2);
-        let diagonal = a
-            .symbolic()
-            .row_idx_of_col(3)
-            .position(|r| r == 3)
-            .unwrap()
+        let diagonal = a.symbolic().row_idx_of_col(3).position(|r| r == 3).unwrap()
             + a.symbolic().col_ptr()[3];
         a.val_mut()[diagonal] = -1.0;
         let mut llt = EnvelopeCholesky::new(a.symbolic());
