@@ -13,6 +13,7 @@ mod lumped_adapter;
 use std::time::Instant;
 
 use catenary::coupling::MonolithicPantograph;
+use catenary::dynamics::LinearSolver;
 use catenary::line::builtin_line;
 use catenary::simulation::{CatenarySimulation, HeadInput, PantographPlacement, SimulationConfig};
 use lumped_adapter::LumpedPantograph;
@@ -29,15 +30,44 @@ fn peak_memory_mib() -> f64 {
         .map_or(f64::NAN, |kib| kib / 1024.0)
 }
 
+/// CPU time of this process (s, user + system) from /proc/self/stat: on a shared machine
+/// the wall time also counts the time other processes held the core.
+fn cpu_seconds() -> f64 {
+    std::fs::read_to_string("/proc/self/stat")
+        .ok()
+        .and_then(|s| {
+            let fields: Vec<&str> = s.rsplit_once(')')?.1.split_whitespace().collect();
+            let ticks =
+                fields.get(11)?.parse::<f64>().ok()? + fields.get(12)?.parse::<f64>().ok()?;
+            Some(ticks / 100.0)
+        })
+        .unwrap_or(f64::NAN)
+}
+
+/// The default configuration, with the levers of `PERF_REL_TOL`, `PERF_SOLVER`
+/// (`envelope`, `faer`) and `PERF_PARALLEL=1` (parallel element loops) when set.
 fn config(speed: f64) -> SimulationConfig {
-    SimulationConfig::new(
+    let mut config = SimulationConfig::new(
         builtin_line("en50318").expect("line"),
         speed,
         vec![PantographPlacement {
             x0: 0.0,
             static_force: 169.0,
         }],
-    )
+    );
+    if let Some(v) = std::env::var("PERF_REL_TOL")
+        .ok()
+        .and_then(|s| s.parse().ok())
+    {
+        config.dynamics.relative_tolerance = v;
+    }
+    match std::env::var("PERF_SOLVER").as_deref() {
+        Ok("faer") => config.dynamics.linear_solver = LinearSolver::FaerSparse,
+        Ok("envelope") | Err(_) => {}
+        Ok(other) => panic!("PERF_SOLVER={other}: expected envelope or faer"),
+    }
+    config.parallel_elements = std::env::var("PERF_PARALLEL").is_ok_and(|v| v == "1");
+    config
 }
 
 fn main() {
@@ -56,6 +86,7 @@ fn main() {
     let mut pantograph = LumpedPantograph::new(parameters);
     let (mut iterations, mut factorizations) = (0, 0);
     let t = Instant::now();
+    let cpu = cpu_seconds();
     for _ in 0..steps {
         let r = sim
             .step_monolithic(&mut [&mut pantograph as &mut dyn MonolithicPantograph])
@@ -64,10 +95,12 @@ fn main() {
         factorizations += r.factorizations;
     }
     let wall = t.elapsed().as_secs_f64();
+    let cpu = cpu_seconds() - cpu;
     println!(
-        "monolithic: {} unknowns, set-up {setup:.2} s, {steps} steps ({simulated} s simulated) in {wall:.2} s: wall/simulated = {:.1}; {:.2} Newton iterations and {:.3} factorisations per step",
+        "monolithic: {} unknowns, set-up {setup:.2} s, {steps} steps ({simulated} s simulated) in {wall:.2} s: wall/simulated = {:.2}, CPU/simulated = {:.2}; {:.2} Newton iterations and {:.3} factorisations per step",
         sim.dof_count(),
         wall / simulated,
+        cpu / simulated,
         iterations as f64 / steps as f64,
         factorizations as f64 / steps as f64
     );
@@ -76,6 +109,7 @@ fn main() {
     let mut sim = CatenarySimulation::try_new(&config(speed)).expect("set-up");
     let mut lumped = ThreeMassPantograph::try_new(parameters).expect("pantograph");
     let t = Instant::now();
+    let cpu = cpu_seconds();
     for _ in 0..steps {
         let head = HeadInput {
             position: lumped.head_position(),
@@ -86,9 +120,11 @@ fn main() {
         lumped.step(sim.dt()).expect("pantograph step");
     }
     let wall = t.elapsed().as_secs_f64();
+    let cpu = cpu_seconds() - cpu;
     println!(
-        "co-simulated (Gauss-Seidel, extrapolated head, no FMI layer): {steps} steps in {wall:.2} s: wall/simulated = {:.1}",
-        wall / simulated
+        "co-simulated (Gauss-Seidel, extrapolated head, no FMI layer): {steps} steps in {wall:.2} s: wall/simulated = {:.2}, CPU/simulated = {:.2}",
+        wall / simulated,
+        cpu / simulated
     );
     println!("peak resident memory {:.0} MiB", peak_memory_mib());
 }

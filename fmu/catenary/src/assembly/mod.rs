@@ -312,6 +312,55 @@ impl Assembly {
         }
     }
 
+    /// Internal force over the unknowns like [`Self::internal_force_into`] without a tangent,
+    /// with the wire and dropper elements evaluated in parallel on the rayon pool into
+    /// `element_forces` (resized to one entry per element) and then scattered in the
+    /// sequential order: the result is bit-identical to the sequential call.
+    pub fn internal_force_parallel_into(
+        &self,
+        q: &[f64],
+        force: &mut [f64],
+        element_forces: &mut Vec<Vector12>,
+    ) {
+        use rayon::prelude::*;
+        let mesh = &self.mesh;
+        let (beams, droppers) = (mesh.beams.len(), mesh.droppers.len());
+        element_forces.resize(beams + droppers, Vector12::zeros());
+        element_forces
+            .par_iter_mut()
+            .with_min_len(128)
+            .enumerate()
+            .for_each(|(i, out)| {
+                *out = if i < beams {
+                    let e = gather(q, &mesh.ancf_coordinates(mesh.beams[i].nodes));
+                    self.beams[i].internal_force(&e)
+                } else {
+                    let d = i - beams;
+                    let e = gather(q, &mesh.ancf_coordinates(mesh.droppers[d].nodes));
+                    self.droppers[d].internal_force(&e)
+                };
+            });
+        force.iter_mut().for_each(|f| *f = 0.0);
+        let element_ids = mesh
+            .beams
+            .iter()
+            .map(|b| b.nodes)
+            .chain(mesh.droppers.iter().map(|d| d.nodes));
+        for (nodes, f) in element_ids.zip(element_forces.iter()) {
+            self.scatter_vector(&mesh.ancf_coordinates(nodes), f, force, 1.0);
+        }
+        for (s, kernel) in mesh.steady_arms.iter().zip(&self.steady_arms) {
+            let ids = mesh.truss_coordinates(s.nodes);
+            let (f, _) = kernel.internal_force_and_tangent(&gather(q, &ids));
+            self.scatter_vector(&ids, &f, force, 1.0);
+        }
+        for s in &mesh.springs {
+            if let Some(d) = mesh.dof(s.coordinate) {
+                force[d.0] += s.stiffness * (q[s.coordinate.0] - s.rest);
+            }
+        }
+    }
+
     /// Static residual $R = Q_\text{int} - Q_\text{ext}$ and tangent values.
     pub fn residual_and_tangent_into(
         &self,

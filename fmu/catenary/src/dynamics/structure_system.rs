@@ -16,7 +16,7 @@ use nalgebra::{SVector, Vector3};
 
 use super::{DynamicState, DynamicSystem, StepError};
 use crate::assembly::{Assembly, LoadCase};
-use crate::element::{AncfBeam, shape};
+use crate::element::{AncfBeam, Vector12, shape};
 use crate::mesh::{CoordId, ElementId, WireKind, WirePoint};
 
 /// A point force travelling along the contact wire: at time $t$ it acts at design
@@ -50,6 +50,8 @@ pub struct StructureSystem<'a> {
     csc_slot_of_triplet: Vec<usize>,
     dropper_taut: Vec<bool>,
     loads: Vec<MovingLoad>,
+    parallel_elements: bool,
+    element_forces: Vec<Vector12>,
 }
 
 fn mismatch(what: impl Into<String>) -> StepError {
@@ -97,6 +99,8 @@ impl<'a> StructureSystem<'a> {
             csc_slot_of_triplet,
             dropper_taut,
             loads: Vec::new(),
+            parallel_elements: false,
+            element_forces: Vec::new(),
         };
         system.refresh_dropper_status();
         Ok(system)
@@ -122,6 +126,12 @@ impl<'a> StructureSystem<'a> {
     pub fn configuration_of(&mut self, u: &[f64]) -> &[f64] {
         self.assembly.scatter_unknowns(u, &mut self.configuration);
         &self.configuration
+    }
+
+    /// Evaluates the elements of force-only calls in parallel on the rayon pool when it has
+    /// more than one thread (bit-identical results; default off).
+    pub fn set_parallel_elements(&mut self, parallel: bool) {
+        self.parallel_elements = parallel;
     }
 
     /// Replaces the moving loads.
@@ -235,7 +245,18 @@ impl<'a> StructureSystem<'a> {
     }
 
     fn refresh_dropper_status(&mut self) -> bool {
+        self.refresh_dropper_status_at(None)
+    }
+
+    /// Taut/slack bits of the droppers for unknowns `u` (or the current configuration):
+    /// reads only the droppers' own coordinates, without scattering all of `u`.
+    fn refresh_dropper_status_at(&mut self, u: Option<&[f64]>) -> bool {
         let mesh = &self.assembly.mesh;
+        let configuration = &self.configuration;
+        let value = |c: CoordId| match (u, mesh.dof(c)) {
+            (Some(u), Some(d)) => u[d.0],
+            _ => configuration[c.0],
+        };
         let mut changed = false;
         for ((d, kernel), mask) in mesh
             .droppers
@@ -244,7 +265,7 @@ impl<'a> StructureSystem<'a> {
             .zip(self.dropper_taut.iter_mut())
         {
             let ids = mesh.ancf_coordinates(d.nodes);
-            let e = SVector::<f64, 12>::from_fn(|i, _| self.configuration[ids[i].0]);
+            let e = SVector::<f64, 12>::from_fn(|i, _| value(ids[i]));
             let taut = kernel.is_taut(&e);
             changed |= taut != *mask;
             *mask = taut;
@@ -379,6 +400,9 @@ impl DynamicSystem for StructureSystem<'_> {
                     values[slot] += value;
                 }
             }
+            None if self.parallel_elements && rayon::current_num_threads() > 1 => self
+                .assembly
+                .internal_force_parallel_into(&self.configuration, force, &mut self.element_forces),
             None => self
                 .assembly
                 .internal_force_into(&self.configuration, force, None),
@@ -409,7 +433,6 @@ impl DynamicSystem for StructureSystem<'_> {
     }
 
     fn update_active_set(&mut self, q: &[f64]) -> bool {
-        self.assembly.scatter_unknowns(q, &mut self.configuration);
-        self.refresh_dropper_status()
+        self.refresh_dropper_status_at(Some(q))
     }
 }

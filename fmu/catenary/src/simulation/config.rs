@@ -30,6 +30,10 @@ pub struct SimulationConfig {
     /// Integrator parameters (default: Newmark average acceleration, 0.5 ms, Rayleigh
     /// α = 0.0125 1/s, β = 1e-4 s — the benchmark values as recalled, unverified).
     pub dynamics: DynamicsParams,
+    /// Evaluate the wire and dropper elements of force-only calls in parallel on the rayon
+    /// pool (default false; bit-identical results, pays on two or more free cores; the pool
+    /// has one thread per core the process may run on, `RAYON_NUM_THREADS` overrides).
+    pub parallel_elements: bool,
 }
 
 /// Default penalty contact stiffness (N/m).
@@ -53,6 +57,7 @@ impl SimulationConfig {
                 rayleigh: DEFAULT_RAYLEIGH,
                 ..DynamicsParams::default()
             },
+            parallel_elements: false,
         }
     }
 

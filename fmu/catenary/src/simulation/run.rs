@@ -124,7 +124,8 @@ impl CatenarySimulation {
         // the assembly meanwhile (only shared borrows are handed out).
         let assembly_ref: &'static Assembly = unsafe { &*assembly };
         let build = || -> Result<_, SimulationError> {
-            let structure = StructureSystem::try_new(assembly_ref, LoadCase::default(), &q)?;
+            let mut structure = StructureSystem::try_new(assembly_ref, LoadCase::default(), &q)?;
+            structure.set_parallel_elements(config.parallel_elements);
             let mut system = ContactSystem::new(structure, collectors, config.contact_stiffness);
             let mut state = DynamicState::at_rest(0.0, system.structure().unknowns_of(&q));
             let stepper = Stepper::try_new(&mut system, config.dynamics, &mut state)?;
