@@ -5,7 +5,7 @@ use std::f64::consts::PI;
 use super::band::{Band, FilterKind, filter_band};
 use super::butterworth::{Butterworth, FilterDesignError, Pass};
 use super::contact::{ContactStatistics, mean_and_population_std, window_from_positions};
-use super::en50367::{Outcome, assess, mean_force_band};
+use super::en50367::{Outcome, Verdict, assess, mean_force_band};
 use super::spectrum::amplitude_spectrum;
 
 const FS: f64 = 2000.0;
@@ -326,24 +326,25 @@ fn en50367_verdict_on_seed_table_2_passes_and_fails_where_it_should() {
     bad.stat_min = -1.0;
     bad.max = 351.0;
     let verdict = assess(&bad, 320.0);
-    let failed: Vec<_> = verdict
-        .checks
-        .iter()
-        .filter(|c| c.outcome == Outcome::Fail)
-        .map(|c| c.id)
-        .collect();
-    assert_eq!(failed, ["statistical_min", "actual_max", "support_uplift"]);
+    assert_eq!(
+        ids_with(&verdict, Outcome::Fail),
+        ["statistical_min", "actual_max", "support_uplift"]
+    );
     // Missing uplift and speeds above 350 km/h are not evaluated, and then the verdict is no pass.
     let verdict = assess(&seed_table_2_stats(None), 380.0);
     assert!(!verdict.pass);
-    let not_evaluated: Vec<_> = verdict
-        .checks
-        .iter()
-        .filter(|c| c.outcome == Outcome::NotEvaluated)
-        .map(|c| c.id)
-        .collect();
     assert_eq!(
-        not_evaluated,
+        ids_with(&verdict, Outcome::NotEvaluated),
         ["statistical_max", "actual_max", "support_uplift"]
     );
+}
+
+/// Ids of the checks of `verdict` with `outcome`, in order.
+fn ids_with(verdict: &Verdict, outcome: Outcome) -> Vec<&'static str> {
+    verdict
+        .checks
+        .iter()
+        .filter(|c| c.outcome == outcome)
+        .map(|c| c.id)
+        .collect()
 }
