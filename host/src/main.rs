@@ -279,17 +279,19 @@ fn study(args: &StudyArgs) -> Result<()> {
         }
         Reference::FineIterative => "iterative master at 0.125 ms".to_string(),
     };
+    // Captured once: the tree may move on (other commits) while the study runs.
+    let commit = git_commit();
     let render = |study: &contactline::study::Study, complete: bool| {
         format!(
             "Scenario: {} ({} km/h, section {} m to {} m, filter {:?}; leading pantograph), \
-             contactline {} at `{}`{}.\n\n{}",
+             contactline {} started at `{}`{}.\n\n{}",
             scenario.title,
             scenario.simulation.speed_kmh,
             scenario.analysis.start_m,
             scenario.analysis.end_m,
             scenario.analysis.filter,
             env!("CARGO_PKG_VERSION"),
-            git_commit(),
+            commit,
             if complete {
                 String::new()
             } else {
