@@ -9,9 +9,10 @@
 //! $\rho_\infty$; default step 0.5 ms. Constant mass matrix; Rayleigh damping
 //! $C = \alpha M + \beta K_0$ with $K_0$ the tangent at the starting state (the static
 //! equilibrium), constant. Newton or modified Newton ([`NewtonMode`]) with the exact residual
-//! evaluated every iteration; the sparse Cholesky factorisation (faer, AMD ordering, symbolic
-//! analysis once) is reused across steps and refactorised only when convergence slows (or, with
-//! `refactor_on_active_set_change`, whenever a dropper/contact status changes).
+//! evaluated every iteration; the Cholesky factorisation ([`LinearSolver`]: envelope kernel on
+//! a reverse Cuthill–McKee ordering by default, faer's sparse LLT as the alternative; ordering
+//! and layout once) is reused across steps and refactorised only when convergence slows (or,
+//! with `refactor_on_active_set_change`, whenever a dropper/contact status changes).
 //!
 //! [`StructureSystem`] is the [`DynamicSystem`] of the global [`crate::assembly::Assembly`]
 //! (gravity, balance weights, ground-spring dampers, point loads moving along the contact wire,
