@@ -108,42 +108,59 @@ fn missing(results: &SuiteResults, key: &str) -> String {
     }
 }
 
-/// Which sensitivity row moves statistic `index` the most (relative to the baseline run), and
-/// whether that change applied to `model` would close its miss.
-fn explanation(results: &SuiteResults, model: &Stats, index: usize) -> String {
-    let (name, target) = TARGET[index];
+/// What the sensitivity rows do to a miss of statistic `index` of `model`: each row's change
+/// from the baseline run applied to `model`; the rows that alone bring it within tolerance,
+/// or else the row that comes closest. `fitted_f0`: F0 is the calibrated value, so its rows
+/// are left out.
+fn explanation(results: &SuiteResults, model: &Stats, index: usize, fitted_f0: bool) -> String {
+    let (_, target) = TARGET[index];
     let Some((_, base)) = run_of(results, "baseline") else {
         return String::new();
     };
     let base_value = base.butterworth.table2()[index];
-    let best = results
+    let value = model.table2()[index];
+    let mut rows: Vec<(&Job, f64, f64)> = results
         .values()
         .filter(|(job, _)| job.group == Group::Sensitivity)
+        .filter(|(job, _)| !(fitted_f0 && job.args.iter().any(|a| a == "--static-force")))
         .filter_map(|(job, outcome)| match outcome {
-            Outcome::Run(r) => Some((job, error(r.butterworth.table2()[index], base_value))),
+            Outcome::Run(r) => {
+                let change = error(r.butterworth.table2()[index], base_value);
+                Some((job, change, error(value * (1.0 + change), target)))
+            }
             _ => None,
         })
-        .max_by(|a, b| a.1.abs().total_cmp(&b.1.abs()));
-    let Some((job, change)) = best else {
-        return String::new();
+        .collect();
+    rows.sort_by(|a, b| a.2.abs().total_cmp(&b.2.abs()));
+    let describe = |(job, change, moved): &(&Job, f64, f64)| {
+        format!(
+            "*{}* ({:+.1} % from the baseline → {:+.1} % from Table 2)",
+            job.label,
+            100.0 * change,
+            100.0 * moved
+        )
     };
-    let value = model.table2()[index];
-    let moved = value * (1.0 + change);
-    let verdict = if error(moved, target).abs() <= TOLERANCE[index] {
-        "that change alone would bring it within tolerance"
-    } else if (moved - target).abs() < (value - target).abs() {
-        "towards the target, not enough to close the gap"
+    let closing: Vec<String> = rows
+        .iter()
+        .filter(|r| r.2.abs() <= TOLERANCE[index])
+        .map(describe)
+        .collect();
+    if !closing.is_empty() {
+        format!(
+            "; rows that alone would bring it within tolerance: {}",
+            closing.join(", ")
+        )
+    } else if let Some(closest) = rows.first() {
+        format!(
+            "; no sensitivity row alone brings it within tolerance, the closest is {}",
+            describe(closest)
+        )
     } else {
-        "away from the target"
-    };
-    format!(
-        "; the sensitivity row that moves {name} most is *{}* ({:+.1} % from the baseline; {verdict})",
-        job.label,
-        100.0 * change
-    )
+        String::new()
+    }
 }
 
-fn misses_text(results: &SuiteResults, stats: &Stats, model: &str) -> String {
+fn misses_text(results: &SuiteResults, stats: &Stats, model: &str, fitted_f0: bool) -> String {
     let misses = table::misses(stats);
     if misses.is_empty() {
         return format!("{model}: every statistic within its tolerance, no contact loss.\n");
@@ -151,7 +168,7 @@ fn misses_text(results: &SuiteResults, stats: &Stats, model: &str) -> String {
     let mut s = format!("{model} — statistics that still miss (reported as missing):\n");
     for (name, e) in misses {
         let index = TARGET.iter().position(|(n, _)| *n == name);
-        let why = index.map_or(String::new(), |i| explanation(results, stats, i));
+        let why = index.map_or(String::new(), |i| explanation(results, stats, i, fitted_f0));
         let _ = writeln!(s, "- **{name}** {:+.1} %{why}.", 100.0 * e);
     }
     s
@@ -190,6 +207,7 @@ fn baseline_section(results: &SuiteResults, s: &mut String) {
         results,
         &r.butterworth,
         "Baseline (Butterworth)",
+        false,
     ));
     let _ = writeln!(
         s,
@@ -228,7 +246,12 @@ fn fmu_section(results: &SuiteResults, s: &mut String) {
             base.simulated_s, fmu.simulated_s
         );
     }
-    s.push_str(&misses_text(results, &fmu.stats, "Through both FMUs"));
+    s.push_str(&misses_text(
+        results,
+        &fmu.stats,
+        "Through both FMUs",
+        false,
+    ));
     s.push('\n');
 }
 
@@ -280,7 +303,12 @@ fn calibration_section(
         Some(cal.max_support_uplift),
     ));
     s.push('\n');
-    s.push_str(&misses_text(results, &cal.butterworth, "Calibrated model"));
+    s.push_str(&misses_text(
+        results,
+        &cal.butterworth,
+        "Calibrated model (the F0 rows left out: F0 is fitted)",
+        true,
+    ));
     s.push('\n');
     let _ = writeln!(s, "### The calibrated model at {CHECK_SPEED_KMH} km/h\n");
     match (
@@ -303,14 +331,17 @@ fn calibration_section(
             let _ = writeln!(
                 s,
                 "\nFm {:.2} N is {} the EN 50367 window ({:+.1} % from the upper curve it was aimed at); \
-                 Fm − 3σ = {:.1} N; σ(0–5) {:.2} N, σ(5–20) {:.2} N; contact loss {:.2} %.\n",
+                 Fm − 3σ = {:.1} N; σ(0–5) {:.2} N, σ(5–20) {:.2} N; contact loss {:.2} %. The roof-spring \
+                 share at this speed is F0 − Fm = {:.2} N (assumed: the 320 km/h share, {:.2} N).\n",
                 b.mean,
                 if inside { "inside" } else { "OUTSIDE" },
                 100.0 * error(b.mean, upper),
                 b.mean - 3.0 * b.std,
                 b.std_0_5,
                 b.std_5_20,
-                100.0 * b.loss_of_contact
+                100.0 * b.loss_of_contact,
+                static_force_of(job) - b.mean,
+                static_force_of(job) - upper
             );
         }
         _ => s.push_str(&missing(results, "calibrated-250")),
@@ -404,23 +435,25 @@ fn statics_table(statics: &Result<Vec<StaticsRow>, String>, s: &mut String) {
 fn runs_table(results: &SuiteResults, timing: &Timing, o: &SuiteOptions, s: &mut String) {
     let _ = write!(
         s,
-        "## Runs\n\nSuite wall time {:.1} min, {} runs, {} at a time (each `nice -n 10`) on the shared machine",
-        timing.wall_s / 60.0,
+        "## Runs\n\n{} runs, {} at a time (each `nice -n 10`) on the shared machine; ",
         results.len(),
         o.jobs
     );
-    if timing.reused > 0 {
+    if timing.reused == 0 {
+        let _ = write!(s, "suite wall time {:.1} min", timing.wall_s / 60.0);
+    } else {
+        let earlier = timing.earlier_wall_s.map_or(String::new(), |w| {
+            format!("; that one took {:.1} min wall", w / 60.0)
+        });
         let _ = write!(
             s,
-            "; {} of the runs reused from the results of an earlier invocation (`--work DIR --reuse`{})",
+            "{} of them taken from the results of the invocation that ran them \
+             (`--work DIR --reuse`{earlier}); this invocation {:.1} min",
             timing.reused,
-            timing.earlier_wall_s.map_or(String::new(), |w| format!(
-                ", which took {:.1} min",
-                w / 60.0
-            ))
+            timing.wall_s / 60.0
         );
     }
-    s.push_str(".\n\n");
+    s.push_str(". Wall times below are each run's own.\n\n");
     s.push_str("| run | options | unknowns | steps × Δt | wall (s) | wall / simulated |\n|---|---|---|---|---|---|\n");
     for (key, (job, outcome)) in results {
         match outcome {
