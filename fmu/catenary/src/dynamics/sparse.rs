@@ -78,31 +78,87 @@ impl CompactMatrix {
     }
 }
 
-/// $Ma$ and $Cv$ of the residual in one pass over the envelope of an RCM ordering (dense
-/// row slices instead of indexed entries; [`EnvelopeLayout::multiply_pair`]).
+/// $Ma$ and $Cv$ of the residual: $C$ on the envelope of an RCM ordering (dense row slices,
+/// [`EnvelopeLayout::multiply`]), $M$ as its strictly lower non-zeros by column with 32-bit
+/// rows plus the diagonal (the consistent mass couples only like directions: a third of the
+/// pattern), so each product streams about the least memory it can.
 pub(crate) struct ResidualProducts {
     layout: EnvelopeLayout,
-    mass: Vec<f64>,
     damping: Vec<f64>,
-    scratch: [Vec<f64>; 4],
+    mass: SymmetricLower,
+    scratch: [Vec<f64>; 2],
+}
+
+/// A symmetric matrix as its diagonal and strictly lower non-zeros by column.
+struct SymmetricLower {
+    diagonal: Vec<f64>,
+    col_start: Vec<u32>,
+    row: Vec<u32>,
+    value: Vec<f64>,
+}
+
+impl SymmetricLower {
+    fn new(pattern: SymbolicSparseColMatRef<'_, usize>, values: &[f64]) -> Self {
+        let n = pattern.ncols();
+        let (col_ptr, row_idx) = (pattern.col_ptr(), pattern.row_idx());
+        let mut out = Self {
+            diagonal: vec![0.0; n],
+            col_start: Vec::with_capacity(n + 1),
+            row: Vec::new(),
+            value: Vec::new(),
+        };
+        out.col_start.push(0);
+        for j in 0..n {
+            for k in col_ptr[j]..col_ptr[j + 1] {
+                let i = row_idx[k];
+                if i == j {
+                    out.diagonal[j] += values[k];
+                } else if i > j && values[k] != 0.0 {
+                    out.row
+                        .push(u32::try_from(i).expect("fewer than 2^32 unknowns"));
+                    out.value.push(values[k]);
+                }
+            }
+            out.col_start
+                .push(u32::try_from(out.row.len()).expect("fewer than 2^32 entries"));
+        }
+        out
+    }
+
+    /// $y = A x$.
+    fn multiply(&self, x: &[f64], y: &mut [f64]) {
+        for ((y, d), x) in y.iter_mut().zip(&self.diagonal).zip(x) {
+            *y = d * x;
+        }
+        for j in 0..x.len() {
+            let range = self.col_start[j] as usize..self.col_start[j + 1] as usize;
+            let xj = x[j];
+            let mut sum = 0.0;
+            for (&i, &a) in self.row[range.clone()].iter().zip(&self.value[range]) {
+                let i = i as usize;
+                y[i] += a * xj;
+                sum += a * x[i];
+            }
+            y[j] += sum;
+        }
+    }
 }
 
 impl ResidualProducts {
-    /// The envelope copies of `mass` and `damping` (values on `pattern`).
+    /// The copies of `mass` and `damping` (values on `pattern`).
     pub(crate) fn new(
         pattern: SymbolicSparseColMatRef<'_, usize>,
         mass: &[f64],
         damping: &[f64],
     ) -> Self {
         let layout = EnvelopeLayout::new(pattern);
-        let (mut m, mut c) = (vec![0.0; layout.len()], vec![0.0; layout.len()]);
-        layout.gather(mass, &mut m);
+        let mut c = vec![0.0; layout.len()];
         layout.gather(damping, &mut c);
         let n = layout.dim();
         Self {
             layout,
-            mass: m,
             damping: c,
+            mass: SymmetricLower::new(pattern, mass),
             scratch: std::array::from_fn(|_| vec![0.0; n]),
         }
     }
@@ -115,12 +171,10 @@ impl ResidualProducts {
         mass_times_a: &mut [f64],
         damping_times_v: &mut [f64],
     ) {
-        let [wa, wv, za, zv] = &mut self.scratch;
-        self.layout.permute(a, wa);
+        self.mass.multiply(a, mass_times_a);
+        let [wv, zv] = &mut self.scratch;
         self.layout.permute(v, wv);
-        self.layout
-            .multiply_pair((&self.mass, wa, za), (&self.damping, wv, zv));
-        self.layout.unpermute(za, mass_times_a);
+        self.layout.multiply(&self.damping, wv, zv);
         self.layout.unpermute(zv, damping_times_v);
     }
 }
@@ -291,5 +345,53 @@ impl FaerLlt {
             Par::Seq,
             MemStack::new(&mut self.workspace),
         );
+    }
+}
+
+#[cfg(test)]
+mod products_tests {
+    use super::*;
+
+    #[test]
+    fn residual_products_match_the_pattern_products() {
+        // Path graph with a symmetric tridiagonal pattern, some zero entries in the mass.
+        let n: usize = 50;
+        let mut col_ptr = vec![0];
+        let mut rows = Vec::new();
+        for j in 0..n {
+            for i in j.saturating_sub(1)..(j + 2).min(n) {
+                rows.push(i);
+            }
+            col_ptr.push(rows.len());
+        }
+        let pattern = SymbolicSparseColMat::new_checked(n, n, col_ptr, None, rows);
+        let p = pattern.as_ref();
+        let entry = |i: usize, j: usize| (i.min(j) * 13 + i.max(j) * 7) % 5;
+        let (mut mass, mut damping) = (Vec::new(), Vec::new());
+        for j in 0..n {
+            for &i in &p.row_idx()[p.col_ptr()[j]..p.col_ptr()[j + 1]] {
+                mass.push(if i == j {
+                    4.0
+                } else {
+                    entry(i, j) as f64 * 0.5
+                });
+                damping.push(if i == j {
+                    3.0
+                } else {
+                    -(entry(i, j) as f64) * 0.1
+                });
+            }
+        }
+        let a: Vec<f64> = (0..n).map(|i| (i as f64 * 0.3).sin()).collect();
+        let v: Vec<f64> = (0..n).map(|i| (i as f64 * 0.7).cos()).collect();
+        let (mut ma, mut cv) = (vec![0.0; n], vec![0.0; n]);
+        ResidualProducts::new(p, &mass, &damping).multiply(&a, &v, &mut ma, &mut cv);
+        let (mut ma_ref, mut cv_ref) = (vec![0.0; n], vec![0.0; n]);
+        multiply(p, &mass, &a, &mut ma_ref);
+        multiply(p, &damping, &v, &mut cv_ref);
+        for i in 0..n {
+            assert!((ma[i] - ma_ref[i]).abs() < 1e-13, "Ma[{i}]");
+            assert!((cv[i] - cv_ref[i]).abs() < 1e-13, "Cv[{i}]");
+        }
     }
 }

@@ -123,6 +123,37 @@ impl EnvelopeLayout {
         }
     }
 
+    /// $z = A w$ for a symmetric matrix stored on this envelope (envelope numbering).
+    pub fn multiply(&self, a: &[f64], w: &[f64], z: &mut [f64]) {
+        #[cfg(target_arch = "x86_64")]
+        if std::arch::is_x86_feature_detected!("avx2") {
+            // SAFETY: the CPU supports AVX2 (checked just above).
+            unsafe { self.multiply_avx2(a, w, z) };
+            return;
+        }
+        self.multiply_portable(a, w, z);
+    }
+
+    /// [`Self::multiply`] compiled for AVX2 (same operations, identical results).
+    #[cfg(target_arch = "x86_64")]
+    #[target_feature(enable = "avx2")]
+    fn multiply_avx2(&self, a: &[f64], w: &[f64], z: &mut [f64]) {
+        self.multiply_portable(a, w, z);
+    }
+
+    #[inline(always)]
+    fn multiply_portable(&self, a: &[f64], w: &[f64], z: &mut [f64]) {
+        z.fill(0.0);
+        for i in 0..self.dim() {
+            let f = self.first[i];
+            let r = self.row(a, i);
+            let m = r.len() - 1;
+            let x = w[i];
+            let s = row_dot_axpy(&r[..m], &w[f..i], &mut z[f..i], x);
+            z[i] += s + r[m] * x;
+        }
+    }
+
     /// $z_1 = A_1 w_1$, $z_2 = A_2 w_2$ in one pass for two symmetric matrices stored on
     /// this envelope (all vectors in envelope numbering).
     pub fn multiply_pair(
@@ -174,6 +205,27 @@ impl EnvelopeLayout {
             z2[i] += s2 + r2[m] * x2;
         }
     }
+}
+
+/// Returns $r\cdot u$ and does $y \mathrel{+}= x r$, in four lanes.
+#[inline(always)]
+fn row_dot_axpy(r: &[f64], u: &[f64], y: &mut [f64], x: f64) -> f64 {
+    let m = r.len();
+    let (u, y) = (&u[..m], &mut y[..m]);
+    let mut s = [0.0; 4];
+    let full = m - m % 4;
+    for c in (0..full).step_by(4) {
+        for l in 0..4 {
+            s[l] += r[c + l] * u[c + l];
+            y[c + l] += x * r[c + l];
+        }
+    }
+    let mut t = 0.0;
+    for k in full..m {
+        t += r[k] * u[k];
+        y[k] += x * r[k];
+    }
+    (s[0] + s[2]) + (s[1] + s[3]) + t
 }
 
 /// For two rows `r` with vectors `u`, `y` and scalars `x`: returns $r\cdot u$ and does
@@ -514,6 +566,9 @@ mod tests {
             assert!((u - v).abs() < 1e-12 * v.abs().max(1.0));
         }
         assert_eq!(z1, z2);
+        let mut z = vec![0.0; n];
+        layout.multiply(&env, &w, &mut z);
+        assert_eq!(z, z1);
     }
 
     #[test]
