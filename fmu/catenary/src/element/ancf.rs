@@ -240,47 +240,107 @@ fn add_vec(v: &mut Vector12, i: usize, x: &Vector3<f64>) {
     view += x;
 }
 
-/// Internal force $Q = \partial U/\partial e$ only: the same operations in the same order as
-/// the force of [`evaluate`] (so the two agree bit for bit), without the energy, the zeroed
-/// 12×12 tangent and the bending Hessian — the element kernel of modified-Newton iterations.
-// `k` indexes the four nodal blocks and the parallel weight arrays at once.
-#[allow(clippy::needless_range_loop)]
+/// $\xi$-polynomials of the slope weights at the points of `rule`, with the $l_0$ powers
+/// taken out: $S'_1 = p_1/l_0 = -S'_3$, $S'_2 = p_2$, $S'_4 = p_4$ (see [`hermite_dx`]).
+const fn slope_polynomials<const N: usize>(rule: &[(f64, f64)]) -> [[f64; 3]; N] {
+    let mut out = [[0.0; 3]; N];
+    let mut i = 0;
+    while i < N {
+        let xi = rule[i].0;
+        let xi2 = xi * xi;
+        out[i] = [
+            6.0 * xi2 - 6.0 * xi,
+            1.0 - 4.0 * xi + 3.0 * xi2,
+            -2.0 * xi + 3.0 * xi2,
+        ];
+        i += 1;
+    }
+    out
+}
+
+/// Slope polynomials at the axial points.
+const AXIAL_SLOPE: [[f64; 3]; 5] = slope_polynomials::<5>(AXIAL_RULE);
+/// Slope polynomials at the bending points.
+const BENDING_SLOPE: [[f64; 3]; 3] = slope_polynomials::<3>(BENDING_RULE);
+/// Curvature polynomials at the bending points, $l_0$ powers taken out:
+/// $S''_1 = q_1/l_0^2 = -S''_3$, $S''_2 = q_2/l_0$, $S''_4 = q_4/l_0$ (see [`hermite_dxx`]).
+const BENDING_CURVATURE: [[f64; 3]; 3] = {
+    let mut out = [[0.0; 3]; 3];
+    let mut i = 0;
+    while i < 3 {
+        let xi = BENDING_RULE[i].0;
+        out[i] = [12.0 * xi - 6.0, 6.0 * xi - 4.0, 6.0 * xi - 2.0];
+        i += 1;
+    }
+    out
+};
+
+/// Internal force $Q = \partial U/\partial e$ only: the force of [`evaluate`] (equal to
+/// rounding, ~1e-15 relative) without the energy, the tangent and the bending Hessian — the
+/// element kernel of modified-Newton iterations, called ~3 times per step for every element.
+///
+/// Cheaper arrangement of the same sums: the Hermite weights of $r_A$ and $r_B$ are opposite
+/// ($S'_3 = -S'_1$, $S''_3 = -S''_1$), so slopes and curvatures combine the chord
+/// $r_A - r_B$ and the two nodal slopes only, and the force on $r_B$ is minus that on $r_A$;
+/// the $\xi$-polynomials of the weights are constants of the rules, $l_0$ enters through one
+/// reciprocal, and each point needs one division ($N/\|a\|$, $1/h$).
 pub(crate) fn internal_force(law: AxialLaw, ei: f64, l0: f64, e: &Vector12) -> Vector12 {
-    let mut force = Vector12::zeros();
+    let inv_l0 = 1.0 / l0;
+    let chord = Vector3::new(e[0] - e[6], e[1] - e[7], e[2] - e[8]);
+    let slope_a = Vector3::new(e[3], e[4], e[5]);
+    let slope_b = Vector3::new(e[9], e[10], e[11]);
     let ea = law.ea();
-    let mut s1 = [[0.0; 4]; 5];
-    let mut strain = [0.0; 5];
-    let mut t = [Vector3::zeros(); 5];
+    let mut a = [Vector3::zeros(); 5];
+    let mut norm = [0.0; 5];
+    let mut mean = 0.0;
     for i in 0..5 {
-        s1[i] = hermite_dx(AXIAL_RULE[i].0, l0);
-        let a = combine(&s1[i], e);
-        let norm = a.norm();
-        strain[i] = norm - 1.0;
-        t[i] = a / norm;
+        let [p1, p2, p4] = AXIAL_SLOPE[i];
+        a[i] = (p1 * inv_l0) * chord + p2 * slope_a + p4 * slope_b;
+        norm[i] = a[i].norm();
+        mean += AXIAL_RULE[i].1 * (norm[i] - 1.0);
     }
-    let mean: f64 = (0..5).map(|i| AXIAL_RULE[i].1 * strain[i]).sum();
     let mean_force = law.force(mean);
+    // Q_A = sum w p1 g, Q_A' = l0 sum w p2 g, Q_B' = l0 sum w p4 g with g = N a / |a|.
+    let mut q_a = Vector3::zeros();
+    let mut q_slope_a = Vector3::zeros();
+    let mut q_slope_b = Vector3::zeros();
     for i in 0..5 {
-        let weight = AXIAL_RULE[i].1;
-        let n = ea * (strain[i] - mean) + mean_force;
-        for k in 0..4 {
-            add_vec(&mut force, k, &(weight * l0 * s1[i][k] * n * t[i]));
+        let n = ea * ((norm[i] - 1.0) - mean) + mean_force;
+        let g = (AXIAL_RULE[i].1 * n / norm[i]) * a[i];
+        let [p1, p2, p4] = AXIAL_SLOPE[i];
+        q_a += p1 * g;
+        q_slope_a += p2 * g;
+        q_slope_b += p4 * g;
+    }
+    q_slope_a *= l0;
+    q_slope_b *= l0;
+    if ei != 0.0 {
+        let inv_l0_sq = inv_l0 * inv_l0;
+        for j in 0..3 {
+            let [p1, p2, p4] = BENDING_SLOPE[j];
+            let [c1, c2, c4] = BENDING_CURVATURE[j];
+            let a = (p1 * inv_l0) * chord + p2 * slope_a + p4 * slope_b;
+            let b = (c1 * inv_l0_sq) * chord + (c2 * inv_l0) * slope_a + (c4 * inv_l0) * slope_b;
+            let h = a.dot(&a);
+            let p = b.dot(&b);
+            let c = a.dot(&b);
+            let inv_h = 1.0 / h;
+            let f = h * p - c * c;
+            // Gradient of EI/2 (h p - c^2)/h^3, times the weight.
+            let s = BENDING_RULE[j].1 * ei * inv_h * inv_h * inv_h;
+            let grad_a = s * ((p - 3.0 * f * inv_h) * a - c * b);
+            let grad_b = s * (h * b - c * a);
+            // w l0 (S' g_a + S'' g_b) with the l0 powers of the weights.
+            q_a += p1 * grad_a + (c1 * inv_l0) * grad_b;
+            q_slope_a += (p2 * l0) * grad_a + c2 * grad_b;
+            q_slope_b += (p4 * l0) * grad_a + c4 * grad_b;
         }
     }
-    if ei == 0.0 {
-        return force;
-    }
-    for &(xi, weight) in BENDING_RULE {
-        let s1 = hermite_dx(xi, l0);
-        let s2 = hermite_dxx(xi, l0);
-        let a = combine(&s1, e);
-        let b = combine(&s2, e);
-        let wl = weight * l0;
-        let (_, grad_a, grad_b) = bending_gradient(ei, &a, &b);
-        for k in 0..4 {
-            add_vec(&mut force, k, &(wl * (s1[k] * grad_a + s2[k] * grad_b)));
-        }
-    }
+    let mut force = Vector12::zeros();
+    force.fixed_rows_mut::<3>(0).copy_from(&q_a);
+    force.fixed_rows_mut::<3>(3).copy_from(&q_slope_a);
+    force.fixed_rows_mut::<3>(6).copy_from(&(-q_a));
+    force.fixed_rows_mut::<3>(9).copy_from(&q_slope_b);
     force
 }
 

@@ -149,7 +149,10 @@ fn check_beam_tangent(section: Section, strain: f64, curve: f64, seed: u64) {
         let beam = AncfBeam::try_new(section, l0).unwrap();
         let e = configuration(&mut rng, l0, strain, curve);
         let (q, k) = beam.internal_force_and_tangent(&e);
-        assert!((q - beam.internal_force(&e)).norm() <= 1e-12 * q.norm().max(1.0));
+        // The force-only kernel sums the same terms in another order: equal to rounding of
+        // the bending terms (each of size EI/l0^2; they cancel for a straight element).
+        let scale = q.norm() + section.ei / (l0 * l0);
+        assert!((q - beam.internal_force(&e)).norm() <= 1e-12 * scale);
         let k_fd = fd_jacobian(|x| beam.internal_force(x), &e, 1e-6);
         let err = relative_error(&k, &k_fd);
         assert!(
@@ -398,6 +401,10 @@ fn cable_tangent_matches_finite_differences_taut_and_slack() {
             let e = configuration(&mut rng, l0, strain, 1e-4);
             let status = cable.status(&e);
             let (q, k) = cable.internal_force_and_tangent(&e);
+            // Force-only kernel against the tangent kernel's force (see check_beam_tangent):
+            // slack, the axial terms of size EA |strain| cancel to the small bending force.
+            let force_scale = q.norm() + DROPPER.ea * strain.abs() + DROPPER.ei / (l0 * l0);
+            assert!((q - cable.internal_force(&e)).norm() <= 1e-12 * force_scale);
             let k_fd = fd_jacobian(|x| cable.internal_force(x), &e, 1e-7);
             let scale = k_fd.amax().max(DROPPER.ei);
             assert!(
