@@ -46,7 +46,44 @@ pub struct Assembly {
     beams: Vec<AncfBeam>,
     droppers: Vec<AncfCable>,
     steady_arms: Vec<Truss>,
+    /// Coordinate and unknown indices of every wire element, then every dropper: the
+    /// force-only loop's gather and scatter without the node and `Option<Dof>` look-ups.
+    ancf_indices: Vec<ElementIndices>,
     pattern: Pattern,
+}
+
+/// Where the 12 coordinates of an ANCF element live.
+#[derive(Debug, Clone, Copy)]
+struct ElementIndices {
+    /// Index into the configuration (all coordinates).
+    coordinates: [u32; 12],
+    /// Index into the unknowns, [`FIXED`] for a fixed coordinate.
+    unknowns: [u32; 12],
+}
+
+/// [`ElementIndices::unknowns`] of a fixed coordinate.
+const FIXED: u32 = u32::MAX;
+
+impl ElementIndices {
+    fn new(mesh: &Mesh, ids: [CoordId; 12]) -> Self {
+        let index = |i: usize| u32::try_from(i).expect("more than 2^32 - 1 coordinates");
+        Self {
+            coordinates: ids.map(|c| index(c.0)),
+            unknowns: ids.map(|c| mesh.dof(c).map_or(FIXED, |d| index(d.0))),
+        }
+    }
+
+    fn gather(&self, q: &[f64]) -> Vector12 {
+        Vector12::from_fn(|i, _| q[self.coordinates[i] as usize])
+    }
+
+    fn scatter(&self, f: &Vector12, out: &mut [f64]) {
+        for (d, value) in self.unknowns.iter().zip(f.iter()) {
+            if *d != FIXED {
+                out[*d as usize] += value;
+            }
+        }
+    }
 }
 
 /// Loads beside gravity and balance weights.
@@ -111,11 +148,19 @@ impl Assembly {
             })
             .collect::<Result<Vec<_>, _>>()?;
         let pattern = Pattern::try_new(&mesh)?;
+        let ancf_indices = mesh
+            .beams
+            .iter()
+            .map(|b| b.nodes)
+            .chain(mesh.droppers.iter().map(|d| d.nodes))
+            .map(|nodes| ElementIndices::new(&mesh, mesh.ancf_coordinates(nodes)))
+            .collect();
         Ok(Self {
             mesh,
             beams,
             droppers,
             steady_arms,
+            ancf_indices,
             pattern,
         })
     }
@@ -262,25 +307,24 @@ impl Assembly {
             }
             slot += 1;
         };
-        let want_k = values.is_some();
-        for (b, kernel) in self.mesh.beams.iter().zip(&self.beams) {
-            let ids = self.mesh.ancf_coordinates(b.nodes);
-            let e = gather(q, &ids);
-            if want_k {
-                let (f, k) = kernel.internal_force_and_tangent(&e);
+        if values.is_some() {
+            for (b, kernel) in self.mesh.beams.iter().zip(&self.beams) {
+                let ids = self.mesh.ancf_coordinates(b.nodes);
+                let (f, k) = kernel.internal_force_and_tangent(&gather(q, &ids));
                 add12(&ids, &f, Some(&k), force, &mut values);
-            } else {
-                add12(&ids, &kernel.internal_force(&e), None, force, &mut values);
             }
-        }
-        for (d, kernel) in self.mesh.droppers.iter().zip(&self.droppers) {
-            let ids = self.mesh.ancf_coordinates(d.nodes);
-            let e = gather(q, &ids);
-            if want_k {
-                let (f, k) = kernel.internal_force_and_tangent(&e);
+            for (d, kernel) in self.mesh.droppers.iter().zip(&self.droppers) {
+                let ids = self.mesh.ancf_coordinates(d.nodes);
+                let (f, k) = kernel.internal_force_and_tangent(&gather(q, &ids));
                 add12(&ids, &f, Some(&k), force, &mut values);
-            } else {
-                add12(&ids, &kernel.internal_force(&e), None, force, &mut values);
+            }
+        } else {
+            let (beam_indices, dropper_indices) = self.ancf_indices.split_at(self.beams.len());
+            for (kernel, indices) in self.beams.iter().zip(beam_indices) {
+                indices.scatter(&kernel.internal_force(&indices.gather(q)), force);
+            }
+            for (kernel, indices) in self.droppers.iter().zip(dropper_indices) {
+                indices.scatter(&kernel.internal_force(&indices.gather(q)), force);
             }
         }
         let first_truss = self.pattern.truss_slot_start();
@@ -324,30 +368,24 @@ impl Assembly {
     ) {
         use rayon::prelude::*;
         let mesh = &self.mesh;
-        let (beams, droppers) = (mesh.beams.len(), mesh.droppers.len());
-        element_forces.resize(beams + droppers, Vector12::zeros());
+        let beams = mesh.beams.len();
+        element_forces.resize(self.ancf_indices.len(), Vector12::zeros());
         element_forces
             .par_iter_mut()
             .with_min_len(128)
+            .zip(&self.ancf_indices)
             .enumerate()
-            .for_each(|(i, out)| {
+            .for_each(|(i, (out, indices))| {
+                let e = indices.gather(q);
                 *out = if i < beams {
-                    let e = gather(q, &mesh.ancf_coordinates(mesh.beams[i].nodes));
                     self.beams[i].internal_force(&e)
                 } else {
-                    let d = i - beams;
-                    let e = gather(q, &mesh.ancf_coordinates(mesh.droppers[d].nodes));
-                    self.droppers[d].internal_force(&e)
+                    self.droppers[i - beams].internal_force(&e)
                 };
             });
         force.iter_mut().for_each(|f| *f = 0.0);
-        let element_ids = mesh
-            .beams
-            .iter()
-            .map(|b| b.nodes)
-            .chain(mesh.droppers.iter().map(|d| d.nodes));
-        for (nodes, f) in element_ids.zip(element_forces.iter()) {
-            self.scatter_vector(&mesh.ancf_coordinates(nodes), f, force, 1.0);
+        for (indices, f) in self.ancf_indices.iter().zip(element_forces.iter()) {
+            indices.scatter(f, force);
         }
         for (s, kernel) in mesh.steady_arms.iter().zip(&self.steady_arms) {
             let ids = mesh.truss_coordinates(s.nodes);
