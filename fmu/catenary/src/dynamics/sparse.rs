@@ -163,7 +163,21 @@ impl ResidualProducts {
         }
     }
 
+    /// `mass_times_a` = $M a$.
+    pub(crate) fn multiply_mass(&self, a: &[f64], mass_times_a: &mut [f64]) {
+        self.mass.multiply(a, mass_times_a);
+    }
+
+    /// `damping_times_v` = $C v$.
+    pub(crate) fn multiply_damping(&mut self, v: &[f64], damping_times_v: &mut [f64]) {
+        let [wv, zv] = &mut self.scratch;
+        self.layout.permute(v, wv);
+        self.layout.multiply(&self.damping, wv, zv);
+        self.layout.unpermute(zv, damping_times_v);
+    }
+
     /// `mass_times_a` = $M a$, `damping_times_v` = $C v$.
+    #[cfg(test)]
     pub(crate) fn multiply(
         &mut self,
         a: &[f64],

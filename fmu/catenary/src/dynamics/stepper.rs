@@ -48,8 +48,18 @@ pub struct Stepper {
     q: Vec<f64>,
     v: Vec<f64>,
     force: Vec<f64>,
+    /// $M a$ of the current iterate `a` (without the $\alpha_m$ weights).
     mass_times_a: Vec<f64>,
-    /// Old acceleration $a_n$ (its mass product is formed together with the new one).
+    /// `mass_times_a` is $M a$ of the current `a`: the next step's predictor ($a = a_n$)
+    /// reuses the last converged product, unless the caller changed `state.a`.
+    mass_times_a_is_current: bool,
+    /// The next residual is the first of the step (at the predictor, $a = a_n$).
+    at_predictor: bool,
+    /// $M a_n$ of the old acceleration.
+    mass_times_old_a: Vec<f64>,
+    /// $M((1-\alpha_m) a + \alpha_m a_n)$ of the residual.
+    inertia: Vec<f64>,
+    /// Old acceleration $a_n$.
     old_a: Vec<f64>,
     /// $C \ne 0$.
     has_damping: bool,
@@ -130,6 +140,10 @@ impl Stepper {
             v: vec![0.0; n],
             force,
             mass_times_a: vec![0.0; n],
+            mass_times_a_is_current: false,
+            at_predictor: false,
+            mass_times_old_a: vec![0.0; n],
+            inertia: vec![0.0; n],
             old_a: vec![0.0; n],
             has_damping: rayleigh.alpha != 0.0 || rayleigh.beta != 0.0,
             damping_times_v: vec![0.0; n],
@@ -247,12 +261,15 @@ impl Stepper {
     fn predict(&mut self, state: &DynamicState) {
         let dt = self.params.dt;
         let Coefficients { beta, gamma, .. } = self.coefficients;
+        // M a of the last committed step is M a_n if the caller left state.a alone.
+        self.mass_times_a_is_current &= self.a == state.a;
         for i in 0..self.q.len() {
             self.q_predicted[i] =
                 state.q[i] + dt * state.v[i] + dt * dt * (0.5 - beta) * state.a[i];
             self.v_predicted[i] = state.v[i] + dt * (1.0 - gamma) * state.a[i];
             self.a[i] = state.a[i];
         }
+        self.at_predictor = true;
         self.old_a.copy_from_slice(&state.a);
     }
 
@@ -270,25 +287,36 @@ impl Stepper {
         let Coefficients {
             alpha_m, alpha_f, ..
         } = self.coefficients;
-        // M((1 - alpha_m) a + alpha_m a_n) in one product .
-        for i in 0..self.q.len() {
-            self.residual[i] = (1.0 - alpha_m) * self.a[i] + alpha_m * self.old_a[i];
+        // M a_n is M a at the predictor (a = a_n): the first residual of a step reuses the
+        // last step's product, and every residual weighs M a and M a_n (one product each).
+        if !self.mass_times_a_is_current {
+            if self.has_damping {
+                self.products.multiply_mass(&self.a, &mut self.mass_times_a);
+            } else {
+                self.mass_compact.multiply(&self.a, &mut self.mass_times_a);
+            }
+            self.mass_times_a_is_current = true;
+        }
+        if self.at_predictor {
+            self.mass_times_old_a.copy_from_slice(&self.mass_times_a);
+            self.at_predictor = false;
+        }
+        if alpha_m == 0.0 {
+            self.inertia.copy_from_slice(&self.mass_times_a);
+        } else {
+            for i in 0..self.q.len() {
+                self.inertia[i] =
+                    (1.0 - alpha_m) * self.mass_times_a[i] + alpha_m * self.mass_times_old_a[i];
+            }
         }
         if self.has_damping {
-            self.products.multiply(
-                &self.residual,
-                &self.v,
-                &mut self.mass_times_a,
-                &mut self.damping_times_v,
-            );
-        } else {
-            self.mass_compact
-                .multiply(&self.residual, &mut self.mass_times_a);
+            self.products
+                .multiply_damping(&self.v, &mut self.damping_times_v);
         }
         let mut norm: f64 = 0.0;
         let mut scale: f64 = 0.0;
         for i in 0..self.q.len() {
-            let (ma, f, cv) = (self.mass_times_a[i], self.force[i], self.damping_times_v[i]);
+            let (ma, f, cv) = (self.inertia[i], self.force[i], self.damping_times_v[i]);
             let r = ma + (1.0 - alpha_f) * (cv + f) + alpha_f * state.force[i];
             self.residual[i] = r;
             norm = norm.max(r.abs());
@@ -386,6 +414,7 @@ impl Stepper {
             for (a, d) in self.a.iter_mut().zip(&self.residual) {
                 *a += d;
             }
+            self.mass_times_a_is_current = false;
             report.iterations += 1;
             previous_norm = norm;
             self.update_iterate();
