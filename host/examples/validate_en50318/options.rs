@@ -33,6 +33,8 @@ pub struct RunOptions {
     pub messenger_element: Option<f64>,
     /// Time step replacing the default 0.5 ms (s).
     pub step: Option<f64>,
+    /// Newton relative residual tolerance replacing the catenary's default.
+    pub newton_relative_tolerance: Option<f64>,
     /// Analysis section (m).
     pub section: (f64, f64),
     /// Write the record as CSV.
@@ -56,6 +58,7 @@ impl Default for RunOptions {
             contact_element: None,
             messenger_element: None,
             step: None,
+            newton_relative_tolerance: None,
             section: SECTION,
             csv: None,
             result_json: None,
@@ -139,6 +142,7 @@ pub fn parse(args: &[String]) -> Result<Mode> {
             "--contact-element" => o.contact_element = Some(number()?),
             "--messenger-element" => o.messenger_element = Some(number()?),
             "--step" => o.step = Some(number()?),
+            "--newton-relative-tolerance" => o.newton_relative_tolerance = Some(number()?),
             "--section-start" => o.section.0 = number()?,
             "--section-end" => o.section.1 = number()?,
             "--filter" => {

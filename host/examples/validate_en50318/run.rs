@@ -188,6 +188,9 @@ pub fn simulate(o: &RunOptions) -> Result<RunResult> {
     if let Some(dt) = o.step {
         config.dynamics.dt = dt;
     }
+    if let Some(tolerance) = o.newton_relative_tolerance {
+        config.dynamics.relative_tolerance = tolerance;
+    }
     let setup = Instant::now();
     let mut sim = CatenarySimulation::try_new(&config).context("set-up")?;
     let setup_s = setup.elapsed().as_secs_f64();

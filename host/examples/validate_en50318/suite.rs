@@ -94,6 +94,18 @@ fn fixed_jobs(with_fmu: bool) -> Vec<Job> {
             Numerics,
         ),
         Job::run(
+            "newton-1e-5",
+            "Newton relative tolerance 1e-5 (default 1e-3)",
+            &["--newton-relative-tolerance", "1e-5"],
+            Numerics,
+        ),
+        Job::run(
+            "beta-0-newton-1e-5",
+            "Rayleigh β = 0 with Newton relative tolerance 1e-5 (is the β = 0 row converged?)",
+            &["--beta", "0", "--newton-relative-tolerance", "1e-5"],
+            Numerics,
+        ),
+        Job::run(
             "mesh-contact-0.25",
             "contact-wire elements 0.25 m (the seed's; default 0.5 m)",
             &["--contact-element", "0.25"],
