@@ -1,19 +1,9 @@
 //! `contactline run` failures: clear message, non-zero exit, nothing written.
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
-fn contactline(cwd: &Path, args: &[&str]) -> (bool, String) {
-    let output = Command::new(env!("CARGO_BIN_EXE_contactline"))
-        .current_dir(cwd)
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        output.status.success(),
-        String::from_utf8_lossy(&output.stderr).into_owned(),
-    )
-}
+mod support;
+use support::{contactline, packaged_fmu};
 
 fn entries(dir: &Path) -> Vec<PathBuf> {
     let mut found: Vec<PathBuf> = std::fs::read_dir(dir)
@@ -24,21 +14,10 @@ fn entries(dir: &Path) -> Vec<PathBuf> {
     found
 }
 
-fn pantograph_fmu() -> PathBuf {
-    let path =
-        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../target/fmu/fmi3/PantographLumped.fmu");
-    assert!(
-        path.is_file(),
-        "{} missing: run `cargo xtask fmus`",
-        path.display()
-    );
-    path
-}
-
 #[test]
 fn bare_run_without_the_catenary_fmu_says_what_is_missing() {
     let cwd = tempfile::tempdir().unwrap();
-    let (ok, stderr) = contactline(cwd.path(), &["run", "--quiet"]);
+    let (ok, _, stderr) = contactline(cwd.path(), &["run", "--quiet"]);
     assert!(!ok);
     assert!(
         stderr.contains("catenary FMU not found: target/fmu/fmi3/Catenary.fmu"),
@@ -52,14 +31,14 @@ fn bare_run_without_the_catenary_fmu_says_what_is_missing() {
 fn a_file_that_is_not_an_fmu_is_rejected() {
     let cwd = tempfile::tempdir().unwrap();
     std::fs::write(cwd.path().join("notes.fmu"), "plain text").unwrap();
-    let (ok, stderr) = contactline(
+    let (ok, _, stderr) = contactline(
         cwd.path(),
         &[
             "run",
             "--catenary",
             "notes.fmu",
             "--pantograph",
-            pantograph_fmu().to_str().unwrap(),
+            packaged_fmu("fmi3", "PantographLumped").to_str().unwrap(),
             "--out",
             "res",
         ],
@@ -75,8 +54,8 @@ fn a_file_that_is_not_an_fmu_is_rejected() {
 #[test]
 fn a_pantograph_fmu_as_catenary_lacks_the_catenary_interface() {
     let cwd = tempfile::tempdir().unwrap();
-    let fmu = pantograph_fmu();
-    let (ok, stderr) = contactline(
+    let fmu = packaged_fmu("fmi3", "PantographLumped");
+    let (ok, _, stderr) = contactline(
         cwd.path(),
         &[
             "run",
@@ -101,19 +80,19 @@ fn a_pantograph_fmu_as_catenary_lacks_the_catenary_interface() {
 #[test]
 fn bad_arguments_and_scenarios_exit_non_zero() {
     let cwd = tempfile::tempdir().unwrap();
-    let (ok, stderr) = contactline(cwd.path(), &["run", "--speed=-5"]);
+    let (ok, _, stderr) = contactline(cwd.path(), &["run", "--speed=-5"]);
     assert!(!ok);
     assert!(
         stderr.contains("speed_kmh = -5 must be positive"),
         "{stderr}"
     );
-    let (ok, stderr) = contactline(cwd.path(), &["run", "missing.toml"]);
+    let (ok, _, stderr) = contactline(cwd.path(), &["run", "missing.toml"]);
     assert!(!ok);
     assert!(
         stderr.contains("scenario missing.toml: cannot read"),
         "{stderr}"
     );
-    let (ok, stderr) = contactline(cwd.path(), &["run", "--master", "newton"]);
+    let (ok, _, stderr) = contactline(cwd.path(), &["run", "--master", "newton"]);
     assert!(!ok);
     assert!(stderr.contains("newton"), "{stderr}");
     assert!(entries(cwd.path()).is_empty());

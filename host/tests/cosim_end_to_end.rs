@@ -13,6 +13,9 @@ use contactline::cosim::{self, RunOptions};
 use contactline::fmi::Value;
 use contactline::scenario::{MasterKind, Scenario};
 
+mod support;
+use support::{contactline, packaged_fmu};
+
 const XML: &str = include_str!("fixtures/test_catenary.xml");
 const SUPPORTS: usize = 12;
 
@@ -59,21 +62,10 @@ fn test_catenary(dir: &Path) -> PathBuf {
     fmu
 }
 
-fn pantograph(version: u8) -> PathBuf {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join(format!("../target/fmu/fmi{version}/PantographLumped.fmu"));
-    assert!(
-        path.is_file(),
-        "{} missing: run `cargo xtask fmus`",
-        path.display()
-    );
-    path
-}
-
 fn scenario(catenary: &Path, master: MasterKind, step: f64) -> Scenario {
     let mut s = Scenario::builtin_default().unwrap();
     s.catenary.fmu = catenary.to_path_buf();
-    s.pantographs[0].fmu = pantograph(3);
+    s.pantographs[0].fmu = packaged_fmu("fmi3", "PantographLumped");
     s.simulation.master = master;
     s.simulation.step_s = step;
     s
@@ -167,24 +159,11 @@ span_length_m = 55.0
 dir = "results"
 "#,
         catenary.display(),
-        pantograph(2).display()
+        packaged_fmu("fmi2", "PantographLumped").display()
     );
     let path = dir.join("scenario.toml");
     std::fs::write(&path, text).unwrap();
     path
-}
-
-fn contactline(cwd: &Path, args: &[&str]) -> (bool, String, String) {
-    let output = Command::new(env!("CARGO_BIN_EXE_contactline"))
-        .current_dir(cwd)
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        output.status.success(),
-        String::from_utf8_lossy(&output.stdout).into_owned(),
-        String::from_utf8_lossy(&output.stderr).into_owned(),
-    )
 }
 
 #[test]
@@ -229,7 +208,10 @@ fn two_pantographs_from_the_command_line() {
     let dir = tempfile::tempdir().unwrap();
     let catenary = test_catenary(dir.path());
     let scenario = write_scenario(dir.path(), &catenary, "");
-    let (p2, p3) = (pantograph(2), pantograph(3));
+    let (p2, p3) = (
+        packaged_fmu("fmi2", "PantographLumped"),
+        packaged_fmu("fmi3", "PantographLumped"),
+    );
     let (ok, _, stderr) = contactline(
         dir.path(),
         &[

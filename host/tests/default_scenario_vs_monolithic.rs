@@ -7,17 +7,14 @@
 //! (EN 50318 line, 10 spans, 320 km/h, 4 s, section 220–330 m); they run side by side on two
 //! threads.
 
-use std::path::PathBuf;
-
 use contactline::analysis::analyse;
 use contactline::cosim::{self, RunOptions};
 use contactline::monolithic;
 use contactline::scenario::Scenario;
 use contactline::stats::contact::ContactStatistics;
 
-fn workspace() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
-}
+mod support;
+use support::workspace;
 
 /// (statistic, tolerance in %) rows of the "## CI tolerance" table of docs/cosimulation.md.
 fn documented_tolerances() -> Vec<(String, f64)> {

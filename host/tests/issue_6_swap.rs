@@ -10,19 +10,8 @@
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-fn workspace() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
-}
-
-fn packaged_fmu(version: &str, model: &str) -> PathBuf {
-    let path = workspace().join(format!("target/fmu/{version}/{model}.fmu"));
-    assert!(
-        path.is_file(),
-        "{} missing: run `cargo xtask fmus`",
-        path.display()
-    );
-    path
-}
+mod support;
+use support::{packaged_fmu, write_short_line};
 
 /// Mean contact force the multibody FMU is built to hold at 320 km/h: static force 70 N plus
 /// its aerodynamic uplift 0.00095 v² + 0.0017 v − 0.2 (v in km/h), both documented defaults
@@ -31,26 +20,8 @@ fn multibody_static_plus_aero_at(speed_kmh: f64) -> f64 {
     70.0 + 0.00095 * speed_kmh * speed_kmh + 0.0017 * speed_kmh - 0.2
 }
 
-/// The three-span test line with six spans: the same catenary, two more central spans.
-fn write_six_span_line(dir: &Path) -> PathBuf {
-    let three_spans =
-        std::fs::read_to_string(workspace().join("examples/lines/short-3span.toml")).unwrap();
-    let six_spans = three_spans.replacen("count = 3", "count = 6", 1).replacen(
-        "last_support = 3",
-        "last_support = 6",
-        1,
-    );
-    assert_ne!(
-        three_spans, six_spans,
-        "short-3span.toml changed its layout"
-    );
-    let path = dir.join("six-span.toml");
-    std::fs::write(&path, six_spans).unwrap();
-    path
-}
-
 fn write_short_line_scenario(dir: &Path) -> PathBuf {
-    let line = write_six_span_line(dir);
+    let line = write_short_line(dir, 6);
     let text = format!(
         r#"title = "issue 6 swap: EN 50318 line shortened to six spans"
 [simulation]

@@ -10,41 +10,14 @@
 //! anything is simulated, with the numbers.
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
 
-fn workspace() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
-}
-
-fn packaged_fmu(version: &str, model: &str) -> PathBuf {
-    let path = workspace().join(format!("target/fmu/{version}/{model}.fmu"));
-    assert!(
-        path.is_file(),
-        "{} missing: run `cargo xtask fmus`",
-        path.display()
-    );
-    path
-}
-
-/// The three-span test line with `spans` spans.
-fn write_line(dir: &Path, spans: usize) -> PathBuf {
-    let three_spans =
-        std::fs::read_to_string(workspace().join("examples/lines/short-3span.toml")).unwrap();
-    let longer = three_spans
-        .replacen("count = 3", &format!("count = {spans}"), 1)
-        .replacen("last_support = 3", &format!("last_support = {spans}"), 1);
-    if spans != 3 {
-        assert_ne!(three_spans, longer, "short-3span.toml changed its layout");
-    }
-    let path = dir.join(format!("line-{spans}.toml"));
-    std::fs::write(&path, longer).unwrap();
-    path
-}
+mod support;
+use support::{contactline, packaged_fmu, write_short_line};
 
 /// Scenario with the given pantograph tables; the trailing pantograph (55 m behind) reaches
 /// 230 m at the stop time 1.97 s.
 fn write_scenario(dir: &Path, spans: usize, pantographs: &str, leading_start_m: f64) -> PathBuf {
-    let line = write_line(dir, spans);
+    let line = write_short_line(dir, spans);
     let text = format!(
         r#"title = "two pantographs 55 m apart on a {spans}-span EN 50318 line"
 [simulation]
@@ -82,18 +55,6 @@ fn pantograph_table(name: &str, version: &str) -> String {
     )
 }
 
-fn contactline(cwd: &Path, args: &[&str]) -> (bool, String) {
-    let output = Command::new(env!("CARGO_BIN_EXE_contactline"))
-        .current_dir(cwd)
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        output.status.success(),
-        String::from_utf8_lossy(&output.stderr).into_owned(),
-    )
-}
-
 /// (name, Fm, σ, max) of every pantograph in `stats.json`.
 fn statistics(dir: &Path) -> Vec<(String, f64, f64, f64)> {
     let json: serde_json::Value =
@@ -122,7 +83,7 @@ fn trailing_pantograph_runs_in_the_wave_of_the_leading_one() {
         pantograph_table("trailing", "fmi2")
     );
     let scenario = write_scenario(dir.path(), 6, &pair, 110.0);
-    let (ok, stderr) = contactline(
+    let (ok, _, stderr) = contactline(
         dir.path(),
         &["run", scenario.to_str().unwrap(), "--quiet", "--out", "two"],
     );
@@ -130,7 +91,7 @@ fn trailing_pantograph_runs_in_the_wave_of_the_leading_one() {
     let two = statistics(&dir.path().join("two"));
     // the same pantograph alone, starting where the trailing one starts (55 m)
     let alone = write_scenario(dir.path(), 6, &pantograph_table("alone", "fmi2"), 55.0);
-    let (ok, stderr) = contactline(
+    let (ok, _, stderr) = contactline(
         dir.path(),
         &["run", alone.to_str().unwrap(), "--quiet", "--out", "alone"],
     );
@@ -178,7 +139,7 @@ fn a_line_too_short_for_the_pantographs_is_refused_before_simulating() {
     );
     // three spans end at 165 m; the leading pantograph would be at 285.1 m at the stop time
     let scenario = write_scenario(dir.path(), 3, &pair, 110.0);
-    let (ok, stderr) = contactline(
+    let (ok, _, stderr) = contactline(
         dir.path(),
         &[
             "run",
@@ -205,7 +166,7 @@ fn a_line_too_short_for_the_pantographs_is_refused_before_simulating() {
         text.replace("stop_time_s = 1.97", "stop_time_s = 1.5"),
     )
     .unwrap();
-    let (ok, stderr) = contactline(dir.path(), &["run", early.to_str().unwrap(), "--quiet"]);
+    let (ok, _, stderr) = contactline(dir.path(), &["run", early.to_str().unwrap(), "--quiet"]);
     assert!(!ok);
     assert!(
         stderr.contains("'trailing' starts at x = 55 m and reaches only 188.33 m")

@@ -1,0 +1,53 @@
+//! What the host's integration tests share: where the workspace and the packaged FMUs are,
+//! the short test line with more spans, and running the `contactline` binary.
+// Each test binary uses only some of these.
+#![allow(dead_code)]
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+/// The workspace root.
+pub fn workspace() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+/// A packaged FMU of `cargo xtask fmus` (`version` "fmi2" or "fmi3"), asserted to exist.
+pub fn packaged_fmu(version: &str, model: &str) -> PathBuf {
+    let path = workspace().join(format!("target/fmu/{version}/{model}.fmu"));
+    assert!(
+        path.is_file(),
+        "{} missing: run `cargo xtask fmus`",
+        path.display()
+    );
+    path
+}
+
+/// `examples/lines/short-3span.toml` with `spans` spans (same catenary, more central spans),
+/// written into `dir`.
+pub fn write_short_line(dir: &Path, spans: usize) -> PathBuf {
+    let three_spans =
+        std::fs::read_to_string(workspace().join("examples/lines/short-3span.toml")).unwrap();
+    let longer = three_spans
+        .replacen("count = 3", &format!("count = {spans}"), 1)
+        .replacen("last_support = 3", &format!("last_support = {spans}"), 1);
+    if spans != 3 {
+        assert_ne!(three_spans, longer, "short-3span.toml changed its layout");
+    }
+    let path = dir.join(format!("line-{spans}.toml"));
+    std::fs::write(&path, longer).unwrap();
+    path
+}
+
+/// Runs the `contactline` binary in `cwd`: (exit status 0, stdout, stderr).
+pub fn contactline(cwd: &Path, args: &[&str]) -> (bool, String, String) {
+    let output = Command::new(env!("CARGO_BIN_EXE_contactline"))
+        .current_dir(cwd)
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        output.status.success(),
+        String::from_utf8_lossy(&output.stdout).into_owned(),
+        String::from_utf8_lossy(&output.stderr).into_owned(),
+    )
+}
