@@ -169,11 +169,16 @@ fn print_table(results: &[PantographResult]) {
     }
 }
 
-fn run(args: &RunArgs) -> Result<()> {
-    let mut scenario = match &args.scenario {
+/// The scenario file, or the built-in default when none is given.
+fn load_scenario(path: Option<&std::path::Path>) -> Result<Scenario> {
+    Ok(match path {
         Some(path) => Scenario::from_file(path)?,
         None => Scenario::builtin_default()?,
-    };
+    })
+}
+
+fn run(args: &RunArgs) -> Result<()> {
+    let mut scenario = load_scenario(args.scenario.as_deref())?;
     scenario.apply(&Overrides {
         catenary: args.catenary.clone(),
         pantographs: args.pantographs.clone(),
@@ -262,10 +267,7 @@ fn run(args: &RunArgs) -> Result<()> {
 }
 
 fn study(args: &StudyArgs) -> Result<()> {
-    let mut scenario = match &args.scenario {
-        Some(path) => Scenario::from_file(path)?,
-        None => Scenario::builtin_default()?,
-    };
+    let mut scenario = load_scenario(args.scenario.as_deref())?;
     scenario.apply(&Overrides {
         catenary: args.catenary.clone(),
         pantographs: args.pantographs.clone(),

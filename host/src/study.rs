@@ -7,7 +7,7 @@
 use std::fmt::Write;
 
 use crate::analysis::{AnalysisError, analyse};
-use crate::cosim::{self, RunError, RunOptions};
+use crate::cosim::{self, RunError, RunOptions, RunOutcome};
 use crate::monolithic::{self, MonolithicError};
 use crate::scenario::{Hold, MasterKind, Scenario, ScenarioError};
 use crate::stats::contact::ContactStatistics;
@@ -135,30 +135,31 @@ fn run_one(
         step_ms,
         source: Box::new(source),
     })?;
-    if let Some(failure) = outcome.failure.clone() {
-        return Err(StudyError::Failed {
-            master: name,
-            step_ms,
-            failure,
-        });
-    }
-    let mut results = analyse(&scenario, &outcome).map_err(|source| StudyError::Analysis {
-        master: name,
-        step_ms,
-        source,
-    })?;
-    Ok(StudyRow {
-        master: label(master, hold),
-        step_s: step,
-        stats: results.remove(0).stats,
-        wall_time_s: outcome.wall_time_s,
-    })
+    row(&scenario, &outcome, name, label(master, hold), step)
 }
 
 fn run_monolithic(base: &Scenario, step: f64) -> Result<StudyRow, StudyError> {
     let scenario = at_step(base, step)?;
     let outcome = monolithic::run(&scenario, &mut |_: usize, _: usize, _: f64| {})?;
-    let (name, step_ms) = ("monolithic", step * 1e3);
+    row(
+        &scenario,
+        &outcome,
+        "monolithic",
+        "monolithic".to_string(),
+        step,
+    )
+}
+
+/// A study row from a finished run: the leading pantograph's statistics; a run that stopped
+/// early is an error naming the master and the step.
+fn row(
+    scenario: &Scenario,
+    outcome: &RunOutcome,
+    name: &'static str,
+    label: String,
+    step: f64,
+) -> Result<StudyRow, StudyError> {
+    let step_ms = step * 1e3;
     if let Some(failure) = outcome.failure.clone() {
         return Err(StudyError::Failed {
             master: name,
@@ -166,13 +167,13 @@ fn run_monolithic(base: &Scenario, step: f64) -> Result<StudyRow, StudyError> {
             failure,
         });
     }
-    let mut results = analyse(&scenario, &outcome).map_err(|source| StudyError::Analysis {
+    let mut results = analyse(scenario, outcome).map_err(|source| StudyError::Analysis {
         master: name,
         step_ms,
         source,
     })?;
     Ok(StudyRow {
-        master: name.to_string(),
+        master: label,
         step_s: step,
         stats: results.remove(0).stats,
         wall_time_s: outcome.wall_time_s,
