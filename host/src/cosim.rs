@@ -87,6 +87,22 @@ pub struct RunOutcome {
     pub wall_time_s: f64,
     /// The error that ended the run early, if any.
     pub failure: Option<String>,
+    /// The catenary model that ran, as the catenary FMU names it (its `model` parameter:
+    /// the scenario's value, else the FMU's start value), with the Newton tolerance of the
+    /// nonlinear model; "not declared by the catenary FMU" for an FMU without it.
+    pub catenary_model: String,
+}
+
+/// How reports name the catenary model of `model` (a `model` parameter value, if any) and
+/// the nonlinear model's relative Newton tolerance `tolerance`.
+pub fn describe_catenary_model(model: Option<&str>, tolerance: Option<&str>) -> String {
+    match (model, tolerance) {
+        (None, _) => "not declared by the catenary FMU".into(),
+        (Some(m), Some(t)) if m == "nonlinear" => {
+            format!("nonlinear (Newton relative tolerance {t})")
+        }
+        (Some(m), _) => m.to_string(),
+    }
 }
 
 /// Options not in the scenario file.
@@ -101,6 +117,12 @@ pub struct RunOptions {
 /// Optional pantograph output/calculated parameter: the contact force that holds it at its
 /// initial position, N.
 pub const STATIC_CONTACT_FORCE: &str = "static_contact_force";
+
+/// The catenary FMU parameter choosing its model (`linearised` or `nonlinear`).
+pub const CATENARY_MODEL: &str = "model";
+
+/// The catenary FMU parameter of the nonlinear model's relative Newton tolerance.
+pub const NEWTON_RELATIVE_TOLERANCE: &str = "newton_relative_tolerance";
 
 fn hint_for(path: &Path) -> String {
     let is_ours = path.components().any(|c| c.as_os_str() == "fmu")
@@ -249,6 +271,20 @@ pub fn run(
     for (name, value) in &scenario.catenary.parameters {
         catenary.set_value(name, value)?;
     }
+    let declared = |name: &str| -> Option<String> {
+        match scenario.catenary.parameters.get(name) {
+            Some(Value::Text(text)) => Some(text.clone()),
+            Some(other) => Some(other.to_string()),
+            None => catenary
+                .description()
+                .variable(name)
+                .and_then(|v| v.start.clone()),
+        }
+    };
+    let catenary_model = describe_catenary_model(
+        declared(CATENARY_MODEL).as_deref(),
+        declared(NEWTON_RELATIVE_TOLERANCE).as_deref(),
+    );
     let mut slaves = vec![catenary];
     for (i, (p, fmu)) in scenario
         .pantographs
@@ -452,5 +488,6 @@ pub fn run(
         total_steps,
         wall_time_s,
         failure: result.err().map(|e| e.to_string()),
+        catenary_model,
     })
 }

@@ -92,6 +92,14 @@ struct RunArgs {
     /// Run the monolithic reference (catenary and pantograph models in-process, no FMI).
     #[arg(long)]
     monolithic: bool,
+    /// Catenary model: linearised (the Catenary FMU's default) or nonlinear (the full model,
+    /// the reference); sets the catenary parameter `model`.
+    #[arg(long, value_name = "MODEL", value_parser = ["linearised", "nonlinear"])]
+    catenary_model: Option<String>,
+    /// Relative Newton tolerance of the nonlinear catenary model (e.g. 1e-8 for a tight
+    /// reference); sets the catenary parameter `newton_relative_tolerance`.
+    #[arg(long, value_name = "TOL")]
+    newton_relative_tolerance: Option<f64>,
     /// Output directory (default: the scenario's).
     #[arg(long, value_name = "DIR")]
     out: Option<PathBuf>,
@@ -189,6 +197,8 @@ fn run(args: &RunArgs) -> Result<()> {
         step_s: args.step,
         filter: args.filter,
         out: args.out.clone(),
+        catenary_model: args.catenary_model.clone(),
+        newton_relative_tolerance: args.newton_relative_tolerance,
     })?;
     contactline::scenario::track::check_section(&scenario)?;
     let master_name = if args.monolithic {
@@ -205,8 +215,8 @@ fn run(args: &RunArgs) -> Result<()> {
             let simulated = n as f64 * step_s;
             bar.set_position(n as u64);
             bar.set_message(format!(
-                "t = {time:.3} s, real-time factor {:.3}",
-                simulated / elapsed
+                "t = {time:.3} s, wall ÷ simulated {:.3}",
+                elapsed / simulated.max(1e-9)
             ));
         }
     };
@@ -245,14 +255,17 @@ fn run(args: &RunArgs) -> Result<()> {
         }
         let simulated = outcome.completed_steps as f64 * step_s;
         println!(
-            "{} steps ({simulated:.3} s simulated) in {:.2} s wall time, real-time factor {:.3}; \
-             filter {:?}; results in {} ({} files)",
-            outcome.completed_steps,
-            outcome.wall_time_s,
-            simulated / outcome.wall_time_s.max(1e-9),
+            "catenary model {}; filter {:?}; results in {} ({} files)",
+            outcome.catenary_model,
             scenario.analysis.filter,
             dir.display(),
             files.len()
+        );
+        println!(
+            "{} steps: {:.2} s wall time for {simulated:.3} s simulated, {}",
+            outcome.completed_steps,
+            outcome.wall_time_s,
+            contactline::report::speed_against_real_time(outcome.wall_time_s, simulated)
         );
     }
     if let Some(failure) = failure {

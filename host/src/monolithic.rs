@@ -3,7 +3,8 @@
 //! FMI — the yardstick for the co-simulation error (docs/cosimulation.md).
 //!
 //! The entry point is [`run`]. It accepts the scenario's catenary parameters `line`,
-//! `contact_stiffness`, `rayleigh_alpha`, `rayleigh_beta`, and for each pantograph the
+//! `contact_stiffness`, `rayleigh_alpha`, `rayleigh_beta`, `model`,
+//! `newton_relative_tolerance`, and for each pantograph the
 //! PantographLumped parameter names (`m1`…`m3`, `k1`…`k3`, `c1`…`c3`, `static_force`,
 //! `aero_coefficient`); anything else is an error, since the FMUs behind the scenario cannot be
 //! replaced in-process. The record has the same columns as a co-simulation; the head velocity
@@ -11,7 +12,9 @@
 
 use catenary::coupling::MonolithicPantograph;
 use catenary::line::resolve_line;
-use catenary::simulation::{CatenarySimulation, PantographPlacement, SimulationConfig};
+use catenary::simulation::{
+    CatenaryModel, CatenarySimulation, PantographPlacement, SimulationConfig,
+};
 use pantograph_lumped::PantographParameters;
 use pantograph_lumped_coupling::LumpedPantograph;
 
@@ -102,9 +105,17 @@ pub fn run(
     let mut line_name = "en50318".to_string();
     let mut contact_stiffness = None;
     let mut rayleigh = (None, None);
+    let mut model = CatenaryModel::default();
+    let mut tolerance = None;
     for (name, value) in &scenario.catenary.parameters {
         match (name.as_str(), value) {
             ("line", Value::Text(text)) => line_name = text.clone(),
+            (crate::cosim::CATENARY_MODEL, Value::Text(text)) => {
+                model = CatenaryModel::from_name(text).map_err(MonolithicError::Setup)?;
+            }
+            (crate::cosim::NEWTON_RELATIVE_TOLERANCE, v) => {
+                tolerance = Some(number("catenary", name, v)?);
+            }
             ("contact_stiffness", v) => contact_stiffness = Some(number("catenary", name, v)?),
             ("rayleigh_alpha", v) => rayleigh.0 = Some(number("catenary", name, v)?),
             ("rayleigh_beta", v) => rayleigh.1 = Some(number("catenary", name, v)?),
@@ -145,6 +156,14 @@ pub fn run(
     if let Some(beta) = rayleigh.1 {
         config.dynamics.rayleigh.beta = beta;
     }
+    config.model = model;
+    if let Some(tolerance) = tolerance {
+        config.dynamics.relative_tolerance = tolerance;
+    }
+    let catenary_model = crate::cosim::describe_catenary_model(
+        Some(model.name()),
+        Some(&config.dynamics.relative_tolerance.to_string()),
+    );
     let mut sim =
         CatenarySimulation::try_new(&config).map_err(|e| MonolithicError::Setup(e.to_string()))?;
     let support_x: Vec<f64> = sim.support_positions().to_vec();
@@ -222,5 +241,6 @@ pub fn run(
         total_steps,
         wall_time_s: started.elapsed().as_secs_f64(),
         failure,
+        catenary_model,
     })
 }

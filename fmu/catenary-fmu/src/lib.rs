@@ -6,7 +6,9 @@
 //! [`MAX_SUPPORTS`]) outputs `x` and `uplift`; parameters `line`, `speed`,
 //! `pantograph_count`, `pantograph[i].offset` (absolute track x of the contact point at the
 //! start time; pantograph[1] leads, so the offsets decrease), `pantograph[i].static_force`,
-//! `contact_stiffness`, tension overrides, Rayleigh damping and the internal `time_step`.
+//! `contact_stiffness`, tension overrides, Rayleigh damping, the internal `time_step`, the catenary
+//! `model` (`linearised`, default, or `nonlinear`) and the nonlinear model's
+//! `newton_relative_tolerance`.
 //!
 //! `exit_initialization` builds the line and its static equilibrium under the static contact
 //! forces (so a run starts without a transient); `do_step` runs whole internal steps with each
@@ -21,10 +23,10 @@ use fmi_export::{
 };
 use serde::{Deserialize, Serialize};
 
-use catenary::dynamics::Rayleigh;
+use catenary::dynamics::{DEFAULT_RELATIVE_TOLERANCE, Rayleigh};
 use catenary::line::resolve_line;
 use catenary::simulation::{
-    CatenarySimulation, HeadInput, PantographPlacement, SimulationConfig, SimulationError,
+    CatenaryModel, CatenarySimulation, HeadInput, PantographPlacement, SimulationConfig, SimulationError,
     SimulationState,
 };
 
@@ -55,6 +57,10 @@ pub mod vr {
     pub const TIME_STEP: u32 = 9;
     /// Number of supports of the line (Int32 output).
     pub const SUPPORT_COUNT: u32 = 10;
+    /// Catenary model (String): `linearised` or `nonlinear`.
+    pub const MODEL: u32 = 11;
+    /// Relative Newton tolerance of the nonlinear model (dimensionless).
+    pub const NEWTON_RELATIVE_TOLERANCE: u32 = 12;
     /// First pantograph block; pantograph i (0-based) uses `PANTOGRAPH + 10 i + k`.
     pub const PANTOGRAPH: u32 = 100;
     /// Offsets inside a pantograph block.
@@ -115,7 +121,7 @@ macro_rules! support_variables {
     };
 }
 
-const GLOBAL_VARIABLES: [Variable; 10] = [
+const GLOBAL_VARIABLES: [Variable; 12] = [
     Variable::float64(
         vr::SPEED,
         "speed",
@@ -202,6 +208,22 @@ const GLOBAL_VARIABLES: [Variable; 10] = [
         "number of supports of the line (support[j] outputs beyond it are 0)",
     )
     .output(),
+    Variable::string(
+        vr::MODEL,
+        "model",
+        "catenary model: linearised (default: constant matrices about the static equilibrium, contacts and slack droppers as local corrections; within 0.5 % of the nonlinear statistics on EN 50318) or nonlinear (full ANCF model, Newton every step: the reference)",
+    )
+    .parameter()
+    .start_str(CatenaryModel::Linearised.name()),
+    Variable::float64(
+        vr::NEWTON_RELATIVE_TOLERANCE,
+        "newton_relative_tolerance",
+        "relative residual tolerance of the nonlinear model's Newton iteration, times the largest inertia, damping or net force (1e-8 for a tight reference); unused by the linearised model",
+    )
+    .parameter()
+    .start_f64(DEFAULT_RELATIVE_TOLERANCE)
+    .min(0.0)
+    .max(1.0),
 ];
 
 const PANTOGRAPH_VARIABLES: [Variable; 7 * MAX_PANTOGRAPHS] = pantograph_variables!(
@@ -217,8 +239,10 @@ const SUPPORT_VARIABLES: [Variable; 2 * MAX_SUPPORTS] = support_variables!(
     21 => vr::SUPPORT + 40, 22 => vr::SUPPORT + 42, 23 => vr::SUPPORT + 44, 24 => vr::SUPPORT + 46
 );
 
-const fn all_variables() -> [Variable; 10 + 7 * MAX_PANTOGRAPHS + 2 * MAX_SUPPORTS] {
-    let mut out = [GLOBAL_VARIABLES[0]; 10 + 7 * MAX_PANTOGRAPHS + 2 * MAX_SUPPORTS];
+const VARIABLE_COUNT: usize = GLOBAL_VARIABLES.len() + 7 * MAX_PANTOGRAPHS + 2 * MAX_SUPPORTS;
+
+const fn all_variables() -> [Variable; VARIABLE_COUNT] {
+    let mut out = [GLOBAL_VARIABLES[0]; VARIABLE_COUNT];
     let mut k = 0;
     while k < GLOBAL_VARIABLES.len() {
         out[k] = GLOBAL_VARIABLES[k];
@@ -266,9 +290,21 @@ pub struct CatenarySettings {
     rayleigh_alpha: f64,
     rayleigh_beta: f64,
     time_step: f64,
+    #[serde(default = "default_model")]
+    model: String,
+    #[serde(default = "default_newton_relative_tolerance")]
+    newton_relative_tolerance: f64,
     offsets: [f64; MAX_PANTOGRAPHS],
     static_forces: [f64; MAX_PANTOGRAPHS],
     heads: [(f64, f64); MAX_PANTOGRAPHS],
+}
+
+fn default_model() -> String {
+    CatenaryModel::default().name().into()
+}
+
+fn default_newton_relative_tolerance() -> f64 {
+    DEFAULT_RELATIVE_TOLERANCE
 }
 
 impl Default for CatenarySettings {
@@ -283,6 +319,8 @@ impl Default for CatenarySettings {
             rayleigh_alpha: 0.0125,
             rayleigh_beta: 1e-4,
             time_step: 5e-4,
+            model: default_model(),
+            newton_relative_tolerance: default_newton_relative_tolerance(),
             offsets: [0.0; MAX_PANTOGRAPHS],
             static_forces: [169.0; MAX_PANTOGRAPHS],
             heads: [(0.0, 0.0); MAX_PANTOGRAPHS],
@@ -368,6 +406,15 @@ impl CatenarySettings {
             alpha: self.rayleigh_alpha,
             beta: self.rayleigh_beta,
         };
+        config.model = CatenaryModel::from_name(&self.model).map_err(|e| invalid("model", e))?;
+        let tolerance = self.newton_relative_tolerance;
+        if !(tolerance.is_finite() && (0.0..=1.0).contains(&tolerance)) {
+            return Err(invalid(
+                "newton_relative_tolerance",
+                format!("{tolerance} is not in [0, 1]"),
+            ));
+        }
+        config.dynamics.relative_tolerance = tolerance;
         Ok(config)
     }
 }
@@ -410,7 +457,7 @@ impl CatenaryFmu {
 impl Model for CatenaryFmu {
     const MODEL_IDENTIFIER: &'static str = "Catenary";
     const DESCRIPTION: &'static str =
-        "Nonlinear ANCF catenary with moving penalty contact for up to 4 pantographs";
+        "ANCF catenary (linearised about its static equilibrium, or fully nonlinear) with moving penalty contact for up to 4 pantographs";
     const VARIABLES: &'static [Variable] = VARIABLES;
     const UNITS: &'static [Unit] = UNITS;
     const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment {
@@ -458,6 +505,7 @@ impl Model for CatenaryFmu {
             vr::RAYLEIGH_ALPHA => s.rayleigh_alpha,
             vr::RAYLEIGH_BETA => s.rayleigh_beta,
             vr::TIME_STEP => s.time_step,
+            vr::NEWTON_RELATIVE_TOLERANCE => s.newton_relative_tolerance,
             _ => return Err(ModelError::UnknownValueReference(vr)),
         })
     }
@@ -482,6 +530,7 @@ impl Model for CatenaryFmu {
             vr::RAYLEIGH_ALPHA => &mut s.rayleigh_alpha,
             vr::RAYLEIGH_BETA => &mut s.rayleigh_beta,
             vr::TIME_STEP => &mut s.time_step,
+            vr::NEWTON_RELATIVE_TOLERANCE => &mut s.newton_relative_tolerance,
             _ => return Err(ModelError::UnknownValueReference(vr)),
         };
         *slot = value;
@@ -512,6 +561,7 @@ impl Model for CatenaryFmu {
     fn get_string(&self, vr: ValueReference) -> Result<String, ModelError> {
         match vr {
             vr::LINE => Ok(self.settings.line.clone()),
+            vr::MODEL => Ok(self.settings.model.clone()),
             _ => Err(ModelError::UnknownValueReference(vr)),
         }
     }
@@ -520,6 +570,10 @@ impl Model for CatenaryFmu {
         match vr {
             vr::LINE => {
                 self.settings.line = value.to_string();
+                Ok(())
+            }
+            vr::MODEL => {
+                self.settings.model = value.to_string();
                 Ok(())
             }
             _ => Err(ModelError::UnknownValueReference(vr)),

@@ -129,3 +129,61 @@ fn two_pantographs_use_absolute_decreasing_offsets() {
         "{e}"
     );
 }
+
+/// The Catenary FMU on the 3-span line with droppers, in `model`.
+fn short_line_fmu(model: &str) -> CatenaryFmu {
+    let mut fmu = CatenaryFmu::instantiate(None).unwrap();
+    let line = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/lines/short-3span.toml"
+    );
+    fmu.set_string(vr::LINE, line).unwrap();
+    fmu.set_string(vr::MODEL, model).unwrap();
+    fmu.set_f64(vr::SPEED, 300.0 / 3.6).unwrap();
+    fmu.set_f64(P1 + vr::OFFSET, 50.0).unwrap();
+    fmu.set_f64(P1 + vr::STATIC_FORCE, 170.0).unwrap();
+    fmu.enter_initialization(0.0).unwrap();
+    fmu.exit_initialization().unwrap();
+    fmu
+}
+
+/// Communication step `k` (2 ms) with a moving head; returns the contact force's bits.
+fn head_step(fmu: &mut CatenaryFmu, k: usize) -> u64 {
+    let t = k as f64 * 2e-3;
+    let w = 2.0 * std::f64::consts::PI * 3.0;
+    fmu.set_f64(P1 + vr::HEAD_POSITION, 0.02 * (w * t).sin())
+        .unwrap();
+    fmu.set_f64(P1 + vr::HEAD_VELOCITY, 0.02 * w * (w * t).cos())
+        .unwrap();
+    fmu.do_step(t, 2e-3).unwrap();
+    fmu.get_f64(P1 + vr::CONTACT_FORCE).unwrap().to_bits()
+}
+
+#[test]
+fn a_state_restored_right_after_it_was_saved_continues_bit_for_bit_in_both_models() {
+    for model in ["linearised", "nonlinear"] {
+        let mut uninterrupted = short_line_fmu(model);
+        let mut restored = short_line_fmu(model);
+        for k in 0..40 {
+            assert_eq!(head_step(&mut uninterrupted, k), head_step(&mut restored, k));
+        }
+        let saved = restored.save_state();
+        restored.restore_state(&saved).unwrap();
+        let mut fresh = CatenaryFmu::instantiate(None).unwrap();
+        fresh.restore_state(&saved).unwrap();
+        for k in 40..140 {
+            let expected = head_step(&mut uninterrupted, k);
+            let got = head_step(&mut restored, k);
+            assert_eq!(
+                f64::from_bits(got),
+                f64::from_bits(expected),
+                "{model}: contact force after the restore, step {k}"
+            );
+            assert_eq!(
+                f64::from_bits(head_step(&mut fresh, k)),
+                f64::from_bits(expected),
+                "{model}: restored into a fresh instance, step {k}"
+            );
+        }
+    }
+}

@@ -82,7 +82,7 @@ fn main() {
         iterations as f64 / steps as f64,
         factorizations as f64 / steps as f64
     );
-    println!("  stages: {:?}", sim.stepper().timers());
+    println!("  stages: {:?}", sim.timers());
 
     let mut sim = CatenarySimulation::try_new(&config(speed)).expect("set-up");
     let mut lumped = ThreeMassPantograph::try_new(parameters).expect("pantograph");

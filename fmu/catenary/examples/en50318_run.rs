@@ -74,5 +74,5 @@ fn main() {
         "{steps} steps, {iterations} iterations, {factorizations} factorisations, wall {wall:.2} s, wall/simulated {:.2}",
         wall / stop
     );
-    eprintln!("{:?}", sim.stepper().timers());
+    eprintln!("{:?}", sim.timers());
 }

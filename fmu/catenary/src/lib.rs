@@ -16,6 +16,7 @@ pub mod dynamics;
 pub mod element;
 pub mod formfind;
 pub mod linalg;
+pub mod linearised;
 pub mod line;
 pub mod mesh;
 pub mod simulation;

@@ -40,6 +40,7 @@ pub fn stats_json(info: &RunInfo<'_>, outcome: &RunOutcome, results: &[Pantograp
         "simulated_time_s": simulated,
         "wall_time_s": outcome.wall_time_s,
         "master": info.master,
+        "catenary_model": outcome.catenary_model,
         "step_s": simulation.step_s,
         "pantographs": pantographs,
     })

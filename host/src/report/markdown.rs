@@ -61,15 +61,11 @@ pub fn report(
         );
     }
     let simulated = outcome.completed_steps as f64 * sim.step_s;
-    let rtf = if outcome.wall_time_s > 0.0 {
-        simulated / outcome.wall_time_s
-    } else {
-        f64::NAN
-    };
     let _ = writeln!(md, "## Run\n");
     let _ = writeln!(md, "| | |\n|---|---|");
     let _ = writeln!(md, "| speed | {} km/h |", sim.speed_kmh);
     let _ = writeln!(md, "| master | {} |", info.master);
+    let _ = writeln!(md, "| catenary model | {} |", outcome.catenary_model);
     let _ = writeln!(md, "| communication step | {} s |", sim.step_s);
     let _ = writeln!(
         md,
@@ -78,8 +74,9 @@ pub fn report(
     );
     let _ = writeln!(
         md,
-        "| wall time | {:.2} s (real-time factor {:.3}) |",
-        outcome.wall_time_s, rtf
+        "| wall time | {:.2} s: {} |",
+        outcome.wall_time_s,
+        super::speed_against_real_time(outcome.wall_time_s, simulated)
     );
     let _ = writeln!(
         md,

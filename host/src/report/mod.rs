@@ -37,6 +37,23 @@ pub enum ReportError {
     },
 }
 
+/// Speed of a run against real time: "N× slower than real time (wall ÷ simulated = r)"
+/// or "N× faster …" (never "N× real time", which reads as faster).
+pub fn speed_against_real_time(wall_s: f64, simulated_s: f64) -> String {
+    if !(wall_s > 0.0 && simulated_s > 0.0) {
+        return "speed against real time unknown (no time simulated)".into();
+    }
+    let ratio = wall_s / simulated_s;
+    if ratio >= 1.0 {
+        format!("{ratio:.2}× slower than real time (wall ÷ simulated = {ratio:.3})")
+    } else {
+        format!(
+            "{:.2}× faster than real time (wall ÷ simulated = {ratio:.3})",
+            1.0 / ratio
+        )
+    }
+}
+
 /// What the report knows about the run besides the time series.
 #[derive(Debug, Clone)]
 pub struct RunInfo<'a> {

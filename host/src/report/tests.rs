@@ -43,6 +43,7 @@ fn synthetic(steps: usize) -> (Scenario, RunOutcome) {
         total_steps: scenario.step_count(),
         wall_time_s: 2.0,
         failure: None,
+        catenary_model: "linearised".into(),
     };
     (scenario, outcome)
 }

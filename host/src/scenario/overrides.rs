@@ -29,6 +29,10 @@ pub struct Overrides {
     pub filter: Option<FilterKind>,
     /// Output directory.
     pub out: Option<PathBuf>,
+    /// Catenary parameter `model` (`linearised` or `nonlinear`).
+    pub catenary_model: Option<String>,
+    /// Catenary parameter `newton_relative_tolerance`.
+    pub newton_relative_tolerance: Option<f64>,
 }
 
 impl Scenario {
@@ -93,6 +97,18 @@ impl Scenario {
         }
         if let Some(out) = &overrides.out {
             self.output.dir = out.clone();
+        }
+        if let Some(model) = &overrides.catenary_model {
+            self.catenary.parameters.insert(
+                crate::cosim::CATENARY_MODEL.into(),
+                crate::fmi::Value::Text(model.clone()),
+            );
+        }
+        if let Some(tolerance) = overrides.newton_relative_tolerance {
+            self.catenary.parameters.insert(
+                crate::cosim::NEWTON_RELATIVE_TOLERANCE.into(),
+                crate::fmi::Value::Real(tolerance),
+            );
         }
         self.validate("(after command-line overrides)")
     }

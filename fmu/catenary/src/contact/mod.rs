@@ -20,6 +20,7 @@ mod collector;
 mod system;
 
 pub use collector::{Collector, CollectorLaw, ContactOutput};
+pub(crate) use collector::penalty_force;
 pub use system::ContactSystem;
 
 #[cfg(test)]

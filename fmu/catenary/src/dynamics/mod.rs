@@ -18,11 +18,12 @@
 //! (gravity, balance weights, ground-spring dampers, point loads moving along the contact wire,
 //! the droppers' taut/slack bits as the active set).
 //!
-//! Rollback: [`DynamicState`] is the whole integrator state (serde). After restoring an older
-//! state call [`Stepper::invalidate_factorization`]; the next steps then agree with the
-//! original run to the Newton tolerance, not bit for bit, because modified Newton's iterates
-//! depend on which factorisation is in use. [`NewtonMode::ModifiedPerStep`] (refactorise at
-//! every step start) makes a step a function of the state alone, hence bit-reproducible.
+//! Rollback: [`DynamicState`] plus the [`FactorizationOrigin`] of the factorisation in use
+//! ([`Stepper::factorization_origin`]) is the whole integrator state (serde): modified
+//! Newton's iterates depend on which factorisation is in use, so a restore rebuilds it there
+//! ([`Stepper::restore_factorization`], bit-identical under the same system configuration)
+//! and the run continues bit for bit. [`Stepper::invalidate_factorization`] instead makes the
+//! next step refactorise: the continuation then agrees to the Newton tolerance only.
 //!
 //! ```
 //! use catenary::dynamics::{DynamicState, DynamicsParams, Stepper};
@@ -64,9 +65,10 @@ mod structure_tests;
 #[cfg(test)]
 mod tests;
 
-pub use params::{DynamicsParams, LinearSolver, NewtonMode, Rayleigh, Scheme};
+pub(crate) use sparse::{SymmetricLower, checked_pattern};
+pub use params::{DEFAULT_RELATIVE_TOLERANCE, DynamicsParams, LinearSolver, NewtonMode, Rayleigh, Scheme};
 pub use report::{StageTimers, StepError, StepReport};
 pub use state::DynamicState;
-pub use stepper::Stepper;
+pub use stepper::{FactorizationOrigin, Stepper};
 pub use structure_system::{MovingLoad, StructureSystem};
 pub use system::DynamicSystem;

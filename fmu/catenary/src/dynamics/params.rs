@@ -57,6 +57,9 @@ pub struct Rayleigh {
     pub beta: f64,
 }
 
+/// Default relative Newton tolerance ([`DynamicsParams::relative_tolerance`]).
+pub const DEFAULT_RELATIVE_TOLERANCE: f64 = 1e-3;
+
 /// Parameters of the [`super::Stepper`].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct DynamicsParams {
@@ -111,7 +114,7 @@ impl Default for DynamicsParams {
             newton: NewtonMode::Modified,
             max_iterations: 25,
             residual_tolerance: 1e-4,
-            relative_tolerance: 1e-3,
+            relative_tolerance: DEFAULT_RELATIVE_TOLERANCE,
             slow_convergence_ratio: 0.5,
             refactor_on_active_set_change: false,
             consistent_initial_acceleration: true,

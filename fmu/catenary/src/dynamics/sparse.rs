@@ -90,7 +90,7 @@ pub(crate) struct ResidualProducts {
 }
 
 /// A symmetric matrix as its diagonal and strictly lower non-zeros by column.
-struct SymmetricLower {
+pub(crate) struct SymmetricLower {
     diagonal: Vec<f64>,
     col_start: Vec<u32>,
     row: Vec<u32>,
@@ -98,7 +98,7 @@ struct SymmetricLower {
 }
 
 impl SymmetricLower {
-    fn new(pattern: SymbolicSparseColMatRef<'_, usize>, values: &[f64]) -> Self {
+    pub(crate) fn new(pattern: SymbolicSparseColMatRef<'_, usize>, values: &[f64]) -> Self {
         let n = pattern.ncols();
         let (col_ptr, row_idx) = (pattern.col_ptr(), pattern.row_idx());
         let mut out = Self {
@@ -126,7 +126,7 @@ impl SymmetricLower {
     }
 
     /// $y = A x$.
-    fn multiply(&self, x: &[f64], y: &mut [f64]) {
+    pub(crate) fn multiply(&self, x: &[f64], y: &mut [f64]) {
         for ((y, d), x) in y.iter_mut().zip(&self.diagonal).zip(x) {
             *y = d * x;
         }

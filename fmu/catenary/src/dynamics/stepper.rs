@@ -1,11 +1,24 @@
 //! The machine that advances a [`DynamicSystem`]: factorisations, scratch and timers.
 
 use faer::sparse::SymbolicSparseColMat;
+use serde::{Deserialize, Serialize};
 
 use super::params::{Coefficients, NewtonMode};
 use super::report::timed;
 use super::sparse::{CompactMatrix, ResidualProducts, SparseLlt, checked_pattern, multiply};
 use super::{DynamicState, DynamicSystem, DynamicsParams, StageTimers, StepError, StepReport};
+
+/// The iterate whose tangent the factorisation in use holds: with it a restored state
+/// refactorises exactly as the original run had, so modified Newton continues bit for bit.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct FactorizationOrigin {
+    /// Time of the force evaluation (s).
+    pub t: f64,
+    /// Unknowns of the iterate.
+    pub q: Vec<f64>,
+    /// Velocities of the iterate.
+    pub v: Vec<f64>,
+}
 
 /// Implicit Newmark / generalised-α stepper.
 ///
@@ -42,6 +55,8 @@ pub struct Stepper {
     llt: SparseLlt,
     /// The factorisation matches the current active set (modified Newton may reuse it).
     factor_is_current: bool,
+    /// Where the factorisation in use was taken (`None` while `factor_is_current` is false).
+    factor_origin: Option<FactorizationOrigin>,
     q_predicted: Vec<f64>,
     v_predicted: Vec<f64>,
     a: Vec<f64>,
@@ -133,6 +148,7 @@ impl Stepper {
             tangent,
             llt,
             factor_is_current: false,
+            factor_origin: None,
             q_predicted: vec![0.0; n],
             v_predicted: vec![0.0; n],
             a: vec![0.0; n],
@@ -201,6 +217,59 @@ impl Stepper {
     /// Forces a refactorisation at the next step (e.g. after the caller changed the system).
     pub fn invalidate_factorization(&mut self) {
         self.factor_is_current = false;
+        self.factor_origin = None;
+    }
+
+    /// Where the factorisation the next step would reuse was taken (`None`: the next step
+    /// factorises afresh). Save it with the state for an exact restore.
+    pub fn factorization_origin(&self) -> Option<&FactorizationOrigin> {
+        if self.factor_is_current {
+            self.factor_origin.as_ref()
+        } else {
+            None
+        }
+    }
+
+    /// Rebuilds the factorisation of [`Self::factorization_origin`] (`None`: invalidates it):
+    /// the tangent of `system` at the origin, then the same assembly and factorisation as in
+    /// the step, so the factor is bit-identical if `system` is in the same configuration
+    /// (collector laws, loads) as when it was taken.
+    ///
+    /// # Errors
+    /// [`StepError::Size`] for an origin of the wrong size, non-finite forces, or a matrix
+    /// that is not positive definite.
+    pub fn restore_factorization(
+        &mut self,
+        system: &mut impl DynamicSystem,
+        origin: Option<&FactorizationOrigin>,
+    ) -> Result<(), StepError> {
+        let Some(origin) = origin else {
+            self.invalidate_factorization();
+            return Ok(());
+        };
+        let n = self.q.len();
+        if origin.q.len() != n || origin.v.len() != n {
+            return Err(StepError::Size(format!(
+                "factorisation origin has {} unknowns, the stepper {n}",
+                origin.q.len()
+            )));
+        }
+        system.force(
+            origin.t,
+            &origin.q,
+            &origin.v,
+            &mut self.force,
+            Some(&mut self.tangent),
+        );
+        if let Some(index) = self.force.iter().position(|x| !x.is_finite()) {
+            return Err(StepError::NonFiniteForce { index, t: origin.t });
+        }
+        self.assemble_jacobian();
+        self.llt
+            .factorize(self.pattern.as_ref(), &self.jacobian, "iteration", origin.t)?;
+        self.factor_is_current = true;
+        self.factor_origin = Some(origin.clone());
+        Ok(())
     }
 
     /// Advances `state` by one step `params.dt`.
@@ -403,6 +472,14 @@ impl Stepper {
                 })?;
                 report.factorizations += 1;
                 self.factor_is_current = true;
+                let origin = self.factor_origin.get_or_insert_with(|| FactorizationOrigin {
+                    t: 0.0,
+                    q: Vec::new(),
+                    v: Vec::new(),
+                });
+                origin.t = t_new;
+                origin.q.clone_from(&self.q);
+                origin.v.clone_from(&self.v);
                 need_factor = mode == NewtonMode::Full;
             }
             for r in self.residual.iter_mut() {

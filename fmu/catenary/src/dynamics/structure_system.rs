@@ -38,9 +38,26 @@ impl MovingLoad {
     }
 }
 
+/// The assembly a [`StructureSystem`] works on: borrowed, or owned (a simulation that
+/// outlives the set-up holds its assembly itself).
+enum AssemblyHandle<'a> {
+    Borrowed(&'a Assembly),
+    Owned(Box<Assembly>),
+}
+
+impl std::ops::Deref for AssemblyHandle<'_> {
+    type Target = Assembly;
+    fn deref(&self) -> &Assembly {
+        match self {
+            Self::Borrowed(a) => a,
+            Self::Owned(a) => a,
+        }
+    }
+}
+
 /// The assembled catenary as a [`DynamicSystem`].
 pub struct StructureSystem<'a> {
-    assembly: &'a Assembly,
+    assembly: AssemblyHandle<'a>,
     beams: Vec<AncfBeam>,
     constant_load: Vec<f64>,
     configuration: Vec<f64>,
@@ -58,6 +75,20 @@ fn mismatch(what: impl Into<String>) -> StepError {
     StepError::Size(what.into())
 }
 
+impl StructureSystem<'static> {
+    /// As [`Self::try_new`], owning `assembly`.
+    ///
+    /// # Errors
+    /// As [`Self::try_new`].
+    pub fn try_new_owned(
+        assembly: Assembly,
+        load: LoadCase,
+        configuration: &[f64],
+    ) -> Result<Self, StepError> {
+        Self::with_handle(AssemblyHandle::Owned(Box::new(assembly)), load, configuration)
+    }
+}
+
 impl<'a> StructureSystem<'a> {
     /// The system of `assembly` under `load` (gravity factor; balance weights always act),
     /// with fixed coordinates taken from `configuration` (all coordinates).
@@ -70,6 +101,15 @@ impl<'a> StructureSystem<'a> {
         load: LoadCase,
         configuration: &[f64],
     ) -> Result<Self, StepError> {
+        Self::with_handle(AssemblyHandle::Borrowed(assembly), load, configuration)
+    }
+
+    fn with_handle(
+        handle: AssemblyHandle<'a>,
+        load: LoadCase,
+        configuration: &[f64],
+    ) -> Result<Self, StepError> {
+        let assembly = &*handle;
         let mesh = &assembly.mesh;
         if configuration.len() != mesh.coordinate_count() {
             return Err(mismatch(format!(
@@ -88,14 +128,16 @@ impl<'a> StructureSystem<'a> {
         let mass = assembly.mass_matrix().val().to_vec();
         let csc_slot_of_triplet = triplet_map(assembly, pattern.as_ref())?;
         let dropper_taut = vec![true; mesh.droppers.len()];
+        let constant_load = assembly.external_force(load);
+        let triplet_values = vec![0.0; assembly.value_count()];
         let mut system = Self {
-            assembly,
+            assembly: handle,
             beams,
-            constant_load: assembly.external_force(load),
+            constant_load,
             configuration: configuration.to_vec(),
             pattern,
             mass,
-            triplet_values: vec![0.0; assembly.value_count()],
+            triplet_values,
             csc_slot_of_triplet,
             dropper_taut,
             loads: Vec::new(),
@@ -108,7 +150,7 @@ impl<'a> StructureSystem<'a> {
 
     /// The assembly.
     pub fn assembly(&self) -> &Assembly {
-        self.assembly
+        &self.assembly
     }
 
     /// Unknowns of a full configuration (the initial `q` of a [`DynamicState`]).
@@ -143,6 +185,20 @@ impl<'a> StructureSystem<'a> {
     /// The running contact wire at design position `x` in the current configuration (the
     /// lowest one where two run side by side), without allocating.
     pub fn contact_wire_point(&self, x: f64) -> Option<WirePoint> {
+        self.contact_wire_point_by(x, |p| self.position(p).z)
+    }
+
+    /// As [`Self::contact_wire_point`] for unknowns `u` (fixed coordinates as at creation),
+    /// without scattering `u`.
+    pub fn contact_wire_point_at(&self, x: f64, u: &[f64]) -> Option<WirePoint> {
+        self.contact_wire_point_by(x, |p| self.position_at(p, u).z)
+    }
+
+    fn contact_wire_point_by(
+        &self,
+        x: f64,
+        height: impl Fn(WirePoint) -> f64,
+    ) -> Option<WirePoint> {
         let mesh = &self.assembly.mesh;
         let mut best: Option<(f64, WirePoint)> = None;
         for wire in mesh.wires.iter().filter(|w| w.kind == WireKind::Contact) {
@@ -165,12 +221,29 @@ impl<'a> StructureSystem<'a> {
                 element,
                 xi: ((x - xa) / (xb - xa)).clamp(0.0, 1.0),
             };
-            let z = self.position(point).z;
+            let z = height(point);
             if best.is_none_or(|(z_best, _)| z < z_best) {
                 best = Some((z, point));
             }
         }
         best.map(|(_, p)| p)
+    }
+
+    /// Value of coordinate `c` for unknowns `u` (fixed coordinates as at creation).
+    pub fn coordinate_at(&self, c: CoordId, u: &[f64]) -> f64 {
+        match self.assembly.mesh.dof(c) {
+            Some(d) => u[d.0],
+            // The scatter of unknowns never writes a fixed coordinate.
+            None => self.configuration[c.0],
+        }
+    }
+
+    /// Position of a wire point for unknowns `u` (m).
+    pub fn position_at(&self, point: WirePoint, u: &[f64]) -> Vector3<f64> {
+        let mesh = &self.assembly.mesh;
+        let ids = mesh.ancf_coordinates(mesh.beams[point.element.0].nodes);
+        let e = SVector::<f64, 12>::from_fn(|i, _| self.coordinate_at(ids[i], u));
+        shape::position(&e, point.xi, mesh.beams[point.element.0].l0)
     }
 
     fn element_coordinates(&self, element: ElementId) -> ([CoordId; 12], SVector<f64, 12>) {

@@ -37,13 +37,18 @@ pub(crate) enum AxialLaw {
     Linear { ea: f64 },
     /// Mean force $\bar N = EA\,\bar\varepsilon$ for $\bar\varepsilon > 0$, $r\,EA\,\bar\varepsilon$ otherwise.
     TensionOnly { ea: f64, compression_ratio: f64 },
+    /// The tension-only law on its slack branch whatever the strain: mean force
+    /// $r\,EA\,\bar\varepsilon$ (the linearised model's slack dropper, evaluated at its taut state).
+    Slack { ea: f64, compression_ratio: f64 },
 }
 
 impl AxialLaw {
     /// $EA$ of the deviation from the mean strain.
     fn ea(self) -> f64 {
         match self {
-            AxialLaw::Linear { ea } | AxialLaw::TensionOnly { ea, .. } => ea,
+            AxialLaw::Linear { ea }
+            | AxialLaw::TensionOnly { ea, .. }
+            | AxialLaw::Slack { ea, .. } => ea,
         }
     }
     /// Axial stiffness $dN/d\varepsilon$ at strain `strain`.
@@ -60,6 +65,10 @@ impl AxialLaw {
                     compression_ratio * ea
                 }
             }
+            AxialLaw::Slack {
+                ea,
+                compression_ratio,
+            } => compression_ratio * ea,
         }
     }
     /// Axial force $N(\varepsilon)$ (N, tension positive).

@@ -108,6 +108,30 @@ impl AncfCable {
         (ev.force, ev.tangent)
     }
 
+    /// Internal force and tangent of the slack branch of the law at `e`, whatever the sign of
+    /// the mean strain (mean force $r\,EA\,\bar\varepsilon$): what the dropper would exert if it
+    /// went slack at `e`. The linearised catenary model takes the difference to
+    /// [`Self::internal_force_and_tangent`] at the static state as a dropper's slack correction.
+    pub fn slack_force_and_tangent(&self, e: &Vector12) -> (Vector12, Matrix12) {
+        let law = AxialLaw::Slack {
+            ea: self.section.ea,
+            compression_ratio: self.compression_ratio,
+        };
+        let ev = ancf::evaluate(law, self.section.ei, self.l0, e, Want::ForceAndTangent);
+        (ev.force, ev.tangent)
+    }
+
+    /// Internal force and tangent of the taut branch of the law at `e` (mean force
+    /// $EA\,\bar\varepsilon$ whatever its sign): the counterpart of
+    /// [`Self::slack_force_and_tangent`].
+    pub fn taut_force_and_tangent(&self, e: &Vector12) -> (Vector12, Matrix12) {
+        let law = AxialLaw::Linear {
+            ea: self.section.ea,
+        };
+        let ev = ancf::evaluate(law, self.section.ei, self.l0, e, Want::ForceAndTangent);
+        (ev.force, ev.tangent)
+    }
+
     /// Local axial force $N(\xi) = EA(\varepsilon(\xi) - \bar\varepsilon) + \bar N$ (N), engineering
     /// strain as in [`super::AncfBeam::axial_force`]. For a straight uniformly stretched cable
     /// it is $EA\max(\varepsilon, 0)$; the dropper force is [`Self::mean_axial_force`].

@@ -71,6 +71,11 @@ impl EnvelopeLayout {
         }
     }
 
+    /// The ordering: `order()[new] = old`.
+    pub fn order(&self) -> &[usize] {
+        &self.order
+    }
+
     /// Number of rows.
     pub fn dim(&self) -> usize {
         self.order.len()

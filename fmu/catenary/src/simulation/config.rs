@@ -15,6 +15,53 @@ pub struct PantographPlacement {
     pub static_force: f64,
 }
 
+/// Which catenary model a [`super::CatenarySimulation`] integrates.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+pub enum CatenaryModel {
+    /// Linearised about the form-found static equilibrium, one factorisation for the run,
+    /// moving contacts and slack droppers as local low-rank corrections
+    /// ([`crate::linearised::LinearisedStepper`]): about one mass product and one solve per
+    /// step (default; within 0.5 % of the nonlinear model on the EN 50318 statistics,
+    /// docs/performance.md).
+    #[default]
+    Linearised,
+    /// The full nonlinear ANCF model, (modified) Newton every step
+    /// ([`crate::dynamics::Stepper`], tolerance `dynamics.relative_tolerance`): the reference.
+    Nonlinear,
+}
+
+impl CatenaryModel {
+    /// Every model, in the order of [`Self::name`]'s list.
+    pub const ALL: [Self; 2] = [Self::Linearised, Self::Nonlinear];
+
+    /// The name used by the FMU parameter `model` and `contactline run --catenary-model`.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Linearised => "linearised",
+            Self::Nonlinear => "nonlinear",
+        }
+    }
+
+    /// The model of a name of [`Self::name`].
+    ///
+    /// # Errors
+    /// A message listing the names.
+    pub fn from_name(name: &str) -> Result<Self, String> {
+        Self::ALL
+            .into_iter()
+            .find(|m| m.name() == name)
+            .ok_or_else(|| {
+                format!("unknown catenary model '{name}': expected linearised or nonlinear")
+            })
+    }
+}
+
+impl std::fmt::Display for CatenaryModel {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
 /// Everything a [`super::CatenarySimulation`] is built from.
 #[derive(Debug, Clone)]
 pub struct SimulationConfig {
@@ -34,6 +81,8 @@ pub struct SimulationConfig {
     /// pool (default false; bit-identical results, pays on two or more free cores; the pool
     /// has one thread per core the process may run on, `RAYON_NUM_THREADS` overrides).
     pub parallel_elements: bool,
+    /// Catenary model (default [`CatenaryModel::Linearised`]).
+    pub model: CatenaryModel,
 }
 
 /// Default penalty contact stiffness (N/m).
@@ -58,6 +107,7 @@ impl SimulationConfig {
                 ..DynamicsParams::default()
             },
             parallel_elements: false,
+            model: CatenaryModel::default(),
         }
     }
 

@@ -10,11 +10,15 @@
 //! - monolithic: [`CatenarySimulation::step_monolithic`] with in-process pantographs
 //!   ([`crate::coupling::MonolithicPantograph`]).
 //!
+//! The model ([`CatenaryModel`]): linearised about the static equilibrium
+//! ([`crate::linearised::LinearisedStepper`], default) or fully nonlinear
+//! ([`crate::dynamics::Stepper`]).
+//!
 //! [`CatenarySimulation::save_state`] / [`CatenarySimulation::restore_state`] give the
-//! rollback an FMU needs.
+//! rollback an FMU needs; a restored state continues bit for bit in both models.
 
 mod config;
 mod run;
 
-pub use config::{PantographPlacement, SimulationConfig, SimulationError};
+pub use config::{CatenaryModel, PantographPlacement, SimulationConfig, SimulationError};
 pub use run::{CatenarySimulation, HeadInput, SimulationState};

@@ -1,16 +1,15 @@
 //! [`CatenarySimulation`]: an owned, steppable catenary with its collectors.
 
-use std::mem::ManuallyDrop;
-
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
-use super::config::{SimulationConfig, SimulationError};
+use super::config::{CatenaryModel, SimulationConfig, SimulationError};
 use crate::analysis::StaticAnalysis;
 use crate::assembly::{Assembly, LoadCase};
 use crate::contact::{Collector, CollectorLaw, ContactOutput, ContactSystem};
 use crate::coupling::MonolithicPantograph;
-use crate::dynamics::{DynamicState, StepReport, Stepper, StructureSystem};
+use crate::dynamics::{DynamicState, DynamicSystem, FactorizationOrigin, StageTimers, StepReport, Stepper, StructureSystem};
+use crate::linearised::LinearisedStepper;
 use crate::mesh::WireKind;
 use crate::statics::{NewtonOptions, solve_equilibrium};
 
@@ -32,34 +31,30 @@ pub struct SimulationState {
     pub laws: Vec<CollectorLaw>,
     /// Contact outputs at `dynamic.t`.
     pub outputs: Vec<ContactOutput>,
+    /// The nonlinear model's factorisation in use, with the collector laws it was taken
+    /// under (`None`: none to reuse, or the linearised model, whose factorisation is fixed).
+    #[serde(default)]
+    pub factorization: Option<(FactorizationOrigin, Vec<CollectorLaw>)>,
+}
+
+/// The integrator of the chosen [`CatenaryModel`].
+enum Integrator {
+    Nonlinear(Box<Stepper>),
+    Linearised(Box<LinearisedStepper>),
 }
 
 /// An owned catenary simulation (see the [module docs](super)).
 pub struct CatenarySimulation {
-    /// Borrows `*assembly`; dropped by hand before it in [`Drop`].
-    system: ManuallyDrop<ContactSystem<'static>>,
-    /// `Box::into_raw` of the assembly; freed in [`Drop`].
-    assembly: *mut Assembly,
-    stepper: Stepper,
+    /// The catenary with its collectors; owns the assembly.
+    system: ContactSystem<'static>,
+    integrator: Integrator,
+    model: CatenaryModel,
     state: DynamicState,
+    /// Collector laws of the step that took the nonlinear model's factorisation in use.
+    factor_laws: Vec<CollectorLaw>,
     support_x: Vec<f64>,
     support_static_height: Vec<f64>,
     dt: f64,
-}
-
-// SAFETY: the raw pointer is an owned Box that only `system` borrows (shared); nothing is
-// thread-bound, so moving the whole simulation to another thread is sound.
-unsafe impl Send for CatenarySimulation {}
-
-impl Drop for CatenarySimulation {
-    fn drop(&mut self) {
-        // SAFETY: `system` is dropped exactly once, here, before the assembly it borrows;
-        // `assembly` came from `Box::into_raw` in `try_new` and is freed exactly once.
-        unsafe {
-            ManuallyDrop::drop(&mut self.system);
-            drop(Box::from_raw(self.assembly));
-        }
-    }
 }
 
 impl CatenarySimulation {
@@ -119,35 +114,52 @@ impl CatenarySimulation {
                 }
             })
             .collect();
-        let assembly = Box::into_raw(Box::new(assembly));
-        // SAFETY: the Box lives until `Drop`, which drops `system` first; nothing mutates
-        // the assembly meanwhile (only shared borrows are handed out).
-        let assembly_ref: &'static Assembly = unsafe { &*assembly };
-        let build = || -> Result<_, SimulationError> {
-            let mut structure = StructureSystem::try_new(assembly_ref, LoadCase::default(), &q)?;
-            structure.set_parallel_elements(config.parallel_elements);
-            let mut system = ContactSystem::new(structure, collectors, config.contact_stiffness);
-            let mut state = DynamicState::at_rest(0.0, system.structure().unknowns_of(&q));
-            let stepper = Stepper::try_new(&mut system, config.dynamics, &mut state)?;
-            system.evaluate_contacts(0.0, &state.q);
-            Ok((system, state, stepper))
+        let mut structure = StructureSystem::try_new_owned(assembly, LoadCase::default(), &q)?;
+        structure.set_parallel_elements(config.parallel_elements);
+        let mut system = ContactSystem::new(structure, collectors, config.contact_stiffness);
+        let mut state = DynamicState::at_rest(0.0, system.structure().unknowns_of(&q));
+        let integrator = match config.model {
+            CatenaryModel::Nonlinear => Integrator::Nonlinear(Box::new(Stepper::try_new(
+                &mut system,
+                config.dynamics,
+                &mut state,
+            )?)),
+            CatenaryModel::Linearised => Integrator::Linearised(Box::new(
+                LinearisedStepper::try_new(&mut system, config.dynamics, &mut state)?,
+            )),
         };
-        match build() {
-            Ok((system, state, stepper)) => Ok(Self {
-                system: ManuallyDrop::new(system),
-                assembly,
-                stepper,
-                state,
-                support_x,
-                support_static_height,
-                dt: config.dynamics.dt,
-            }),
-            Err(e) => {
-                // SAFETY: nothing borrows the assembly any more.
-                drop(unsafe { Box::from_raw(assembly) });
-                Err(e)
-            }
-        }
+        system.evaluate_contacts(0.0, &state.q);
+        Ok(Self {
+            system,
+            integrator,
+            model: config.model,
+            state,
+            factor_laws: Vec::new(),
+            support_x,
+            support_static_height,
+            dt: config.dynamics.dt,
+        })
+    }
+
+    /// The system, the linearised stepper (if that model runs) and the state, for tests.
+    #[cfg(test)]
+    pub(crate) fn linearised_parts(
+        &mut self,
+    ) -> (
+        &mut ContactSystem<'static>,
+        Option<&mut LinearisedStepper>,
+        &mut DynamicState,
+    ) {
+        let stepper = match &mut self.integrator {
+            Integrator::Linearised(s) => Some(&mut **s),
+            Integrator::Nonlinear(_) => None,
+        };
+        (&mut self.system, stepper, &mut self.state)
+    }
+
+    /// The catenary model being integrated.
+    pub fn model(&self) -> CatenaryModel {
+        self.model
     }
 
     /// Internal time step (s).
@@ -175,9 +187,12 @@ impl CatenarySimulation {
         self.system.outputs()
     }
 
-    /// The stepper (timers, parameters).
-    pub fn stepper(&self) -> &Stepper {
-        &self.stepper
+    /// Cumulative per-stage wall time of the integrator since creation.
+    pub fn timers(&self) -> &StageTimers {
+        match &self.integrator {
+            Integrator::Nonlinear(s) => s.timers(),
+            Integrator::Linearised(s) => s.timers(),
+        }
     }
 
     /// Support positions (m).
@@ -254,7 +269,15 @@ impl CatenarySimulation {
     /// # Errors
     /// [`SimulationError::Step`]; the state is unchanged then.
     pub fn step_once(&mut self) -> Result<StepReport, SimulationError> {
-        let report = self.stepper.step(&mut *self.system, &mut self.state)?;
+        let report = match &mut self.integrator {
+            Integrator::Nonlinear(s) => s.step(&mut self.system, &mut self.state)?,
+            Integrator::Linearised(s) => s.step(&mut self.system, &mut self.state)?,
+        };
+        if report.factorizations > 0 {
+            self.factor_laws.clear();
+            self.factor_laws
+                .extend(self.system.collectors().iter().map(|c| c.law));
+        }
         self.system.evaluate_contacts(self.state.t, &self.state.q);
         Ok(report)
     }
@@ -316,6 +339,12 @@ impl CatenarySimulation {
             dynamic: self.state.clone(),
             laws: self.system.collectors().iter().map(|c| c.law).collect(),
             outputs: self.system.outputs().to_vec(),
+            factorization: match &self.integrator {
+                Integrator::Nonlinear(s) => s
+                    .factorization_origin()
+                    .map(|o| (o.clone(), self.factor_laws.clone())),
+                Integrator::Linearised(_) => None,
+            },
         }
     }
 
@@ -335,14 +364,35 @@ impl CatenarySimulation {
                 self.pantograph_count()
             )));
         }
+        if let Some((_, laws)) = &saved.factorization
+            && laws.len() != self.pantograph_count()
+        {
+            return Err(SimulationError::State(format!(
+                "factorisation laws for {} pantographs, expected {}",
+                laws.len(),
+                self.pantograph_count()
+            )));
+        }
         self.state = saved.dynamic.clone();
+        if let Integrator::Nonlinear(stepper) = &mut self.integrator {
+            // The factorisation the original run would reuse, rebuilt under the laws it was
+            // taken with: modified Newton then continues bit for bit.
+            match &saved.factorization {
+                Some((origin, laws)) => {
+                    for (c, law) in self.system.collectors_mut().iter_mut().zip(laws) {
+                        c.law = *law;
+                    }
+                    stepper.restore_factorization(&mut self.system, Some(origin))?;
+                    self.factor_laws.clone_from(laws);
+                }
+                None => stepper.invalidate_factorization(),
+            }
+        }
         for (c, law) in self.system.collectors_mut().iter_mut().zip(&saved.laws) {
             c.law = *law;
         }
-        use crate::dynamics::DynamicSystem;
-        self.system.update_active_set(&self.state.q);
         self.system.evaluate_contacts(self.state.t, &self.state.q);
-        self.stepper.invalidate_factorization();
+        self.system.update_active_set(&self.state.q);
         Ok(())
     }
 }

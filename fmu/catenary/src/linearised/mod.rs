@@ -1,0 +1,673 @@
+//! The linearised catenary: constant matrices about the form-found static equilibrium, one
+//! factorisation for the whole run, the moving contacts and the slack droppers as local
+//! low-rank corrections.
+//!
+//! Entry point: [`LinearisedStepper`] (Newmark, $\alpha_m = \alpha_f = 0$), built from the
+//! [`ContactSystem`] at its static state $q_0$ and stepped like [`crate::dynamics::Stepper`].
+//!
+//! Model. The net force of the structure is its tangent expansion at $q_0$,
+//! $f(q, \dot q) = r_0 + K_0 (q - q_0) + D_s \dot q$ ($r_0 = f(q_0)$, $K_0$ the tangent,
+//! $D_s$ the ground-spring dampers); the damping is the nonlinear model's,
+//! $C = \alpha M + \beta K_0 + C_x$ with $C_x = \beta(K_0^c - K_0)$ the stiffness-proportional
+//! damping of the contacts at the start (the nonlinear stepper takes $C$ from the tangent
+//! with contacts, $K_0^c$). Two events leave the linear model, both local:
+//! - a penalty contact $F_i = k_i \max(0, z_{c,i} - s_i^\top q)$ at the contact-wire point
+//!   under the collector at $t_{n+1}$ ($s_i$ the vertical row of the Hermite shape matrix:
+//!   four unknowns of one element), exact in $q$;
+//! - a dropper whose taut/slack bit differs from the static state: its force is the other
+//!   branch of its tension-only law, exact ([`crate::element::AncfCable::slack_force_and_tangent`]),
+//!   instead of the linearised reference branch: a nonlinear term on its 12 coordinates,
+//!   solved by Newton on the small system below.
+//!
+//! Step. With $J = j_m M + j_k K_0 + \gamma\Delta t\,(C_x + D_s)$, $j_m = 1 + \gamma\Delta t\,\alpha$,
+//! $j_k = \gamma\Delta t\,\beta + \beta_N\Delta t^2$ and the predictor $\tilde q$, $\tilde v$, the
+//! acceleration without events is $a^0 = -J^{-1}b - p/j_k$ with
+//! $p = \beta\tilde v + \tilde q - q_0$ and
+//! $b = M(\alpha\tilde v - (j_m/j_k)p) + (C_x + D_s)(\tilde v - (\gamma\Delta t/j_k)p) + r_0$:
+//! because the damping is Rayleigh with the same $K_0$, $K_0 p = (Jp - j_m Mp - \gamma\Delta t(C_x + D_s)p)/j_k$,
+//! so a step costs **one product with $M$ and one envelope solve**, not a product with $K_0$.
+//! The events add a force $y$ on a small set $S$ of unknowns, affine in $a_S$:
+//! $y = h + B a_S$; with $G = (J^{-1})_{SS}$ from cached columns ([`columns`]),
+//! $y = h + B a_S + \Delta(a_S)$ (Newton, $(I - B'G)$) is a dense system of size $|S|$ (4 per contact, ≤ 12 per slack
+//! dropper) and $a = a^0 + J^{-1}_{:,S}\,y$ touches only the columns' segments. The active
+//! set (contacts in contact, droppers slack) is iterated to a fixed point inside the step,
+//! starting from the droppers' bits at $q_n$ and the contacts' penetration under $a^0$,
+//! so a step is a function of the state alone: restoring a state continues bit for bit.
+
+mod columns;
+
+#[cfg(test)]
+mod tests;
+
+use faer::sparse::SymbolicSparseColMat;
+use nalgebra::{DMatrix, DVector, SVector, Vector3};
+
+use crate::contact::{ContactSystem, penalty_force};
+use crate::dynamics::{
+    DynamicState, DynamicSystem, DynamicsParams, StageTimers, StepError, StepReport,
+    SymmetricLower, checked_pattern,
+};
+use crate::element::shape;
+use crate::linalg::EnvelopeCholesky;
+use columns::ColumnCache;
+
+/// Active-set passes per step at most; the last one is kept if they do not settle.
+const MAX_ACTIVE_SET_PASSES: usize = 16;
+
+/// Newton iterations on the small system of the slack droppers (their exact force).
+const MAX_DROPPER_NEWTON: usize = 8;
+
+/// A dropper of the linearised model: its reference branch (the one at the static state)
+/// linearised at $e_0$, $f_0 + K_0 (e - e_0)$, is in the factorised model; when its bit
+/// differs, the force changes by the other branch, exact, minus that linearisation.
+struct DropperCorrection {
+    kernel: crate::element::AncfCable,
+    /// Unknown of each coordinate (`None`: fixed).
+    dofs: [Option<usize>; 12],
+    /// Coordinates at the static state (fixed ones stay there).
+    e0: SVector<f64, 12>,
+    f0: SVector<f64, 12>,
+    k0: nalgebra::SMatrix<f64, 12, 12>,
+    /// Taut at the static state.
+    taut0: bool,
+}
+
+impl DropperCorrection {
+    /// Force of the other branch than the static one at `e`, with its tangent.
+    fn other_branch(&self, e: &SVector<f64, 12>) -> (SVector<f64, 12>, nalgebra::SMatrix<f64, 12, 12>) {
+        if self.taut0 {
+            self.kernel.slack_force_and_tangent(e)
+        } else {
+            self.kernel.taut_force_and_tangent(e)
+        }
+    }
+
+    /// The change of force at `e` when the bit differs: other branch minus the linearised
+    /// reference branch; and its derivative.
+    pub(crate) fn change(&self, e: &SVector<f64, 12>) -> (SVector<f64, 12>, nalgebra::SMatrix<f64, 12, 12>) {
+        let (f, k) = self.other_branch(e);
+        (f - self.f0 - self.k0 * (e - self.e0), k - self.k0)
+    }
+}
+
+/// One contact of the step: the element unknowns with their weights in $z_w = s^\top q + z_\text{fixed}$.
+#[derive(Clone, Copy)]
+struct ContactRow {
+    dofs: [usize; 4],
+    weights: [f64; 4],
+    count: usize,
+    /// $z_c - z_\text{fixed}$: collector height less the fixed coordinates' share of $z_w$.
+    height: f64,
+    stiffness: f64,
+}
+
+impl ContactRow {
+    fn gap(&self, q: impl Fn(usize) -> f64) -> f64 {
+        let mut z = 0.0;
+        for k in 0..self.count {
+            z += self.weights[k] * q(self.dofs[k]);
+        }
+        self.height - z
+    }
+}
+
+/// Time stepper of the linearised catenary (see the [module docs](self)).
+pub struct LinearisedStepper {
+    params: DynamicsParams,
+    beta_newmark: f64,
+    gamma: f64,
+    /// $j_m$, $j_k$ of $J = j_m M + j_k K_0 + \gamma\Delta t\,C_x$.
+    jm: f64,
+    jk: f64,
+    mass: SymmetricLower,
+    /// $C_x + D_s$ as (row, column, value), both triangles.
+    extra_damping: Vec<(u32, u32, f64)>,
+    q0: Vec<f64>,
+    r0: Vec<f64>,
+    llt: EnvelopeCholesky,
+    /// Factor position of each unknown.
+    position: Vec<usize>,
+    columns: ColumnCache,
+    droppers: Vec<DropperCorrection>,
+    /// Droppers whose bit differs from the static state in the current pass.
+    changed: Vec<bool>,
+    q_predicted: Vec<f64>,
+    v_predicted: Vec<f64>,
+    p: Vec<f64>,
+    w: Vec<f64>,
+    rhs: Vec<f64>,
+    free: Vec<f64>,
+    a: Vec<f64>,
+    timers: StageTimers,
+}
+
+fn lap<T>(slot: &mut std::time::Duration, f: impl FnOnce() -> T) -> T {
+    let start = std::time::Instant::now();
+    let out = f();
+    *slot += start.elapsed();
+    out
+}
+
+impl LinearisedStepper {
+    /// Linearises `system` at `state.q` (the static equilibrium) and factorises $J$ once.
+    /// Fills `state.a` with the consistent initial acceleration (as
+    /// [`crate::dynamics::Stepper::try_new`]) and zeroes `state.force` (the linearised model
+    /// keeps no force history).
+    ///
+    /// # Errors
+    /// [`StepError::InvalidParameter`] for bad parameters or a scheme other than Newmark,
+    /// [`StepError::Size`], non-finite input, or a matrix that is not positive definite.
+    pub fn try_new(
+        system: &mut ContactSystem<'_>,
+        params: DynamicsParams,
+        state: &mut DynamicState,
+    ) -> Result<Self, StepError> {
+        params.validate()?;
+        let coefficients = params.coefficients();
+        if coefficients.alpha_m != 0.0 || coefficients.alpha_f != 0.0 {
+            return Err(StepError::Setup(
+                "the linearised catenary model integrates with Newmark only; use the nonlinear \
+                 model for generalised-α"
+                    .into(),
+            ));
+        }
+        let n = system.dof_count();
+        if state.q.len() != n || state.v.len() != n || state.a.len() != n {
+            return Err(StepError::Size(format!(
+                "state sizes differ from the {n} unknowns of the system"
+            )));
+        }
+        if let Some((field, index)) = state.first_non_finite() {
+            return Err(StepError::NonFiniteInput {
+                field,
+                index,
+                t: state.t,
+            });
+        }
+        let pattern: SymbolicSparseColMat<usize> = checked_pattern(system.pattern(), n)?;
+        let nnz = pattern.row_idx().len();
+        let mut mass = vec![0.0; nnz];
+        system.mass_values(&mut mass);
+        let zeros = vec![0.0; n];
+        let mut r0 = vec![0.0; n];
+        let mut k0 = vec![0.0; nnz];
+        system
+            .structure_mut()
+            .force(state.t, &state.q, &zeros, &mut r0, Some(&mut k0));
+        let mut full_force = vec![0.0; n];
+        let mut k0c = vec![0.0; nnz];
+        system.force(
+            state.t,
+            &state.q,
+            &state.v,
+            &mut full_force,
+            Some(&mut k0c),
+        );
+        if let Some(index) = full_force.iter().position(|x| !x.is_finite()) {
+            return Err(StepError::NonFiniteForce { index, t: state.t });
+        }
+        let rayleigh = params.rayleigh;
+        let dt = params.dt;
+        let (beta_newmark, gamma) = (coefficients.beta, coefficients.gamma);
+        let (col_ptr, row_idx) = (pattern.col_ptr(), pattern.row_idx());
+        // C_x = β(K0c − K0): the contacts at the start, as the nonlinear stepper's damping.
+        let mut extra_damping = Vec::new();
+        for j in 0..n {
+            for k in col_ptr[j]..col_ptr[j + 1] {
+                let difference = k0c[k] - k0[k];
+                if difference != 0.0 && rayleigh.beta != 0.0 {
+                    extra_damping.push((row_idx[k] as u32, j as u32, rayleigh.beta * difference));
+                }
+            }
+        }
+        let mesh = &system.structure().assembly().mesh;
+        for spring in &mesh.springs {
+            if let Some(d) = mesh.dof(spring.coordinate)
+                && spring.damping != 0.0
+            {
+                extra_damping.push((d.0 as u32, d.0 as u32, spring.damping));
+            }
+        }
+        let jm = 1.0 + gamma * dt * rayleigh.alpha;
+        let jk = gamma * dt * rayleigh.beta + beta_newmark * dt * dt;
+        let mut jacobian: Vec<f64> = mass
+            .iter()
+            .zip(&k0)
+            .map(|(m, k)| jm * m + jk * k)
+            .collect();
+        for &(i, j, c) in &extra_damping {
+            let rows = &row_idx[col_ptr[j as usize]..col_ptr[j as usize + 1]];
+            let slot = rows
+                .binary_search(&(i as usize))
+                .map_err(|_| StepError::Size(format!("({i}, {j}) missing from the pattern")))?;
+            jacobian[col_ptr[j as usize] + slot] += gamma * dt * c;
+        }
+        let not_pd = |matrix: &'static str, t: f64| {
+            move |e: crate::linalg::NotPositiveDefinite| StepError::NotPositiveDefinite {
+                matrix,
+                index: e.index,
+                t,
+            }
+        };
+        if params.consistent_initial_acceleration {
+            let mut mass_llt = EnvelopeCholesky::new(pattern.as_ref());
+            mass_llt
+                .factorize(&mass)
+                .map_err(not_pd("mass", state.t))?;
+            // M a0 = −(C v0 + f(q0, v0)), C with the contacts at the start.
+            let damping: Vec<f64> = mass
+                .iter()
+                .zip(&k0c)
+                .map(|(m, k)| rayleigh.alpha * m + rayleigh.beta * k)
+                .collect();
+            let mut cv = vec![0.0; n];
+            for j in 0..n {
+                for k in col_ptr[j]..col_ptr[j + 1] {
+                    cv[row_idx[k]] += damping[k] * state.v[j];
+                }
+            }
+            for i in 0..n {
+                state.a[i] = -(cv[i] + full_force[i]);
+            }
+            mass_llt.solve_in_place(&mut state.a);
+        }
+        state.force.clear();
+        state.force.resize(n, 0.0);
+        let mut llt = EnvelopeCholesky::new(pattern.as_ref());
+        llt.factorize(&jacobian).map_err(not_pd("iteration", state.t))?;
+        let mut position = vec![0; n];
+        for (new, &old) in llt.layout().order().iter().enumerate() {
+            position[old] = new;
+        }
+        let structure = system.structure();
+        let mut droppers = Vec::with_capacity(mesh.droppers.len());
+        for (d, kernel) in mesh
+            .droppers
+            .iter()
+            .zip(structure.assembly().dropper_kernels())
+        {
+            let ids = mesh.ancf_coordinates(d.nodes);
+            let e0 = SVector::<f64, 12>::from_fn(|i, _| structure.coordinate_at(ids[i], &state.q));
+            let taut0 = kernel.is_taut(&e0);
+            let (f0, k0) = if taut0 {
+                kernel.taut_force_and_tangent(&e0)
+            } else {
+                kernel.slack_force_and_tangent(&e0)
+            };
+            droppers.push(DropperCorrection {
+                kernel: *kernel,
+                dofs: ids.map(|c| mesh.dof(c).map(|d| d.0)),
+                e0,
+                f0,
+                k0,
+                taut0,
+            });
+        }
+        let dropper_count = droppers.len();
+        Ok(Self {
+            params,
+            beta_newmark,
+            gamma,
+            jm,
+            jk,
+            mass: SymmetricLower::new(pattern.as_ref(), &mass),
+            extra_damping,
+            q0: state.q.clone(),
+            r0,
+            llt,
+            position,
+            columns: ColumnCache::new(n),
+            droppers,
+            changed: vec![false; dropper_count],
+            q_predicted: vec![0.0; n],
+            v_predicted: vec![0.0; n],
+            p: vec![0.0; n],
+            w: vec![0.0; n],
+            rhs: vec![0.0; n],
+            free: vec![0.0; n],
+            a: vec![0.0; n],
+            timers: StageTimers::default(),
+        })
+    }
+
+    /// The parameters in use.
+    pub fn params(&self) -> &DynamicsParams {
+        &self.params
+    }
+
+    /// Cumulative per-stage wall time since creation: `predict` (predictor), `assemble`
+    /// (mass product and right-hand side), `solve` (the envelope solve), `force` (contacts
+    /// and droppers: columns, small system, active set), `commit`.
+    pub fn timers(&self) -> &StageTimers {
+        &self.timers
+    }
+
+    /// Envelope solves done for columns of $J^{-1}$ so far.
+    pub fn column_solves(&self) -> usize {
+        self.columns.solves()
+    }
+
+    /// Advances `state` by one step.
+    ///
+    /// # Errors
+    /// [`StepError`] for non-finite input or output; `state` is unchanged then.
+    pub fn step(
+        &mut self,
+        system: &mut ContactSystem<'_>,
+        state: &mut DynamicState,
+    ) -> Result<StepReport, StepError> {
+        let mut timers = StageTimers::default();
+        let result = self.step_inner(system, state, &mut timers);
+        self.timers.add(&timers);
+        result.map(|mut report| {
+            report.timers = timers;
+            report
+        })
+    }
+
+    fn step_inner(
+        &mut self,
+        system: &mut ContactSystem<'_>,
+        state: &mut DynamicState,
+        timers: &mut StageTimers,
+    ) -> Result<StepReport, StepError> {
+        let n = self.q0.len();
+        if state.q.len() != n || state.v.len() != n || state.a.len() != n {
+            return Err(StepError::Size(format!(
+                "state sizes differ from the {n} unknowns of the stepper"
+            )));
+        }
+        if let Some((field, index)) = state.first_non_finite() {
+            return Err(StepError::NonFiniteInput {
+                field,
+                index,
+                t: state.t,
+            });
+        }
+        if !state.t.is_finite() {
+            return Err(StepError::NonFiniteInput {
+                field: "t",
+                index: 0,
+                t: state.t,
+            });
+        }
+        let dt = self.params.dt;
+        let t_new = state.t + dt;
+        lap(&mut timers.commit, || self.dropper_bits(system, &state.q));
+        let (beta, gamma) = (self.beta_newmark, self.gamma);
+        let rayleigh = self.params.rayleigh;
+        let (jm, jk) = (self.jm, self.jk);
+        lap(&mut timers.predict, || {
+            for i in 0..n {
+                let qt = state.q[i] + dt * state.v[i] + dt * dt * (0.5 - beta) * state.a[i];
+                let vt = state.v[i] + dt * (1.0 - gamma) * state.a[i];
+                self.q_predicted[i] = qt;
+                self.v_predicted[i] = vt;
+                let p = rayleigh.beta * vt + qt - self.q0[i];
+                self.p[i] = p;
+                self.w[i] = rayleigh.alpha * vt - (jm / jk) * p;
+            }
+        });
+        lap(&mut timers.assemble, || {
+            self.mass.multiply(&self.w, &mut self.rhs);
+            for (r, r0) in self.rhs.iter_mut().zip(&self.r0) {
+                *r += r0;
+            }
+            let scale = gamma * dt / jk;
+            for &(i, j, c) in &self.extra_damping {
+                let (i, j) = (i as usize, j as usize);
+                self.rhs[i] += c * (self.v_predicted[j] - scale * self.p[j]);
+            }
+        });
+        lap(&mut timers.solve, || self.llt.solve_in_place(&mut self.rhs));
+        for i in 0..n {
+            self.free[i] = -(self.rhs[i] + self.p[i] / jk);
+        }
+        let (passes, changes) = lap(&mut timers.force, || self.events(system, t_new));
+        lap(&mut timers.commit, || {
+            for i in 0..n {
+                let a = self.a[i];
+                let (q, v) = (
+                    self.q_predicted[i] + beta * dt * dt * a,
+                    self.v_predicted[i] + gamma * dt * a,
+                );
+                if !(q.is_finite() && v.is_finite() && a.is_finite()) {
+                    let field = if !q.is_finite() {
+                        "q"
+                    } else if !v.is_finite() {
+                        "v"
+                    } else {
+                        "a"
+                    };
+                    return Err(StepError::NonFiniteState {
+                        field,
+                        index: i,
+                        t: t_new,
+                    });
+                }
+            }
+            for i in 0..n {
+                let a = self.a[i];
+                state.q[i] = self.q_predicted[i] + beta * dt * dt * a;
+                state.v[i] = self.v_predicted[i] + gamma * dt * a;
+                state.a[i] = a;
+            }
+            state.t = t_new;
+            Ok(())
+        })?;
+        Ok(StepReport {
+            iterations: passes,
+            factorizations: 0,
+            active_set_changes: changes,
+            residual: 0.0,
+            timers: StageTimers::default(),
+        })
+    }
+
+    /// Whether each dropper's bit at unknowns `q` differs from the static state.
+    fn dropper_bits(&mut self, system: &ContactSystem<'_>, q: &[f64]) {
+        let structure = system.structure();
+        let mesh = &structure.assembly().mesh;
+        let kernels = structure.assembly().dropper_kernels();
+        for (k, (d, kernel)) in mesh.droppers.iter().zip(kernels).enumerate() {
+            let ids = mesh.ancf_coordinates(d.nodes);
+            let e = SVector::<f64, 12>::from_fn(|i, _| structure.coordinate_at(ids[i], q));
+            self.changed[k] = kernel.is_taut(&e) != self.droppers[k].taut0;
+        }
+    }
+
+    /// The contact rows at `t` (collector laws as set), with the wire element chosen on the
+    /// predictor.
+    fn contact_rows(&self, system: &ContactSystem<'_>, t: f64) -> Vec<Option<ContactRow>> {
+        let structure = system.structure();
+        let mesh = &structure.assembly().mesh;
+        system
+            .collectors()
+            .iter()
+            .map(|c| {
+                let point = structure.contact_wire_point_at(c.x(t), &self.q_predicted)?;
+                let beam = &mesh.beams[point.element.0];
+                let ids = mesh.ancf_coordinates(beam.nodes);
+                let s = shape::point_force(point.xi, beam.l0, &Vector3::z());
+                let mut row = ContactRow {
+                    dofs: [0; 4],
+                    weights: [0.0; 4],
+                    count: 0,
+                    height: c.static_height + c.law.free_position(t),
+                    stiffness: penalty_force(system.stiffness(), 1.0, c.law.compliance).1,
+                };
+                for (id, &sk) in ids.iter().zip(s.iter()) {
+                    if sk == 0.0 {
+                        continue;
+                    }
+                    match mesh.dof(*id) {
+                        Some(d) => {
+                            row.dofs[row.count] = d.0;
+                            row.weights[row.count] = sk;
+                            row.count += 1;
+                        }
+                        None => row.height -= sk * structure.coordinate_at(*id, &self.q0),
+                    }
+                }
+                Some(row)
+            })
+            .collect()
+    }
+
+    /// Contacts and droppers: the active-set passes of the step; leaves the acceleration in
+    /// `self.a`. Returns (passes, active-set changes).
+    fn events(&mut self, system: &ContactSystem<'_>, t_new: f64) -> (usize, usize) {
+        let dt = self.params.dt;
+        let bdt2 = self.beta_newmark * dt * dt;
+        let rows = self.contact_rows(system, t_new);
+        let structure = system.structure();
+        let kernels = structure.assembly().dropper_kernels();
+        let mesh = &structure.assembly().mesh;
+        // Start: droppers' bits at q_n (`dropper_bits`), contacts where the event-free step
+        // penetrates.
+        let q_of = |a: &[f64], q_predicted: &[f64], i: usize| q_predicted[i] + bdt2 * a[i];
+        let mut active: Vec<bool> = rows
+            .iter()
+            .map(|r| r.is_some_and(|r| r.gap(|i| q_of(&self.free, &self.q_predicted, i)) > 0.0))
+            .collect();
+        let mut passes = 0;
+        let mut changes = 0;
+        loop {
+            passes += 1;
+            self.solve_events(&rows, &active, bdt2);
+            // New bits at the result.
+            let mut settled = true;
+            for (k, r) in rows.iter().enumerate() {
+                let now = r.is_some_and(|r| r.gap(|i| q_of(&self.a, &self.q_predicted, i)) > 0.0);
+                if now != active[k] {
+                    active[k] = now;
+                    settled = false;
+                }
+            }
+            for (k, (d, kernel)) in mesh.droppers.iter().zip(kernels).enumerate() {
+                let ids = mesh.ancf_coordinates(d.nodes);
+                let e = SVector::<f64, 12>::from_fn(|i, _| match mesh.dof(ids[i]) {
+                    Some(dof) => q_of(&self.a, &self.q_predicted, dof.0),
+                    None => structure.coordinate_at(ids[i], &self.q0),
+                });
+                let now = kernel.is_taut(&e) != self.droppers[k].taut0;
+                if now != self.changed[k] {
+                    self.changed[k] = now;
+                    settled = false;
+                }
+            }
+            if settled || passes >= MAX_ACTIVE_SET_PASSES {
+                return (passes, changes);
+            }
+            changes += 1;
+        }
+    }
+
+    /// $a = a^0 + J^{-1}_{:,S} y$ for the given active contacts and changed droppers.
+    fn solve_events(&mut self, rows: &[Option<ContactRow>], active: &[bool], bdt2: f64) {
+        self.a.copy_from_slice(&self.free);
+        // The set S and each member's local index.
+        let mut set: Vec<usize> = Vec::new();
+        let local = |set: &mut Vec<usize>, dof: usize| match set.iter().position(|&d| d == dof) {
+            Some(i) => i,
+            None => {
+                set.push(dof);
+                set.len() - 1
+            }
+        };
+        for (r, &on) in rows.iter().zip(active) {
+            if let (Some(r), true) = (r, on) {
+                for k in 0..r.count {
+                    local(&mut set, r.dofs[k]);
+                }
+            }
+        }
+        for (d, &on) in self.droppers.iter().zip(&self.changed) {
+            if on {
+                for dof in d.dofs.iter().flatten() {
+                    local(&mut set, *dof);
+                }
+            }
+        }
+        if set.is_empty() {
+            return;
+        }
+        let m = set.len();
+        let mut b = DMatrix::<f64>::zeros(m, m);
+        let mut h = DVector::<f64>::zeros(m);
+        let qt = &self.q_predicted;
+        for (r, &on) in rows.iter().zip(active) {
+            let (Some(r), true) = (r, on) else { continue };
+            let idx: Vec<usize> = (0..r.count).map(|k| local(&mut set, r.dofs[k])).collect();
+            let gap = r.gap(|i| qt[i]);
+            for k in 0..r.count {
+                h[idx[k]] += r.weights[k] * r.stiffness * gap;
+                for l in 0..r.count {
+                    b[(idx[k], idx[l])] -= r.stiffness * bdt2 * r.weights[k] * r.weights[l];
+                }
+            }
+        }
+        for &dof in &set {
+            self.columns.ensure(dof, &mut self.llt, &self.position);
+        }
+        let mut g = DMatrix::<f64>::zeros(m, m);
+        for (j, &dj) in set.iter().enumerate() {
+            let column = self.columns.get(dj);
+            for (i, &di) in set.iter().enumerate() {
+                g[(i, j)] = column.at(self.position[di]);
+            }
+        }
+        let free_s = DVector::<f64>::from_iterator(m, set.iter().map(|&d| self.free[d]));
+        // y = h + B a_S (contacts, affine) + Δ(e(a_S)) (droppers, exact other branch):
+        // Newton on the small system, a_S = a0_S + G y.
+        let changed: Vec<(usize, [Option<usize>; 12])> = self
+            .droppers
+            .iter()
+            .zip(&self.changed)
+            .enumerate()
+            .filter(|(_, (_, on))| **on)
+            .map(|(k, (d, _))| (k, d.dofs.map(|o| o.map(|dof| local(&mut set, dof)))))
+            .collect();
+        let mut y = DVector::<f64>::zeros(m);
+        for _ in 0..MAX_DROPPER_NEWTON {
+            let a_s = &free_s + &g * &y;
+            let mut target = &h + &b * &a_s;
+            let mut slope = b.clone();
+            for (k, idx) in &changed {
+                let d = &self.droppers[*k];
+                let e = SVector::<f64, 12>::from_fn(|i, _| match (d.dofs[i], idx[i]) {
+                    (Some(dof), Some(l)) => qt[dof] + bdt2 * a_s[l],
+                    _ => d.e0[i],
+                });
+                let (change, derivative) = d.change(&e);
+                for j in 0..12 {
+                    let Some(lj) = idx[j] else { continue };
+                    target[lj] -= change[j];
+                    for (mcol, lm) in idx.iter().enumerate() {
+                        if let Some(lm) = lm {
+                            slope[(lj, *lm)] -= bdt2 * derivative[(j, mcol)];
+                        }
+                    }
+                }
+            }
+            let residual = &y - &target;
+            let jacobian = DMatrix::<f64>::identity(m, m) - &slope * &g;
+            let Some(step) = jacobian.lu().solve(&(-residual)) else {
+                break;
+            };
+            y += &step;
+            let size = y.amax().max(f64::MIN_POSITIVE);
+            if changed.is_empty() || step.amax() <= 1e-13 * size {
+                break;
+            }
+        }
+        let order = self.llt.layout().order();
+        for (j, &dj) in set.iter().enumerate() {
+            let column = self.columns.get(dj);
+            let yj = y[j];
+            for (k, value) in column.values.iter().enumerate() {
+                self.a[order[column.start + k]] += value * yj;
+            }
+        }
+    }
+}
