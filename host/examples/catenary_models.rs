@@ -49,13 +49,13 @@ fn run(case: &Case, model: &str, tolerance: f64) -> (Vec<f64>, f64, f64) {
             ..Overrides::default()
         })
         .expect("overrides");
-    scenario.catenary.parameters.insert(
-        "newton_relative_tolerance".into(),
-        Value::Real(tolerance),
-    );
+    scenario
+        .catenary
+        .parameters
+        .insert("newton_relative_tolerance".into(), Value::Real(tolerance));
     let started = Instant::now();
-    let outcome = monolithic::run(&scenario, &mut |_: usize, _: usize, _: f64| {})
-        .expect("monolithic run");
+    let outcome =
+        monolithic::run(&scenario, &mut |_: usize, _: usize, _: f64| {}).expect("monolithic run");
     let wall = started.elapsed().as_secs_f64();
     assert_eq!(outcome.failure, None, "{} {model}", case.name);
     let simulated = outcome.completed_steps as f64 * scenario.simulation.step_s;

@@ -174,8 +174,15 @@ fn cli_run_writes_the_report_for_mixed_fmi_versions() {
     let (ok, stdout, stderr) = contactline(dir.path(), &["run", scenario.to_str().unwrap()]);
     assert!(ok, "{stderr}");
     assert!(stdout.contains("leading"), "{stdout}");
-    assert!(stdout.contains("than real time (wall ÷ simulated = "), "{stdout}");
-    assert!(stdout.contains("catenary model linearised"), "{stdout}");
+    assert!(
+        stdout.contains("than real time (wall ÷ simulated = "),
+        "{stdout}"
+    );
+    // The C test catenary declares no `model` parameter.
+    assert!(
+        stdout.contains("catenary model not declared by the catenary FMU"),
+        "{stdout}"
+    );
     let results = dir.path().join("results");
     for file in [
         "timeseries.csv",

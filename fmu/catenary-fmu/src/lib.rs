@@ -26,8 +26,8 @@ use serde::{Deserialize, Serialize};
 use catenary::dynamics::{DEFAULT_RELATIVE_TOLERANCE, Rayleigh};
 use catenary::line::resolve_line;
 use catenary::simulation::{
-    CatenaryModel, CatenarySimulation, HeadInput, PantographPlacement, SimulationConfig, SimulationError,
-    SimulationState,
+    CatenaryModel, CatenarySimulation, HeadInput, PantographPlacement, SimulationConfig,
+    SimulationError, SimulationState,
 };
 
 /// Largest number of pantographs.
@@ -456,8 +456,7 @@ impl CatenaryFmu {
 
 impl Model for CatenaryFmu {
     const MODEL_IDENTIFIER: &'static str = "Catenary";
-    const DESCRIPTION: &'static str =
-        "ANCF catenary (linearised about its static equilibrium, or fully nonlinear) with moving penalty contact for up to 4 pantographs";
+    const DESCRIPTION: &'static str = "ANCF catenary (linearised about its static equilibrium, or fully nonlinear) with moving penalty contact for up to 4 pantographs";
     const VARIABLES: &'static [Variable] = VARIABLES;
     const UNITS: &'static [Unit] = UNITS;
     const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment {

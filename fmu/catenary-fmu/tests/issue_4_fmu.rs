@@ -165,7 +165,10 @@ fn a_state_restored_right_after_it_was_saved_continues_bit_for_bit_in_both_model
         let mut uninterrupted = short_line_fmu(model);
         let mut restored = short_line_fmu(model);
         for k in 0..40 {
-            assert_eq!(head_step(&mut uninterrupted, k), head_step(&mut restored, k));
+            assert_eq!(
+                head_step(&mut uninterrupted, k),
+                head_step(&mut restored, k)
+            );
         }
         let saved = restored.save_state();
         restored.restore_state(&saved).unwrap();

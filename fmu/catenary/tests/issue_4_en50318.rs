@@ -1,4 +1,4 @@
-//! Issue 4 validation: the EN 50318 reference case at 320 km/h, monolithic (catenary + the
+//! Issue 4 validation: the EN 50318 reference case at 320 km/h, monolithic (nonlinear catenary + the
 //! three-mass pantograph in one Newton iteration), statistics over the central analysis
 //! section (220–330 m) against seed Table 2. Heavy: ~8 000 steps on 20 582 unknowns
 //! (minutes in release). The published table is docs/validation.md, produced by
@@ -16,7 +16,9 @@
 
 use catenary::coupling::MonolithicPantograph;
 use catenary::line::builtin_line;
-use catenary::simulation::{CatenarySimulation, PantographPlacement, SimulationConfig};
+use catenary::simulation::{
+    CatenaryModel, CatenarySimulation, PantographPlacement, SimulationConfig,
+};
 use contactline_stats::band::FilterKind;
 use contactline_stats::contact::{ContactStatistics, window_from_positions};
 use pantograph_lumped::PantographParameters;
@@ -39,7 +41,7 @@ fn statistics(x: &[f64], force: &[f64], rate: f64) -> ([f64; 7], f64) {
 fn simulate() -> (Vec<f64>, Vec<f64>) {
     let speed = 320.0 / 3.6;
     let mut pantograph = LumpedPantograph::new(PantographParameters::default());
-    let config = SimulationConfig::new(
+    let mut config = SimulationConfig::new(
         builtin_line("en50318").unwrap(),
         speed,
         vec![PantographPlacement {
@@ -47,6 +49,9 @@ fn simulate() -> (Vec<f64>, Vec<f64>) {
             static_force: pantograph.static_contact_force(),
         }],
     );
+    // The nonlinear model is the one validated against the seed (the linearised default is
+    // compared with it in host/tests/catenary_models.rs and docs/performance.md).
+    config.model = CatenaryModel::Nonlinear;
     let mut sim = CatenarySimulation::try_new(&config).unwrap();
     let steps = (355.0 / speed / sim.dt()).ceil() as usize;
     let (mut x, mut force) = (Vec::new(), Vec::new());

@@ -19,8 +19,8 @@
 mod collector;
 mod system;
 
-pub use collector::{Collector, CollectorLaw, ContactOutput};
 pub(crate) use collector::penalty_force;
+pub use collector::{Collector, CollectorLaw, ContactOutput};
 pub use system::ContactSystem;
 
 #[cfg(test)]

@@ -65,9 +65,11 @@ mod structure_tests;
 #[cfg(test)]
 mod tests;
 
-pub(crate) use sparse::{SymmetricLower, checked_pattern};
-pub use params::{DEFAULT_RELATIVE_TOLERANCE, DynamicsParams, LinearSolver, NewtonMode, Rayleigh, Scheme};
+pub use params::{
+    DEFAULT_RELATIVE_TOLERANCE, DynamicsParams, LinearSolver, NewtonMode, Rayleigh, Scheme,
+};
 pub use report::{StageTimers, StepError, StepReport};
+pub(crate) use sparse::{SymmetricLower, checked_pattern};
 pub use state::DynamicState;
 pub use stepper::{FactorizationOrigin, Stepper};
 pub use structure_system::{MovingLoad, StructureSystem};

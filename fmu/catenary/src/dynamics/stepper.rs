@@ -472,11 +472,13 @@ impl Stepper {
                 })?;
                 report.factorizations += 1;
                 self.factor_is_current = true;
-                let origin = self.factor_origin.get_or_insert_with(|| FactorizationOrigin {
-                    t: 0.0,
-                    q: Vec::new(),
-                    v: Vec::new(),
-                });
+                let origin = self
+                    .factor_origin
+                    .get_or_insert_with(|| FactorizationOrigin {
+                        t: 0.0,
+                        q: Vec::new(),
+                        v: Vec::new(),
+                    });
                 origin.t = t_new;
                 origin.q.clone_from(&self.q);
                 origin.v.clone_from(&self.v);

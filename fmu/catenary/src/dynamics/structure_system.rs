@@ -85,7 +85,11 @@ impl StructureSystem<'static> {
         load: LoadCase,
         configuration: &[f64],
     ) -> Result<Self, StepError> {
-        Self::with_handle(AssemblyHandle::Owned(Box::new(assembly)), load, configuration)
+        Self::with_handle(
+            AssemblyHandle::Owned(Box::new(assembly)),
+            load,
+            configuration,
+        )
     }
 }
 

@@ -74,7 +74,10 @@ struct DropperCorrection {
 
 impl DropperCorrection {
     /// Force of the other branch than the static one at `e`, with its tangent.
-    fn other_branch(&self, e: &SVector<f64, 12>) -> (SVector<f64, 12>, nalgebra::SMatrix<f64, 12, 12>) {
+    fn other_branch(
+        &self,
+        e: &SVector<f64, 12>,
+    ) -> (SVector<f64, 12>, nalgebra::SMatrix<f64, 12, 12>) {
         if self.taut0 {
             self.kernel.slack_force_and_tangent(e)
         } else {
@@ -84,7 +87,10 @@ impl DropperCorrection {
 
     /// The change of force at `e` when the bit differs: other branch minus the linearised
     /// reference branch; and its derivative.
-    pub(crate) fn change(&self, e: &SVector<f64, 12>) -> (SVector<f64, 12>, nalgebra::SMatrix<f64, 12, 12>) {
+    pub(crate) fn change(
+        &self,
+        e: &SVector<f64, 12>,
+    ) -> (SVector<f64, 12>, nalgebra::SMatrix<f64, 12, 12>) {
         let (f, k) = self.other_branch(e);
         (f - self.f0 - self.k0 * (e - self.e0), k - self.k0)
     }
@@ -196,13 +202,7 @@ impl LinearisedStepper {
             .force(state.t, &state.q, &zeros, &mut r0, Some(&mut k0));
         let mut full_force = vec![0.0; n];
         let mut k0c = vec![0.0; nnz];
-        system.force(
-            state.t,
-            &state.q,
-            &state.v,
-            &mut full_force,
-            Some(&mut k0c),
-        );
+        system.force(state.t, &state.q, &state.v, &mut full_force, Some(&mut k0c));
         if let Some(index) = full_force.iter().position(|x| !x.is_finite()) {
             return Err(StepError::NonFiniteForce { index, t: state.t });
         }
@@ -230,11 +230,7 @@ impl LinearisedStepper {
         }
         let jm = 1.0 + gamma * dt * rayleigh.alpha;
         let jk = gamma * dt * rayleigh.beta + beta_newmark * dt * dt;
-        let mut jacobian: Vec<f64> = mass
-            .iter()
-            .zip(&k0)
-            .map(|(m, k)| jm * m + jk * k)
-            .collect();
+        let mut jacobian: Vec<f64> = mass.iter().zip(&k0).map(|(m, k)| jm * m + jk * k).collect();
         for &(i, j, c) in &extra_damping {
             let rows = &row_idx[col_ptr[j as usize]..col_ptr[j as usize + 1]];
             let slot = rows
@@ -251,9 +247,7 @@ impl LinearisedStepper {
         };
         if params.consistent_initial_acceleration {
             let mut mass_llt = EnvelopeCholesky::new(pattern.as_ref());
-            mass_llt
-                .factorize(&mass)
-                .map_err(not_pd("mass", state.t))?;
+            mass_llt.factorize(&mass).map_err(not_pd("mass", state.t))?;
             // M a0 = −(C v0 + f(q0, v0)), C with the contacts at the start.
             let damping: Vec<f64> = mass
                 .iter()
@@ -274,7 +268,8 @@ impl LinearisedStepper {
         state.force.clear();
         state.force.resize(n, 0.0);
         let mut llt = EnvelopeCholesky::new(pattern.as_ref());
-        llt.factorize(&jacobian).map_err(not_pd("iteration", state.t))?;
+        llt.factorize(&jacobian)
+            .map_err(not_pd("iteration", state.t))?;
         let mut position = vec![0; n];
         for (new, &old) in llt.layout().order().iter().enumerate() {
             position[old] = new;

@@ -6,10 +6,15 @@ use super::columns::{TRUNCATION, compute};
 use super::*;
 use crate::dynamics::DynamicSystem;
 use crate::line::resolve_line;
-use crate::simulation::{CatenaryModel, CatenarySimulation, HeadInput, PantographPlacement, SimulationConfig};
+use crate::simulation::{
+    CatenaryModel, CatenarySimulation, HeadInput, PantographPlacement, SimulationConfig,
+};
 
 fn short_line_simulation(model: CatenaryModel) -> CatenarySimulation {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../examples/lines/short-3span.toml");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/lines/short-3span.toml"
+    );
     let line = resolve_line(path).unwrap();
     let x0 = 50.0;
     let mut config = SimulationConfig::new(
@@ -24,7 +29,11 @@ fn short_line_simulation(model: CatenaryModel) -> CatenarySimulation {
     CatenarySimulation::try_new(&config).unwrap()
 }
 
-fn multiply(pattern: faer::sparse::SymbolicSparseColMatRef<'_, usize>, values: &[f64], x: &[f64]) -> Vec<f64> {
+fn multiply(
+    pattern: faer::sparse::SymbolicSparseColMatRef<'_, usize>,
+    values: &[f64],
+    x: &[f64],
+) -> Vec<f64> {
     let mut y = vec![0.0; x.len()];
     let (col_ptr, row_idx) = (pattern.col_ptr(), pattern.row_idx());
     for (j, xj) in x.iter().enumerate() {
@@ -44,7 +53,9 @@ fn truncated_columns_of_the_inverse_are_short_and_equal_the_full_solve() {
     let mesh = &system.structure().assembly().mesh;
     // The contact-wire z of a node in the middle span and a dropper's messenger end.
     let probes: Vec<usize> = [
-        mesh.nodes[mesh.beams[mesh.wires[0].elements[mesh.wires[0].elements.len() / 2].0].nodes[0].0].position[2],
+        mesh.nodes
+            [mesh.beams[mesh.wires[0].elements[mesh.wires[0].elements.len() / 2].0].nodes[0].0]
+            .position[2],
         mesh.nodes[mesh.droppers[mesh.droppers.len() / 2].nodes[1].0].position[2],
     ]
     .iter()
@@ -62,7 +73,10 @@ fn truncated_columns_of_the_inverse_are_short_and_equal_the_full_solve() {
             .map(|i| (column.at(stepper.position[i]) - full[i]).abs())
             .fold(0.0f64, f64::max);
         // Dropped entries are below TRUNCATION of the largest; kept ones are the solve's.
-        assert!(worst <= TRUNCATION * largest, "column {dof}: {worst:e} vs {largest:e}");
+        assert!(
+            worst <= TRUNCATION * largest,
+            "column {dof}: {worst:e} vs {largest:e}"
+        );
         // Local: the kept segment does not grow with the line (the claim that makes the
         // corrections cheap). Measured 1 597 of the 4 268 unknowns of this 3-span line, about
         // ±30 m: J⁻¹ decays by ~e per metre through the axial coupling (√(EA/(a₀ρA)) ≈ 1 m),
@@ -144,11 +158,11 @@ fn every_step_satisfies_the_linearised_equation_of_motion_with_its_contact_and_s
             }
         }
         // Droppers whose bit differs from the static state, judged at the end of the step.
-        for (d, (element, kernel)) in stepper
-            .droppers
-            .iter()
-            .zip(mesh.droppers.iter().zip(structure.assembly().dropper_kernels()))
-        {
+        for (d, (element, kernel)) in stepper.droppers.iter().zip(
+            mesh.droppers
+                .iter()
+                .zip(structure.assembly().dropper_kernels()),
+        ) {
             let ids = mesh.ancf_coordinates(element.nodes);
             let e = SVector::<f64, 12>::from_fn(|i, _| structure.coordinate_at(ids[i], &state.q));
             if kernel.is_taut(&e) == d.taut0 {
@@ -188,7 +202,10 @@ fn every_step_satisfies_the_linearised_equation_of_motion_with_its_contact_and_s
             "step {step}: residual {worst:e} N against a force scale {scale:e} N"
         );
     }
-    assert!(slack_seen > 0, "no dropper went slack: the test does not test them");
+    assert!(
+        slack_seen > 0,
+        "no dropper went slack: the test does not test them"
+    );
 }
 
 #[test]

@@ -8,7 +8,10 @@ use crate::analysis::StaticAnalysis;
 use crate::assembly::{Assembly, LoadCase};
 use crate::contact::{Collector, CollectorLaw, ContactOutput, ContactSystem};
 use crate::coupling::MonolithicPantograph;
-use crate::dynamics::{DynamicState, DynamicSystem, FactorizationOrigin, StageTimers, StepReport, Stepper, StructureSystem};
+use crate::dynamics::{
+    DynamicState, DynamicSystem, FactorizationOrigin, StageTimers, StepReport, Stepper,
+    StructureSystem,
+};
 use crate::linearised::LinearisedStepper;
 use crate::mesh::WireKind;
 use crate::statics::{NewtonOptions, solve_equilibrium};
