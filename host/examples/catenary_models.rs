@@ -1,6 +1,7 @@
 //! The linearised catenary model (default) against the full nonlinear model with a tight
 //! Newton tolerance, monolithic, on the default scenario (EN 50318, 10 spans, section
-//! 220–330 m): at 320 km/h, at 250 km/h and with two pantographs 200 m apart at 320 km/h.
+//! 220–330 m): at 320 km/h, at 250 km/h and with two pantographs 100 m apart at 320 km/h
+//! (200 m would take the leading one past the 550 m line).
 //! Prints a Markdown table (the one in docs/performance.md) and each run's wall and CPU time.
 //!
 //! `cargo run --release -p contactline --example catenary_models -- [--tolerance 1e-8] [--jobs 2]`
@@ -17,6 +18,7 @@ struct Case {
     name: &'static str,
     speed_kmh: f64,
     pantographs: usize,
+    spacing_m: Option<f64>,
 }
 
 const CASES: [Case; 3] = [
@@ -24,16 +26,19 @@ const CASES: [Case; 3] = [
         name: "320 km/h",
         speed_kmh: 320.0,
         pantographs: 1,
+        spacing_m: None,
     },
     Case {
         name: "250 km/h",
         speed_kmh: 250.0,
         pantographs: 1,
+        spacing_m: None,
     },
     Case {
-        name: "320 km/h, two pantographs 200 m apart (trailing)",
+        name: "320 km/h, two pantographs 100 m apart (trailing)",
         speed_kmh: 320.0,
         pantographs: 2,
+        spacing_m: Some(100.0),
     },
 ];
 
@@ -45,6 +50,7 @@ fn run(case: &Case, model: &str, tolerance: f64) -> (Vec<f64>, f64, f64) {
         .apply(&Overrides {
             speed_kmh: Some(case.speed_kmh),
             pantographs: vec![fmu; case.pantographs],
+            pantograph_spacing_m: case.spacing_m,
             catenary_model: Some(model.into()),
             ..Overrides::default()
         })
@@ -95,8 +101,8 @@ fn main() {
                     };
                     let out = run(&CASES[case], model, tolerance);
                     eprintln!(
-                        "{} {model}: {:.1} s wall for {:.2} s simulated",
-                        CASES[case].name, out.1, out.2
+                        "{} {model}: {:.1} s wall for {:.2} s simulated; Fm σ σ0-2 σ0-5 σ5-20 max min {:.2?}",
+                        CASES[case].name, out.1, out.2, out.0
                     );
                     results.lock().expect("lock")[k] = Some(out);
                 }
