@@ -2,8 +2,8 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Catenary"
-  instantiationToken="{025ec582-4bd0-0a92-f7a4-60c95857abaf}"
-  description="Nonlinear ANCF catenary with moving penalty contact for up to 4 pantographs"
+  instantiationToken="{61c4ae98-3df8-e809-2eea-9e196912f738}"
+  description="ANCF catenary (linearised about its static equilibrium, or fully nonlinear) with moving penalty contact for up to 4 pantographs"
   generationTool="contactline fmi-export 0.1.0"
   variableNamingConvention="structured">
   <CoSimulation
@@ -66,6 +66,10 @@
     <Float64 name="rayleigh_beta" valueReference="8" description="stiffness-proportional Rayleigh damping (1e-4 s: benchmark value as recalled, unverified)" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" start="0.0001"/>
     <Float64 name="time_step" valueReference="9" description="internal time step; the communication step must be a whole multiple of it" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-6" start="0.0005"/>
     <Int32 name="support_count" valueReference="10" description="number of supports of the line (support[j] outputs beyond it are 0)" causality="output" variability="discrete" initial="calculated"/>
+    <String name="model" valueReference="11" description="catenary model: linearised (default: constant matrices about the static equilibrium, contacts and slack droppers as local corrections; within 0.5 % of the nonlinear statistics on EN 50318) or nonlinear (full ANCF model, Newton every step: the reference)" causality="parameter" variability="fixed" initial="exact">
+      <Start value="linearised"/>
+    </String>
+    <Float64 name="newton_relative_tolerance" valueReference="12" description="relative residual tolerance of the nonlinear model's Newton iteration, times the largest inertia, damping or net force (1e-8 for a tight reference); unused by the linearised model" causality="parameter" variability="fixed" initial="exact" min="0" max="1" start="0.001"/>
     <Float64 name="pantograph[1].offset" valueReference="100" description="absolute track x of this pantograph's contact point at the start time, on the contact wire; pantograph[1] leads, so each next pantograph has a smaller x (200 m spacing: 200, 0)" causality="parameter" variability="fixed" initial="exact" unit="m" start="0"/>
     <Float64 name="pantograph[1].static_force" valueReference="101" description="static contact force: the catenary starts in equilibrium under it (match the pantograph)" causality="parameter" variability="fixed" initial="exact" unit="N" min="0" start="169"/>
     <Float64 name="pantograph[1].head_position" valueReference="102" description="collector head displacement from its initial static position, up positive" causality="input" variability="continuous" unit="m" start="0"/>
