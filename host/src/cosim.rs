@@ -98,7 +98,7 @@ pub struct RunOutcome {
 pub fn describe_catenary_model(model: Option<&str>, tolerance: Option<&str>) -> String {
     match (model, tolerance) {
         (None, _) => "not declared by the catenary FMU".into(),
-        (Some(m), Some(t)) if m == "nonlinear" => {
+        (Some("nonlinear"), Some(t)) => {
             format!("nonlinear (Newton relative tolerance {t})")
         }
         (Some(m), _) => m.to_string(),
