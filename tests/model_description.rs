@@ -5,7 +5,7 @@ use std::collections::BTreeMap;
 
 use fmi_export::{Model, Start, Variable};
 use integration_tests::{attribute, fmus::FMUS, load, root};
-use pantograph_lumped::fmu::PantographLumpedFmu;
+use pantograph_lumped_fmu::PantographLumpedFmu;
 use quick_xml::XmlVersion;
 use quick_xml::events::Event;
 

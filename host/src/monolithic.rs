@@ -2,8 +2,9 @@
 //! three-mass pantograph model (`pantograph-lumped`) solved together in one process, without
 //! FMI — the yardstick for the co-simulation error (docs/cosimulation.md).
 //!
-//! The entry point is [`run`]. It accepts the scenario's catenary parameters `line`,
-//! `contact_stiffness`, `rayleigh_alpha`, `rayleigh_beta`, and for each pantograph the
+//! The entry point is [`run`]. It accepts the Catenary FMU's parameter names
+//! (`catenary::parameters`: `line`, `contact_stiffness`, tensions, Rayleigh damping,
+//! `time_step`, with the same checks), and for each pantograph the
 //! PantographLumped parameter names (`m1`…`m3`, `k1`…`k3`, `c1`…`c3`, `static_force`,
 //! `aero_coefficient`); anything else is an error, since the FMUs behind the scenario cannot be
 //! replaced in-process. The record has the same columns as a co-simulation; the head velocity
@@ -11,7 +12,8 @@
 
 use catenary::coupling::MonolithicPantograph;
 use catenary::line::resolve_line;
-use catenary::simulation::{CatenarySimulation, PantographPlacement, SimulationConfig};
+use catenary::parameters::{CatenaryParameters, ParameterValue};
+use catenary::simulation::{CatenarySimulation, PantographPlacement};
 use pantograph_lumped::PantographParameters;
 use pantograph_lumped_coupling::LumpedPantograph;
 
@@ -99,25 +101,31 @@ pub fn run(
     let mut pantographs = (0..scenario.pantographs.len())
         .map(|i| pantograph(scenario, i))
         .collect::<Result<Vec<_>, _>>()?;
-    let mut line_name = "en50318".to_string();
-    let mut contact_stiffness = None;
-    let mut rayleigh = (None, None);
+    // The same names and checks as the Catenary FMU (catenary::parameters); the speed and the
+    // time step are the scenario's, as the host sets them on the FMU.
+    let mut parameters = CatenaryParameters {
+        speed: scenario.speed_m_s(),
+        time_step: scenario.simulation.step_s,
+        ..CatenaryParameters::default()
+    };
     for (name, value) in &scenario.catenary.parameters {
-        match (name.as_str(), value) {
-            ("line", Value::Text(text)) => line_name = text.clone(),
-            ("contact_stiffness", v) => contact_stiffness = Some(number("catenary", name, v)?),
-            ("rayleigh_alpha", v) => rayleigh.0 = Some(number("catenary", name, v)?),
-            ("rayleigh_beta", v) => rayleigh.1 = Some(number("catenary", name, v)?),
-            _ => {
-                return Err(MonolithicError::Parameter {
-                    owner: "catenary".into(),
-                    name: name.clone(),
-                    value: value.to_string(),
-                });
-            }
-        }
+        let value = match value {
+            Value::Text(text) => ParameterValue::Text(text),
+            other => ParameterValue::Real(number("catenary", name, other)?),
+        };
+        parameters
+            .set(name, value)
+            .map_err(|e| MonolithicError::Setup(e.to_string()))?;
     }
-    let line = resolve_line(&line_name)
+    if parameters.time_step != scenario.simulation.step_s {
+        return Err(MonolithicError::Setup(format!(
+            "catenary time_step = {} s differs from the scenario step {} s: the monolithic run \
+             steps catenary and pantograph together once per step",
+            parameters.time_step, scenario.simulation.step_s
+        )));
+    }
+    let line_name = &parameters.line;
+    let line = resolve_line(line_name)
         .map_err(|e| MonolithicError::Setup(format!("line '{line_name}': {e}")))?;
     if let Some((first, last)) =
         crate::scenario::track::line_extent(line.supports.iter().map(|s| s.x))
@@ -133,18 +141,7 @@ pub fn run(
             static_force: model.static_contact_force(),
         })
         .collect();
-    let sim_settings = &scenario.simulation;
-    let mut config = SimulationConfig::new(line, scenario.speed_m_s(), placements);
-    config.dynamics.dt = sim_settings.step_s;
-    if let Some(k) = contact_stiffness {
-        config.contact_stiffness = k;
-    }
-    if let Some(alpha) = rayleigh.0 {
-        config.dynamics.rayleigh.alpha = alpha;
-    }
-    if let Some(beta) = rayleigh.1 {
-        config.dynamics.rayleigh.beta = beta;
-    }
+    let config = parameters.config(line, placements);
     let mut sim =
         CatenarySimulation::try_new(&config).map_err(|e| MonolithicError::Setup(e.to_string()))?;
     let support_x: Vec<f64> = sim.support_positions().to_vec();
@@ -175,6 +172,7 @@ pub fn run(
         names.push(format!("support[{}].uplift_m", j + 1));
     }
     let mut series = TimeSeries::with_columns(names);
+    let sim_settings = &scenario.simulation;
     let start = sim_settings.start_time_s;
     let record = |sim: &mut CatenarySimulation,
                   pantographs: &[LumpedPantograph],

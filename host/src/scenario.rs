@@ -145,8 +145,9 @@ pub struct Simulation {
     pub iteration: Iteration,
 }
 
+/// The communication step defaults to the catenary's internal time step.
 fn default_step() -> f64 {
-    5e-4
+    catenary::parameters::TIME_STEP.default
 }
 
 /// A parameter value (number, integer, boolean or string such as the catenary `line`).

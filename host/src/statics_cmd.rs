@@ -2,7 +2,7 @@
 //! elasticity table of a central span beside seed Table 1, SVG plots, optional JSON.
 
 use anyhow::Context;
-use catenary::analysis::{EN50318_REFERENCE, StaticAnalysis, StaticTable};
+use catenary::analysis::{StaticAnalysis, StaticTable, en50318_reference};
 use catenary::line::resolve_line;
 use catenary::mesh::WireKind;
 use plotters::prelude::*;
@@ -41,7 +41,7 @@ pub fn run(args: &StaticsArgs) -> anyhow::Result<()> {
         "span {span} does not exist (the line has {} spans)",
         line.spans.len()
     );
-    let table = analysis.table(span, &EN50318_REFERENCE)?;
+    let table = analysis.table(span, en50318_reference())?;
     let x0 = line.supports[span].x;
     let x1 = line.supports[span + 1].x;
     let along = analysis.elasticity_along(x0, x1, 221)?;
@@ -165,7 +165,11 @@ fn plot_elasticity(along: &[(f64, f64)], table: &StaticTable, path: &Path) -> an
     let refs: Vec<(f64, f64)> = table
         .rows
         .iter()
-        .filter_map(|r| r.reference.map(|rf| (r.point.x, rf.elasticity * 1e3)))
+        .filter_map(|r| {
+            r.reference
+                .as_ref()
+                .map(|rf| (r.point.x, rf.elasticity * 1e3))
+        })
         .collect();
     let (x0, x1) = range(mm.iter().map(|v| v.0));
     let (_, e1) = range(mm.iter().map(|v| v.1).chain(refs.iter().map(|v| v.1)));
@@ -212,13 +216,13 @@ mod tests {
         assert!(dir.join("elasticity.svg").is_file());
         let analysis = StaticAnalysis::run(&resolve_line(line).unwrap()).unwrap();
         let table = analysis
-            .table(analysis.central_span, &EN50318_REFERENCE)
+            .table(analysis.central_span, en50318_reference())
             .unwrap();
         let doc = json(&table);
         let points = doc["points"].as_array().unwrap();
         assert_eq!(points.len(), 10);
         assert_eq!(points[0]["name"], "support");
-        for (p, r) in points.iter().zip(EN50318_REFERENCE) {
+        for (p, r) in points.iter().zip(en50318_reference()) {
             let e = p["elasticity_mm_per_N"].as_f64().unwrap();
             assert!((e / (r.elasticity * 1e3) - 1.0).abs() < 0.05, "{p}");
             assert!(

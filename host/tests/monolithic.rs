@@ -1,7 +1,7 @@
 //! The monolithic reference run (catenary + lumped pantograph in-process, no FMI).
 
 use contactline::fmi::Value;
-use contactline::monolithic::{self, MonolithicError};
+use contactline::monolithic;
 use contactline::scenario::Scenario;
 
 fn short_default(steps: usize) -> Scenario {
@@ -35,14 +35,33 @@ fn starts_in_static_equilibrium_and_records_every_step() {
 
 #[test]
 fn parameters_without_an_in_process_equivalent_are_rejected() {
+    // The catenary accepts the Catenary FMU's names (catenary::parameters), with its checks.
+    let mut s = short_default(1);
+    s.catenary
+        .parameters
+        .insert("wire_colour".into(), Value::Real(1.0));
+    let err = monolithic::run(&s, &mut |_: usize, _: usize, _: f64| {}).unwrap_err();
+    assert!(
+        err.to_string()
+            .contains("unknown catenary parameter 'wire_colour'"),
+        "{err}"
+    );
+    let mut s = short_default(1);
+    s.catenary
+        .parameters
+        .insert("contact_stiffness".into(), Value::Real(-5.0));
+    let err = monolithic::run(&s, &mut |_: usize, _: usize, _: f64| {}).unwrap_err();
+    assert!(
+        err.to_string().contains("'contact_stiffness' = -5"),
+        "{err}"
+    );
     let mut s = short_default(1);
     s.catenary
         .parameters
         .insert("time_step".into(), Value::Real(1e-4));
     let err = monolithic::run(&s, &mut |_: usize, _: usize, _: f64| {}).unwrap_err();
-    assert!(matches!(err, MonolithicError::Parameter { .. }));
     assert!(
-        err.to_string().contains("catenary parameter 'time_step'"),
+        err.to_string().contains("time_step = 0.0001 s differs"),
         "{err}"
     );
     let mut s = short_default(1);

@@ -21,20 +21,20 @@ pub struct FmuSpec {
 pub const FMUS: &[FmuSpec] = &[
     FmuSpec {
         model_identifier: "PantographLumped",
-        crate_name: "pantograph-lumped",
+        crate_name: "pantograph-lumped-fmu",
         resources: None,
-        documentation: "fmu/pantograph-lumped/documentation",
+        documentation: "fmu/pantograph-lumped-fmu/documentation",
     },
     FmuSpec {
         model_identifier: "PantographMultibody",
-        crate_name: "pantograph-multibody",
+        crate_name: "pantograph-multibody-fmu",
         resources: None,
-        documentation: "fmu/pantograph-multibody/documentation",
+        documentation: "fmu/pantograph-multibody-fmu/documentation",
     },
     FmuSpec {
         model_identifier: "Catenary",
         crate_name: "catenary-fmu",
         resources: None,
-        documentation: "fmu/catenary/documentation",
+        documentation: "fmu/catenary-fmu/documentation",
     },
 ];

@@ -21,8 +21,8 @@ use fmi_export::{
 };
 use serde::{Deserialize, Serialize};
 
-use catenary::dynamics::Rayleigh;
 use catenary::line::resolve_line;
+use catenary::parameters::{self, CatenaryParameters};
 use catenary::simulation::{
     CatenarySimulation, HeadInput, PantographPlacement, SimulationConfig, SimulationError,
     SimulationState,
@@ -79,11 +79,12 @@ macro_rules! pantograph_variables {
     ($($i:literal => $b:expr),*) => {
         [$(
             Variable::float64($b + vr::OFFSET, concat!("pantograph[", $i, "].offset"),
-                "absolute track x of this pantograph's contact point at the start time, on the contact wire; pantograph[1] leads, so each next pantograph has a smaller x (200 m spacing: 200, 0)")
-                .parameter().start_f64(0.0).unit("m"),
+                parameters::OFFSET.description)
+                .parameter().start_f64(parameters::OFFSET.default).unit(parameters::OFFSET.unit),
             Variable::float64($b + vr::STATIC_FORCE, concat!("pantograph[", $i, "].static_force"),
-                "static contact force: the catenary starts in equilibrium under it (match the pantograph)")
-                .parameter().start_f64(169.0).unit("N").min(0.0),
+                parameters::STATIC_FORCE.description)
+                .parameter().start_f64(parameters::STATIC_FORCE.default).unit(parameters::STATIC_FORCE.unit)
+                .min(parameters::STATIC_FORCE.min),
             Variable::float64($b + vr::HEAD_POSITION, concat!("pantograph[", $i, "].head_position"),
                 "collector head displacement from its initial static position, up positive")
                 .input().start_f64(0.0).unit("m"),
@@ -118,14 +119,14 @@ macro_rules! support_variables {
 const GLOBAL_VARIABLES: [Variable; 10] = [
     Variable::float64(
         vr::SPEED,
-        "speed",
-        "train speed, below the contact-wire wave speed",
+        parameters::SPEED.name,
+        parameters::SPEED.description,
     )
     .parameter()
-    .start_f64(320.0 / 3.6)
-    .unit("m/s")
+    .start_f64(parameters::SPEED.default)
+    .unit(parameters::SPEED.unit)
     .display_unit("km/h")
-    .min(0.0),
+    .min(parameters::SPEED.min),
     Variable::int32(
         vr::PANTOGRAPH_COUNT,
         "pantograph_count",
@@ -137,65 +138,65 @@ const GLOBAL_VARIABLES: [Variable; 10] = [
     .max(MAX_PANTOGRAPHS as f64),
     Variable::float64(
         vr::CONTACT_STIFFNESS,
-        "contact_stiffness",
-        "penalty contact stiffness (50 kN/m recalled for the benchmark; the seed uses 200 kN/m)",
+        parameters::CONTACT_STIFFNESS.name,
+        parameters::CONTACT_STIFFNESS.description,
     )
     .parameter()
-    .start_f64(50e3)
-    .unit("N/m")
-    .min(1.0),
+    .start_f64(parameters::CONTACT_STIFFNESS.default)
+    .unit(parameters::CONTACT_STIFFNESS.unit)
+    .min(parameters::CONTACT_STIFFNESS.min),
     Variable::string(
         vr::LINE,
         "line",
         "line: a built-in name (en50318, single-wire) or a path to a line TOML file",
     )
     .parameter()
-    .start_str("en50318"),
+    .start_str(parameters::DEFAULT_LINE),
     Variable::float64(
         vr::CONTACT_WIRE_TENSION,
-        "contact_wire_tension",
-        "contact-wire tension override, 0 = the line file's value",
+        parameters::CONTACT_WIRE_TENSION.name,
+        parameters::CONTACT_WIRE_TENSION.description,
     )
     .parameter()
-    .start_f64(0.0)
-    .unit("N")
-    .min(0.0),
+    .start_f64(parameters::CONTACT_WIRE_TENSION.default)
+    .unit(parameters::CONTACT_WIRE_TENSION.unit)
+    .min(parameters::CONTACT_WIRE_TENSION.min),
     Variable::float64(
         vr::MESSENGER_WIRE_TENSION,
-        "messenger_wire_tension",
-        "messenger-wire tension override, 0 = the line file's value",
+        parameters::MESSENGER_WIRE_TENSION.name,
+        parameters::MESSENGER_WIRE_TENSION.description,
     )
     .parameter()
-    .start_f64(0.0)
-    .unit("N")
-    .min(0.0),
+    .start_f64(parameters::MESSENGER_WIRE_TENSION.default)
+    .unit(parameters::MESSENGER_WIRE_TENSION.unit)
+    .min(parameters::MESSENGER_WIRE_TENSION.min),
     Variable::float64(
         vr::RAYLEIGH_ALPHA,
-        "rayleigh_alpha",
-        "mass-proportional Rayleigh damping (0.0125 1/s: benchmark value as recalled, unverified)",
+        parameters::RAYLEIGH_ALPHA.name,
+        parameters::RAYLEIGH_ALPHA.description,
     )
     .parameter()
-    .start_f64(0.0125)
-    .unit("1/s")
-    .min(0.0),
+    .start_f64(parameters::RAYLEIGH_ALPHA.default)
+    .unit(parameters::RAYLEIGH_ALPHA.unit)
+    .min(parameters::RAYLEIGH_ALPHA.min),
     Variable::float64(
         vr::RAYLEIGH_BETA,
-        "rayleigh_beta",
-        "stiffness-proportional Rayleigh damping (1e-4 s: benchmark value as recalled, unverified)",
+        parameters::RAYLEIGH_BETA.name,
+        parameters::RAYLEIGH_BETA.description,
     )
     .parameter()
-    .start_f64(1e-4)
-    .unit("s")
-    .min(0.0),
+    .start_f64(parameters::RAYLEIGH_BETA.default)
+    .unit(parameters::RAYLEIGH_BETA.unit)
+    .min(parameters::RAYLEIGH_BETA.min),
     Variable::float64(
         vr::TIME_STEP,
-        "time_step",
-        "internal time step; the communication step must be a whole multiple of it",
+        parameters::TIME_STEP.name,
+        parameters::TIME_STEP.description,
     )
     .parameter()
-    .start_f64(5e-4)
-    .unit("s")
-    .min(1e-6),
+    .start_f64(parameters::TIME_STEP.default)
+    .unit(parameters::TIME_STEP.unit)
+    .min(parameters::TIME_STEP.min),
     Variable::int32(
         vr::SUPPORT_COUNT,
         "support_count",
@@ -257,15 +258,9 @@ const UNITS: &[Unit] = &[
 /// Parameters and inputs: everything settable.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CatenarySettings {
-    speed: f64,
+    /// The catenary-wide parameters (`catenary::parameters`: defaults, units, ranges).
+    parameters: CatenaryParameters,
     pantograph_count: i32,
-    contact_stiffness: f64,
-    line: String,
-    contact_wire_tension: f64,
-    messenger_wire_tension: f64,
-    rayleigh_alpha: f64,
-    rayleigh_beta: f64,
-    time_step: f64,
     offsets: [f64; MAX_PANTOGRAPHS],
     static_forces: [f64; MAX_PANTOGRAPHS],
     heads: [(f64, f64); MAX_PANTOGRAPHS],
@@ -274,17 +269,10 @@ pub struct CatenarySettings {
 impl Default for CatenarySettings {
     fn default() -> Self {
         Self {
-            speed: 320.0 / 3.6,
+            parameters: CatenaryParameters::default(),
             pantograph_count: 1,
-            contact_stiffness: 50e3,
-            line: "en50318".into(),
-            contact_wire_tension: 0.0,
-            messenger_wire_tension: 0.0,
-            rayleigh_alpha: 0.0125,
-            rayleigh_beta: 1e-4,
-            time_step: 5e-4,
-            offsets: [0.0; MAX_PANTOGRAPHS],
-            static_forces: [169.0; MAX_PANTOGRAPHS],
+            offsets: [parameters::OFFSET.default; MAX_PANTOGRAPHS],
+            static_forces: [parameters::STATIC_FORCE.default; MAX_PANTOGRAPHS],
             heads: [(0.0, 0.0); MAX_PANTOGRAPHS],
         }
     }
@@ -327,7 +315,8 @@ fn setup_error(error: SimulationError) -> ModelError {
 
 impl CatenarySettings {
     fn config(&self) -> Result<SimulationConfig, ModelError> {
-        let line = resolve_line(&self.line).map_err(|e| invalid("line", e.to_string()))?;
+        let line =
+            resolve_line(&self.parameters.line).map_err(|e| invalid("line", e.to_string()))?;
         let count = self.pantograph_count;
         if !(1..=MAX_PANTOGRAPHS as i32).contains(&count) {
             return Err(invalid(
@@ -355,20 +344,7 @@ impl CatenarySettings {
                 static_force: self.static_forces[i],
             })
             .collect();
-        let mut config = SimulationConfig::new(line, self.speed, placements);
-        if self.contact_wire_tension > 0.0 {
-            config.set_contact_wire_tension(self.contact_wire_tension);
-        }
-        if self.messenger_wire_tension > 0.0 {
-            config.set_messenger_wire_tension(self.messenger_wire_tension);
-        }
-        config.contact_stiffness = self.contact_stiffness;
-        config.dynamics.dt = self.time_step;
-        config.dynamics.rayleigh = Rayleigh {
-            alpha: self.rayleigh_alpha,
-            beta: self.rayleigh_beta,
-        };
-        Ok(config)
+        Ok(self.parameters.config(line, placements))
     }
 }
 
@@ -416,7 +392,7 @@ impl Model for CatenaryFmu {
     const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment {
         start_time: 0.0,
         stop_time: 0.1,
-        step_size: 5e-4,
+        step_size: parameters::TIME_STEP.default,
     };
     type State = CatenaryFmuState;
 
@@ -451,13 +427,13 @@ impl Model for CatenaryFmu {
             return Ok(self.support_output(k / 2, k % 2 == 1));
         }
         Ok(match vr {
-            vr::SPEED => s.speed,
-            vr::CONTACT_STIFFNESS => s.contact_stiffness,
-            vr::CONTACT_WIRE_TENSION => s.contact_wire_tension,
-            vr::MESSENGER_WIRE_TENSION => s.messenger_wire_tension,
-            vr::RAYLEIGH_ALPHA => s.rayleigh_alpha,
-            vr::RAYLEIGH_BETA => s.rayleigh_beta,
-            vr::TIME_STEP => s.time_step,
+            vr::SPEED => s.parameters.speed,
+            vr::CONTACT_STIFFNESS => s.parameters.contact_stiffness,
+            vr::CONTACT_WIRE_TENSION => s.parameters.contact_wire_tension,
+            vr::MESSENGER_WIRE_TENSION => s.parameters.messenger_wire_tension,
+            vr::RAYLEIGH_ALPHA => s.parameters.rayleigh_alpha,
+            vr::RAYLEIGH_BETA => s.parameters.rayleigh_beta,
+            vr::TIME_STEP => s.parameters.time_step,
             _ => return Err(ModelError::UnknownValueReference(vr)),
         })
     }
@@ -475,13 +451,13 @@ impl Model for CatenaryFmu {
             return Ok(());
         }
         let slot = match vr {
-            vr::SPEED => &mut s.speed,
-            vr::CONTACT_STIFFNESS => &mut s.contact_stiffness,
-            vr::CONTACT_WIRE_TENSION => &mut s.contact_wire_tension,
-            vr::MESSENGER_WIRE_TENSION => &mut s.messenger_wire_tension,
-            vr::RAYLEIGH_ALPHA => &mut s.rayleigh_alpha,
-            vr::RAYLEIGH_BETA => &mut s.rayleigh_beta,
-            vr::TIME_STEP => &mut s.time_step,
+            vr::SPEED => &mut s.parameters.speed,
+            vr::CONTACT_STIFFNESS => &mut s.parameters.contact_stiffness,
+            vr::CONTACT_WIRE_TENSION => &mut s.parameters.contact_wire_tension,
+            vr::MESSENGER_WIRE_TENSION => &mut s.parameters.messenger_wire_tension,
+            vr::RAYLEIGH_ALPHA => &mut s.parameters.rayleigh_alpha,
+            vr::RAYLEIGH_BETA => &mut s.parameters.rayleigh_beta,
+            vr::TIME_STEP => &mut s.parameters.time_step,
             _ => return Err(ModelError::UnknownValueReference(vr)),
         };
         *slot = value;
@@ -511,7 +487,7 @@ impl Model for CatenaryFmu {
 
     fn get_string(&self, vr: ValueReference) -> Result<String, ModelError> {
         match vr {
-            vr::LINE => Ok(self.settings.line.clone()),
+            vr::LINE => Ok(self.settings.parameters.line.clone()),
             _ => Err(ModelError::UnknownValueReference(vr)),
         }
     }
@@ -519,7 +495,7 @@ impl Model for CatenaryFmu {
     fn set_string(&mut self, vr: ValueReference, value: &str) -> Result<(), ModelError> {
         match vr {
             vr::LINE => {
-                self.settings.line = value.to_string();
+                self.settings.parameters.line = value.to_string();
                 Ok(())
             }
             _ => Err(ModelError::UnknownValueReference(vr)),

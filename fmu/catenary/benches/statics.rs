@@ -3,7 +3,7 @@
 //!
 //! Run: `cargo bench -p catenary --bench statics` (optionally `-- LINE.toml`).
 
-use catenary::analysis::{EN50318_REFERENCE, StaticAnalysis};
+use catenary::analysis::{StaticAnalysis, en50318_reference};
 use catenary::line::resolve_line;
 use std::time::Instant;
 
@@ -25,7 +25,7 @@ fn main() {
         dofs = analysis.assembly.dof_count();
         let t = Instant::now();
         let table = analysis
-            .table(analysis.central_span, &EN50318_REFERENCE)
+            .table(analysis.central_span, en50318_reference())
             .expect("table");
         table_best = table_best.min(t.elapsed().as_secs_f64());
         assert_eq!(table.rows.len(), 10);

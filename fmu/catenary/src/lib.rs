@@ -1,11 +1,12 @@
 //! Nonlinear ANCF finite-element catenary.
 //!
-//! Modules form a ladder, each using only those above it:
-//! [`line`] (line files) → [`mesh`] (nodes, unknowns) → [`element`] (kernels) →
-//! [`assembly`] (global residual, tangent, mass) → [`linalg`] (sparse solves,
-//! eigenvalues) → [`statics`] / [`formfind`] / [`dynamics`] → [`analysis`] (static
-//! analysis of a line: pre-sag, elasticity, dropper forces) and the coupling layers
-//! ([`contact`], [`coupling`], [`simulation`]).
+//! Modules form a ladder, each using only those above it (tests apart):
+//! [`parameters`] (every user-settable parameter with unit, range and default) ·
+//! [`line`] (line files) · [`element`] (kernels) · [`linalg`] (sparse and banded solves,
+//! eigenvalues) → [`mesh`] (nodes, unknowns) → [`assembly`] (global residual, tangent, mass)
+//! → [`statics`] / [`formfind`] → [`analysis`] (static analysis of a line: pre-sag,
+//! elasticity, dropper forces) → [`dynamics`] → [`coupling`] (the monolithic pantograph
+//! trait) → [`contact`] → [`simulation`].
 #![warn(missing_docs)]
 
 pub mod analysis;
@@ -18,5 +19,6 @@ pub mod formfind;
 pub mod linalg;
 pub mod line;
 pub mod mesh;
+pub mod parameters;
 pub mod simulation;
 pub mod statics;

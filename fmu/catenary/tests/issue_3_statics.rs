@@ -1,8 +1,8 @@
 //! Issue 3: catenary statics validated against the oracle wire and the EN 50318 reference
-//! catenary (seed Table 1). Reference numbers and their sources: `catenary::analysis`
-//! (seed Table 1) and `shared/reference` / `research/peers.md` §1.3 (oracle wire, Exudyn).
+//! catenary (seed Table 1). Reference numbers, tolerances and their sources:
+//! tests/reference/{seed,oracles,tolerances}.toml.
 
-use catenary::analysis::{EN50318_REFERENCE, StaticAnalysis};
+use catenary::analysis::{StaticAnalysis, en50318_reference};
 use catenary::assembly::Assembly;
 use catenary::linalg::generalized_eigen;
 use catenary::line::builtin_line;
@@ -12,12 +12,16 @@ use catenary::mesh::mesh_line;
 fn oracle_wire_sag() {
     let analysis = StaticAnalysis::run(&builtin_line("single-wire").unwrap()).unwrap();
     let sag = -analysis.contact_wire_height(30.0).unwrap();
-    eprintln!("oracle sag {sag:.5} m (Exudyn 0.28556 m)");
-    assert!((sag / 0.28556 - 1.0).abs() < 0.005, "sag {sag}");
+    let oracle = &contactline_reference::oracles().oracle_wire.static_sag;
+    eprintln!("oracle sag {sag:.5} m (Exudyn {} m)", oracle.value);
+    assert!(
+        (sag / oracle.value - 1.0).abs() < oracle.tolerance,
+        "sag {sag}"
+    );
 }
 
 /// First five vertical eigenfrequencies of the pinned prestressed wire, no gravity:
-/// Exudyn ANCF and the tensioned-beam formula agree on 1.0143 … 5.0732 Hz.
+/// Exudyn ANCF and the tensioned-beam formula (tests/reference/oracles.toml).
 #[test]
 fn oracle_wire_vertical_eigenfrequencies() {
     let line = builtin_line("single-wire").unwrap();
@@ -51,10 +55,13 @@ fn oracle_wire_vertical_eigenfrequencies() {
         .iter()
         .map(|w2| w2.sqrt() / (2.0 * std::f64::consts::PI))
         .collect();
-    let reference = [1.0143, 2.0287, 3.0433, 4.0581, 5.0732];
+    let oracle = &contactline_reference::oracles()
+        .oracle_wire
+        .vertical_eigenfrequencies;
+    let reference = &oracle.values;
     eprintln!("vertical eigenfrequencies {vertical:?} Hz (Exudyn {reference:?})");
     for (f, r) in vertical.iter().zip(reference) {
-        assert!((f / r - 1.0).abs() < 0.005, "{f} Hz vs {r} Hz");
+        assert!((f / r - 1.0).abs() < oracle.tolerance, "{f} Hz vs {r} Hz");
     }
 }
 
@@ -62,23 +69,24 @@ fn oracle_wire_vertical_eigenfrequencies() {
 fn en50318_pre_sag_elasticity_and_dropper_forces() {
     let line = builtin_line("en50318").unwrap();
     let analysis = StaticAnalysis::run(&line).unwrap();
-    // Pre-sag at every dropper of every span within 1 mm of design.
+    let tolerance = &contactline_reference::tolerances().table_1;
+    // Pre-sag at every dropper of every span within tolerance (1 mm) of design.
     let mesh = &analysis.assembly.mesh;
     let mut worst_sag: f64 = 0.0;
     for p in &mesh.contact_points {
         let z = analysis.q[mesh.nodes[p.node.0].position[2].0];
         worst_sag = worst_sag.max(((p.support_height - z) - p.pre_sag).abs());
     }
-    assert!(worst_sag < 1e-3, "pre-sag error {worst_sag} m");
+    assert!(worst_sag < tolerance.pre_sag, "pre-sag error {worst_sag} m");
     // All droppers tensile at rest.
     let forces = analysis.dropper_forces();
     let min = forces.iter().cloned().fold(f64::INFINITY, f64::min);
     assert!(min > 0.0, "a dropper is slack at rest: {min} N");
-    // Elasticity of the central span within 5 % of seed Table 1.
+    // Elasticity of the central span within tolerance (5 %) of seed Table 1.
     let points = analysis.span_points(analysis.central_span).unwrap();
     assert_eq!(points.len(), 10);
     let mut worst: f64 = 0.0;
-    for (p, r) in points.iter().zip(EN50318_REFERENCE) {
+    for (p, r) in points.iter().zip(en50318_reference()) {
         assert_eq!(p.name, r.name);
         let err = p.elasticity / r.elasticity - 1.0;
         eprintln!(
@@ -91,7 +99,11 @@ fn en50318_pre_sag_elasticity_and_dropper_forces() {
             r.elasticity * 1e3,
             err * 100.0
         );
-        assert!((p.pre_sag - r.pre_sag).abs() < 1e-3, "{}", p.name);
+        assert!(
+            (p.pre_sag - r.pre_sag).abs() < tolerance.pre_sag,
+            "{}",
+            p.name
+        );
         worst = worst.max(err.abs());
     }
     eprintln!(
@@ -99,7 +111,11 @@ fn en50318_pre_sag_elasticity_and_dropper_forces() {
         worst * 100.0,
         forces.iter().cloned().fold(0.0, f64::max)
     );
-    assert!(worst < 0.05, "elasticity error {:.2} %", worst * 100.0);
+    assert!(
+        worst < tolerance.elasticity,
+        "elasticity error {:.2} %",
+        worst * 100.0
+    );
 }
 
 /// The tangent elasticity is the small-force limit of a nonlinear static solve.
@@ -157,12 +173,13 @@ fn two_sections_with_overlap() {
     }
     assert!(analysis.dropper_forces().iter().all(|&f| f > 0.0));
     // Span 5 runs on section 2 (section 1 rises towards its anchor).
-    let table = analysis.table(5, &EN50318_REFERENCE).unwrap();
+    let table = analysis.table(5, en50318_reference()).unwrap();
     assert_eq!(table.rows.len(), 10);
     let running = mesh.contact_wire_at(302.5, &analysis.q).unwrap();
     assert_eq!(mesh.wires[mesh.beams[running.element.0].wire].section, 1);
     assert!(
-        table.worst_elasticity_error().unwrap() < 0.05,
+        table.worst_elasticity_error().unwrap()
+            < contactline_reference::tolerances().table_1.elasticity,
         "{}",
         table.render()
     );
@@ -197,10 +214,12 @@ element_length = 0.5
     let forces = analysis.dropper_forces();
     assert!(forces.iter().all(|&f| f > 0.0), "{forces:?}");
     let table = analysis
-        .table(analysis.central_span, &EN50318_REFERENCE)
+        .table(analysis.central_span, en50318_reference())
         .unwrap();
     let plain = StaticAnalysis::run(&builtin_line("en50318").unwrap()).unwrap();
-    let plain_table = plain.table(plain.central_span, &EN50318_REFERENCE).unwrap();
+    let plain_table = plain
+        .table(plain.central_span, en50318_reference())
+        .unwrap();
     eprintln!("stitched:\n{}", table.render());
     assert!(table.rows[0].point.elasticity > 1.1 * plain_table.rows[0].point.elasticity);
 }

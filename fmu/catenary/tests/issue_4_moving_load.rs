@@ -51,19 +51,6 @@ fn allocations() -> usize {
     ALLOCATIONS.with(|c| c.get())
 }
 
-/// (x of the load (m), displacement under the load (mm), at midspan (mm)), Exudyn ANCF.
-const REFERENCE: [(f64, f64, f64); 9] = [
-    (6.0, 20.59, 0.00),
-    (12.0, 41.91, 0.01),
-    (18.0, 63.20, -0.22),
-    (24.0, 84.45, 39.30),
-    (30.0, 105.67, 105.67),
-    (36.0, 126.85, 106.32),
-    (42.0, 148.05, 106.24),
-    (48.0, 170.40, 106.13),
-    (54.0, 89.26, 105.86),
-];
-
 #[test]
 fn moving_load_on_the_oracle_wire_matches_the_reference_within_2_percent() {
     let line = builtin_line("single-wire").unwrap();
@@ -73,11 +60,13 @@ fn moving_load_on_the_oracle_wire_matches_the_reference_within_2_percent() {
         gravity_factor: 0.0,
     };
     let mut system = StructureSystem::try_new(&assembly, no_gravity, &configuration).unwrap();
-    let speed = 300.0 / 3.6;
+    // Records, load and tolerance: tests/reference/oracles.toml (Exudyn ANCF).
+    let oracle = &contactline_reference::oracles().oracle_wire.moving_load;
+    let speed = oracle.speed_kmh / 3.6;
     system.set_moving_loads(&[MovingLoad {
         x0: 0.0,
         speed,
-        force: Vector3::new(0.0, 0.0, 120.0),
+        force: Vector3::new(0.0, 0.0, oracle.force),
     }]);
     let params = DynamicsParams::default(); // Newmark average acceleration, 0.5 ms
     let mut state = DynamicState::at_rest(0.0, system.unknowns_of(&configuration));
@@ -89,7 +78,7 @@ fn moving_load_on_the_oracle_wire_matches_the_reference_within_2_percent() {
     let mut allocating_steps = 0;
     let mut iterations = 0;
     let mut factorizations = 0;
-    for (k, &(x_ref, under_ref, mid_ref)) in REFERENCE.iter().enumerate() {
+    for (k, &[x_ref, under_ref, mid_ref]) in oracle.records.iter().enumerate() {
         for _ in 0..steps_per_record {
             let before = allocations();
             let report = stepper.step(&mut system, &mut state).unwrap();
@@ -104,9 +93,10 @@ fn moving_load_on_the_oracle_wire_matches_the_reference_within_2_percent() {
         let under = (line_height(&mut system, &state, x) - z0) * 1e3;
         let mid = (line_height(&mut system, &state, 30.0) - z0) * 1e3;
         // 2 % of the reference, at least 2 % of 10 mm where the reference is near zero.
-        let tolerance = |r: f64| 0.02 * r.abs().max(10.0);
-        let e_under = (under - under_ref) / under_ref.abs().max(10.0);
-        let e_mid = (mid - mid_ref) / mid_ref.abs().max(10.0);
+        let floor = oracle.floor_mm;
+        let tolerance = |r: f64| oracle.tolerance * r.abs().max(floor);
+        let e_under = (under - under_ref) / under_ref.abs().max(floor);
+        let e_mid = (mid - mid_ref) / mid_ref.abs().max(floor);
         eprintln!(
             "x {x:5.1} m  under load {under:7.2} mm (ref {under_ref:7.2}, {:+.2} %)  midspan {mid:7.2} mm (ref {mid_ref:7.2}, {:+.2} %)",
             100.0 * e_under,
@@ -122,7 +112,7 @@ fn moving_load_on_the_oracle_wire_matches_the_reference_within_2_percent() {
         );
         worst = worst.max(e_under.abs()).max(e_mid.abs());
     }
-    let steps = REFERENCE.len() * steps_per_record;
+    let steps = oracle.records.len() * steps_per_record;
     eprintln!(
         "worst relative error {:.2} %, {steps} steps, {iterations} Newton iterations, {factorizations} factorisations, {allocating_steps} allocating steps",
         100.0 * worst

@@ -74,7 +74,7 @@ macro_rules! __fmi3_no_type {
 
 /// Export `$model` (a [`Model`](crate::Model)) as an FMI 2.0 + FMI 3.0 co-simulation library.
 ///
-/// Put it once, at the end of the FMU crate's `src/fmu.rs`, in a crate with
+/// Put it once, at the end of the FMU adapter crate's `src/lib.rs`, in a crate with
 /// `crate-type = ["rlib", "cdylib"]`. It emits all 34 `fmi2*` functions (common + co-simulation)
 /// and all 75 `fmi3*` functions, plus `fmi_export_model_description`, which writes the XML the
 /// binary expects (the packaging and the XML-vs-table test use it).

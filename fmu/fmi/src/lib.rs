@@ -1,7 +1,7 @@
 //! Generic FMI 2.0 + FMI 3.0 co-simulation export layer.
 //!
 //! A physics crate implements [`Model`] (a variable table plus get/set, initialise, step and
-//! state snapshot) in its `src/fmu.rs` and ends that file with `fmi_export::export_fmu!(MyModel);`.
+//! state snapshot) in its `src/lib.rs` and ends that file with `fmi_export::export_fmu!(MyModel);`.
 //! The macro emits, into the crate's cdylib, all 34 `fmi2*` functions (common + co-simulation) and
 //! all 75 `fmi3*` functions over one generic [`Instance`], so the same library is packaged as an
 //! FMI 2.0 and an FMI 3.0 FMU.
@@ -20,7 +20,7 @@
 //! No global state: every instance owns its model, logger and buffers.
 //!
 //! # Writing a new FMU
-//! 1. `fmu/<crate>/src/fmu.rs`: a type implementing [`Model`] (see its example), ending with
+//! 1. `fmu/<crate>-fmu/src/lib.rs`: a type implementing [`Model`] (see its example), ending with
 //!    `fmi_export::export_fmu!(MyFmu);`; the crate has `crate-type = ["rlib", "cdylib"]`.
 //! 2. One line in `xtask/src/fmus.rs`; `cargo xtask xml` writes
 //!    `modelDescription/<Model>/FMI2.xml` and `FMI3.xml` from the binary; commit them.

@@ -66,7 +66,7 @@ pub enum ModelError {
 
 /// A co-simulation model the glue can export through FMI 2.0 and FMI 3.0.
 ///
-/// Implement it in the FMU crate's `src/fmu.rs` and end that file with
+/// Implement it in the FMU adapter crate's `src/lib.rs` and end that file with
 /// [`export_fmu!`](crate::export_fmu). The glue owns the FMI state machine, time, logging and
 /// all C-pointer handling; the model only sees checked Rust values.
 ///

@@ -6,13 +6,12 @@
 //! [`jet`] (exact α-derivatives) → [`parameters`] → [`kinematics`] (closed-form loop closure)
 //! → [`equations`] (Lagrange equations) → [`statics`] (working angle, $M_0$) →
 //! [`linearisation`] (modes, equivalent lumped parameters) → [`integrator`] (RK4) →
-//! [`model`] (time stepping) → [`fmu`] (the FMI adapter, the only user of `fmi-export`). The derivation is in
-//! `docs/pantograph-multibody.md`.
+//! [`model`] (time stepping). The FMI adapter is the crate `pantograph-multibody-fmu`
+//! (fmu/pantograph-multibody-fmu). The derivation is in `docs/pantograph-multibody.md`.
 
 #![warn(missing_docs)]
 
 pub mod equations;
-pub mod fmu;
 pub mod integrator;
 pub mod jet;
 pub mod kinematics;

@@ -45,15 +45,17 @@ pub struct RunOptions {
 
 impl Default for RunOptions {
     fn default() -> Self {
+        let catenary = catenary::parameters::CatenaryParameters::default();
+        let pantograph = pantograph_lumped::PantographParameters::default();
         Self {
-            speed_kmh: 320.0,
-            contact_stiffness: 50e3,
-            dampings: [100.0, 0.0, 0.0],
-            alpha: 0.0125,
-            beta: 1e-4,
-            static_force: 169.0,
+            speed_kmh: 320.0, // the EN 50318 reference case, not a default
+            contact_stiffness: catenary.contact_stiffness,
+            dampings: pantograph.dampings,
+            alpha: catenary.rayleigh_alpha,
+            beta: catenary.rayleigh_beta,
+            static_force: pantograph.static_force,
             filter: FilterKind::Butterworth,
-            line: "en50318".into(),
+            line: catenary.line,
             steady_arm_length: None,
             contact_element: None,
             messenger_element: None,

@@ -14,7 +14,7 @@ use serde::Deserialize;
 use crate::options::SuiteOptions;
 use crate::report::{self, FmuResult, SuiteResults};
 use crate::run::{RunResult, Stats};
-use crate::table::{TARGET_MEAN, error};
+use crate::table::{error, target_mean};
 
 /// Baseline static uplift F0 (N), the default of a run.
 pub const BASELINE_F0: f64 = 169.0;
@@ -352,7 +352,7 @@ fn follow_up(key: &str, results: &SuiteResults) -> Option<Job> {
     let &(f0, fm) = points.last()?;
     let step = points.len(); // the next calibration step's number
     if key == "baseline"
-        || (error(fm, TARGET_MEAN).abs() > CALIBRATION_TOLERANCE && step <= CALIBRATION_STEPS)
+        || (error(fm, target_mean()).abs() > CALIBRATION_TOLERANCE && step <= CALIBRATION_STEPS)
     {
         let slope = if points.len() >= 2 {
             let (f0_prev, fm_prev) = points[points.len() - 2];
@@ -360,7 +360,7 @@ fn follow_up(key: &str, results: &SuiteResults) -> Option<Job> {
         } else {
             1.0
         };
-        let next = f0 + (TARGET_MEAN - fm) / slope;
+        let next = f0 + (target_mean() - fm) / slope;
         let value = format!("{next:.2}");
         return Some(Job {
             key: format!("calibration-{step}"),

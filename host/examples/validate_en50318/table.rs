@@ -4,21 +4,33 @@ use std::fmt::Write;
 
 use crate::run::Stats;
 
-/// Seed Table 2, "Benchmark" column (shared/reference/en50318.toml, status seed).
-pub const TARGET: [(&str, f64); 7] = [
-    ("Fm", 169.0),
-    ("σ(0–20 Hz)", 53.91),
-    ("σ(0–2 Hz)", 38.27),
-    ("σ(0–5 Hz)", 41.04),
-    ("σ(5–20 Hz)", 34.80),
-    ("Fmax", 313.22),
-    ("Fmin", 60.40),
-];
-/// Tolerances of issue 4 (fraction).
-pub const TOLERANCE: [f64; 7] = [0.01, 0.05, 0.10, 0.10, 0.10, 0.05, 0.05];
+/// Seed Table 2, "Benchmark" column (tests/reference/seed.toml): (label, value N), in the
+/// order of [`Stats::table2`].
+pub fn target() -> Vec<(&'static str, f64)> {
+    contactline_reference::seed()
+        .table_2
+        .statistics
+        .iter()
+        .map(|s| (s.label.as_str(), s.value))
+        .collect()
+}
 
-/// The Fm target.
-pub const TARGET_MEAN: f64 = TARGET[0].1;
+/// Tolerances against seed Table 2 (fraction; tests/reference/tolerances.toml), in the order of
+/// [`target`].
+pub fn tolerance() -> Vec<f64> {
+    let tolerances = &contactline_reference::tolerances().table_2;
+    contactline_reference::seed()
+        .table_2
+        .statistics
+        .iter()
+        .map(|s| tolerances.of(&s.key))
+        .collect()
+}
+
+/// The Fm target (N).
+pub fn target_mean() -> f64 {
+    contactline_reference::seed().table_2.value("mean")
+}
 
 /// Relative error of `value` against `target` (fraction).
 pub fn error(value: f64, target: f64) -> f64 {
@@ -27,12 +39,12 @@ pub fn error(value: f64, target: f64) -> f64 {
 
 /// The statistics that miss their tolerance: (name, error).
 pub fn misses(stats: &Stats) -> Vec<(&'static str, f64)> {
-    let mut out: Vec<(&'static str, f64)> = TARGET
-        .iter()
-        .zip(stats.table2().iter().zip(TOLERANCE))
+    let mut out: Vec<(&'static str, f64)> = target()
+        .into_iter()
+        .zip(stats.table2().iter().zip(tolerance()))
         .filter_map(|((name, target), (value, tolerance))| {
-            let e = error(*value, *target);
-            (e.abs() > tolerance).then_some((*name, e))
+            let e = error(*value, target);
+            (e.abs() > tolerance).then_some((name, e))
         })
         .collect();
     if stats.loss_of_contact > 0.0 {
@@ -47,7 +59,7 @@ pub fn against_table2(stats: &Stats, uplift: Option<f64>) -> String {
     s.push_str("| statistic | measured (N) | seed Table 2 (N) | error | tolerance | verdict |\n");
     s.push_str("|---|---|---|---|---|---|\n");
     for ((name, target), (value, tolerance)) in
-        TARGET.iter().zip(stats.table2().iter().zip(TOLERANCE))
+        target().iter().zip(stats.table2().iter().zip(tolerance()))
     {
         let e = error(*value, *target);
         let verdict = if e.abs() <= tolerance { "pass" } else { "MISS" };
@@ -111,7 +123,7 @@ pub fn side_by_side(left_name: &str, left: &Stats, right_name: &str, right: &Sta
         "| statistic | {left_name} | {right_name} | difference | seed Table 2 |"
     );
     s.push_str("|---|---|---|---|---|\n");
-    for (k, (name, target)) in TARGET.iter().enumerate() {
+    for (k, (name, target)) in target().iter().enumerate() {
         let (a, b) = (left.table2()[k], right.table2()[k]);
         let _ = writeln!(
             s,

@@ -10,26 +10,22 @@ use crate::stats::en50367::{Outcome, RULE_SET};
 
 use super::RunInfo;
 
-/// Seed Table 2 "Benchmark" column, 320 km/h, lumped-mass pantograph
-/// (reference/en50318.toml `[benchmark.dynamic_320]`, status "seed"): (label, value N).
-pub const SEED_TABLE_2: [(&str, f64); 7] = [
-    ("Fm", 169.0),
-    ("σ 0–20 Hz", 53.91),
-    ("σ 0–2 Hz", 38.27),
-    ("σ 0–5 Hz", 41.04),
-    ("σ 5–20 Hz", 34.80),
-    ("Fmax (actual)", 313.22),
-    ("Fmin (actual)", 60.40),
-];
-
 /// Formats one statistics-table cell.
 type RowFormat = fn(&PantographResult) -> String;
 
-fn ours(r: &PantographResult) -> [f64; 7] {
+/// Our value of the seed Table 2 statistic `key` (tests/reference/seed.toml).
+fn ours(r: &PantographResult, key: &str) -> f64 {
     let s = &r.stats;
-    [
-        s.mean, s.std, s.std_0_2, s.std_0_5, s.std_5_20, s.max, s.min,
-    ]
+    match key {
+        "mean" => s.mean,
+        "std" => s.std,
+        "std_0_2" => s.std_0_2,
+        "std_0_5" => s.std_0_5,
+        "std_5_20" => s.std_5_20,
+        "max" => s.max,
+        "min" => s.min,
+        other => unreachable!("seed Table 2 statistic {other:?} has no counterpart"),
+    }
 }
 
 fn outcome_text(outcome: Outcome) -> &'static str {
@@ -202,7 +198,10 @@ pub fn report(
             "| quantity | seed Table 2 benchmark (N) | ours, `{}` (N) | deviation |\n|---|---:|---:|---:|",
             leading.name
         );
-        for ((label, seed), value) in SEED_TABLE_2.iter().zip(ours(leading)) {
+        let table = &contactline_reference::seed().table_2;
+        for statistic in &table.statistics {
+            let (label, seed) = (&statistic.label, statistic.value);
+            let value = ours(leading, &statistic.key);
             let _ = writeln!(
                 md,
                 "| {label} | {seed:.2} | {value:.2} | {:+.1} % |",
@@ -211,7 +210,8 @@ pub fn report(
         }
         let _ = writeln!(
             md,
-            "\nSource: seed paper Table 2, as recorded in `reference/en50318.toml` `[benchmark.dynamic_320]` (status \"seed\"; filter and σ convention of the benchmark not stated)."
+            "\nSource: {} (`tests/reference/seed.toml`, status \"{}\"; filter and σ convention of the benchmark not stated).",
+            table.source, table.status
         );
 
         let _ = writeln!(md, "\n## EN 50367 verdicts\n");

@@ -120,7 +120,8 @@ fn complete_run_writes_every_file_with_the_issue_json_shape() {
     assert_eq!(p["en50367"]["checks"].as_array().unwrap().len(), 5);
     let report = std::fs::read_to_string(dir.path().join("report.md")).unwrap();
     assert!(report.contains("Seed Table 2"));
-    assert!(report.contains("| σ 0–20 Hz | 53.91 |"));
+    let seed_std = contactline_reference::seed().table_2.value("std");
+    assert!(report.contains(&format!("| σ 0–20 Hz | {seed_std:.2} |")));
     assert!(report.contains("population standard deviation"));
     assert!(report.contains("![spectrum.svg](spectrum.svg)"));
     let csv = std::fs::read_to_string(dir.path().join("timeseries.csv")).unwrap();

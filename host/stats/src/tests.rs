@@ -286,16 +286,18 @@ fn spectrum_shows_sine_amplitude_on_its_bin() {
 }
 
 fn seed_table_2_stats(uplift: Option<f64>) -> ContactStatistics {
+    let table = &contactline_reference::seed().table_2;
+    let (mean, std) = (table.value("mean"), table.value("std"));
     ContactStatistics {
-        mean: 169.0,
-        std: 53.91,
-        std_0_2: 38.27,
-        std_0_5: 41.04,
-        std_5_20: 34.80,
-        stat_max: 169.0 + 3.0 * 53.91,
-        stat_min: 169.0 - 3.0 * 53.91,
-        max: 313.22,
-        min: 60.40,
+        mean,
+        std,
+        std_0_2: table.value("std_0_2"),
+        std_0_5: table.value("std_0_5"),
+        std_5_20: table.value("std_5_20"),
+        stat_max: mean + 3.0 * std,
+        stat_min: mean - 3.0 * std,
+        max: table.value("max"),
+        min: table.value("min"),
         loss_of_contact: 0.0,
         max_support_uplift: uplift,
         filtered: Vec::new(),

@@ -16,12 +16,15 @@ impl TableRow {
     /// Elasticity error against the reference (fraction), if any.
     pub fn elasticity_error(&self) -> Option<f64> {
         self.reference
+            .as_ref()
             .map(|r| self.point.elasticity / r.elasticity - 1.0)
     }
 
     /// Pre-sag error against the reference (m), if any.
     pub fn pre_sag_error(&self) -> Option<f64> {
-        self.reference.map(|r| self.point.pre_sag - r.pre_sag)
+        self.reference
+            .as_ref()
+            .map(|r| self.point.pre_sag - r.pre_sag)
     }
 }
 
@@ -36,7 +39,7 @@ pub struct StaticTable {
 
 impl StaticAnalysis {
     /// The table of span `span` against `reference` (matched by point name; pass
-    /// [`super::EN50318_REFERENCE`] for the EN 50318 line, or `&[]`).
+    /// [`super::en50318_reference`] for the EN 50318 line, or `&[]`).
     ///
     /// # Errors
     /// As [`StaticAnalysis::span_points`].
@@ -54,7 +57,7 @@ impl StaticAnalysis {
             .enumerate()
             .map(|(i, point)| TableRow {
                 point,
-                reference: applies.then(|| reference[i]),
+                reference: applies.then(|| reference[i].clone()),
             })
             .collect();
         Ok(StaticTable { span, rows })
@@ -86,7 +89,7 @@ impl StaticTable {
         );
         for r in &self.rows {
             let p = &r.point;
-            let (rs, re, es, ee) = match r.reference {
+            let (rs, re, es, ee) = match &r.reference {
                 Some(rf) => (
                     format!("{:.1}", rf.pre_sag * 1e3),
                     format!("{:.3}", rf.elasticity * 1e3),

@@ -51,20 +51,30 @@ pub enum LinearSolver {
 /// change because of the damping.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Rayleigh {
-    /// Mass-proportional coefficient $\alpha$ (1/s, ≥ 0, default 0).
+    /// Mass-proportional coefficient $\alpha$ (1/s, ≥ 0).
     pub alpha: f64,
-    /// Stiffness-proportional coefficient $\beta$ (s, ≥ 0, default 0).
+    /// Stiffness-proportional coefficient $\beta$ (s, ≥ 0).
     pub beta: f64,
+}
+
+impl Rayleigh {
+    /// No damping.
+    pub const NONE: Self = Self {
+        alpha: 0.0,
+        beta: 0.0,
+    };
 }
 
 /// Parameters of the [`super::Stepper`].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct DynamicsParams {
-    /// Time step (s, > 0, default 5e-4 = 2 kHz).
+    /// Time step (s, > 0, default [`crate::parameters::TIME_STEP`]).
     pub dt: f64,
     /// Integration scheme (default Newmark average acceleration).
     pub scheme: Scheme,
-    /// Rayleigh damping (default none).
+    /// Rayleigh damping (default [`Rayleigh::NONE`]: the integrator on its own is undamped, as
+    /// the energy and oracle tests need; a catenary simulation takes
+    /// [`crate::parameters::RAYLEIGH_ALPHA`] and [`crate::parameters::RAYLEIGH_BETA`]).
     pub rayleigh: Rayleigh,
     /// Refactorisation policy (default [`NewtonMode::Modified`]).
     pub newton: NewtonMode,
@@ -102,12 +112,9 @@ pub struct DynamicsParams {
 impl Default for DynamicsParams {
     fn default() -> Self {
         Self {
-            dt: 5e-4,
+            dt: crate::parameters::TIME_STEP.default,
             scheme: Scheme::NewmarkAverageAcceleration,
-            rayleigh: Rayleigh {
-                alpha: 0.0,
-                beta: 0.0,
-            },
+            rayleigh: Rayleigh::NONE,
             newton: NewtonMode::Modified,
             max_iterations: 25,
             residual_tolerance: 1e-4,

@@ -4,6 +4,7 @@ use crate::analysis::AnalysisError;
 use crate::dynamics::{DynamicsParams, Rayleigh, StepError};
 use crate::line::{Line, LineError};
 use crate::mesh::MeshError;
+use crate::parameters::{self, CatenaryParameters};
 use crate::statics::StaticsError;
 
 /// One pantograph on the line.
@@ -24,26 +25,17 @@ pub struct SimulationConfig {
     pub speed: f64,
     /// Pantographs, leading first.
     pub pantographs: Vec<PantographPlacement>,
-    /// Penalty contact stiffness $k_c$ (N/m, > 0, default 50 kN/m: the literature value
-    /// recalled for the benchmark; the seed uses 200 kN/m).
+    /// Penalty contact stiffness $k_c$ (N/m; default and range:
+    /// [`parameters::CONTACT_STIFFNESS`]).
     pub contact_stiffness: f64,
-    /// Integrator parameters (default: Newmark average acceleration, 0.5 ms, Rayleigh
-    /// α = 0.0125 1/s, β = 1e-4 s — the benchmark values as recalled, unverified).
+    /// Integrator parameters (default: Newmark average acceleration with the time step and
+    /// Rayleigh damping of [`crate::parameters`]).
     pub dynamics: DynamicsParams,
     /// Evaluate the wire and dropper elements of force-only calls in parallel on the rayon
     /// pool (default false; bit-identical results, pays on two or more free cores; the pool
     /// has one thread per core the process may run on, `RAYON_NUM_THREADS` overrides).
     pub parallel_elements: bool,
 }
-
-/// Default penalty contact stiffness (N/m).
-pub const DEFAULT_CONTACT_STIFFNESS: f64 = 50e3;
-
-/// Default Rayleigh damping of the catenary (α in 1/s, β in s).
-pub const DEFAULT_RAYLEIGH: Rayleigh = Rayleigh {
-    alpha: 0.0125,
-    beta: 1e-4,
-};
 
 impl SimulationConfig {
     /// A configuration with the default contact stiffness and dynamics for `line`.
@@ -52,9 +44,13 @@ impl SimulationConfig {
             line,
             speed,
             pantographs,
-            contact_stiffness: DEFAULT_CONTACT_STIFFNESS,
+            contact_stiffness: parameters::CONTACT_STIFFNESS.default,
             dynamics: DynamicsParams {
-                rayleigh: DEFAULT_RAYLEIGH,
+                dt: parameters::TIME_STEP.default,
+                rayleigh: Rayleigh {
+                    alpha: parameters::RAYLEIGH_ALPHA.default,
+                    beta: parameters::RAYLEIGH_BETA.default,
+                },
                 ..DynamicsParams::default()
             },
             parallel_elements: false,
@@ -135,6 +131,27 @@ impl SimulationConfig {
         }
         self.dynamics.validate()?;
         Ok(())
+    }
+}
+
+impl CatenaryParameters {
+    /// The simulation configuration for `line` (already resolved from [`Self::line`]) and the
+    /// pantographs: tension overrides applied, contact stiffness, time step and damping set.
+    pub fn config(&self, line: Line, pantographs: Vec<PantographPlacement>) -> SimulationConfig {
+        let mut config = SimulationConfig::new(line, self.speed, pantographs);
+        if self.contact_wire_tension > 0.0 {
+            config.set_contact_wire_tension(self.contact_wire_tension);
+        }
+        if self.messenger_wire_tension > 0.0 {
+            config.set_messenger_wire_tension(self.messenger_wire_tension);
+        }
+        config.contact_stiffness = self.contact_stiffness;
+        config.dynamics.dt = self.time_step;
+        config.dynamics.rayleigh = Rayleigh {
+            alpha: self.rayleigh_alpha,
+            beta: self.rayleigh_beta,
+        };
+        config
     }
 }
 

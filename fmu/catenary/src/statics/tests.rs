@@ -3,8 +3,8 @@ use crate::assembly::{Assembly, LoadCase};
 use crate::line::builtin_line;
 use crate::mesh::mesh_line;
 
-/// Oracle wire (research/peers.md §1.3, Exudyn ANCF): static sag 0.28556 m at midspan
-/// under gravity with fixed anchors; tolerance 0.5 %.
+/// Oracle wire: static sag at midspan under gravity with fixed anchors against Exudyn ANCF
+/// (tests/reference/oracles.toml).
 #[test]
 fn oracle_wire_static_sag() {
     let line = builtin_line("single-wire").unwrap();
@@ -17,6 +17,10 @@ fn oracle_wire_static_sag() {
     solve_equilibrium(&asm, &mut q, LoadCase::default(), None, opts).unwrap();
     let mid = asm.mesh.contact_wire_points_at(30.0)[0];
     let sag = -asm.mesh.position_of(mid, &q).z;
-    eprintln!("oracle sag {sag:.5} m (Exudyn 0.28556 m)");
-    assert!((sag - 0.28556).abs() / 0.28556 < 0.005, "sag {sag} m");
+    let oracle = &contactline_reference::oracles().oracle_wire.static_sag;
+    eprintln!("oracle sag {sag:.5} m (Exudyn {} m)", oracle.value);
+    assert!(
+        (sag - oracle.value).abs() / oracle.value < oracle.tolerance,
+        "sag {sag} m"
+    );
 }

@@ -4,7 +4,7 @@
 //! 2. the 10-span EN 50318 line (after form-finding) under a 170 N uplift moving at 320 km/h
 //!    from support 2 (a constant force, no pantograph).
 //!
-//! Run: `taskset -c 0 cargo bench -p catenary --bench dynamics_solver [-- SIMULATED_SECONDS]`
+//! Run: `taskset -c 0 cargo bench -p integration-tests --bench dynamics_solver [-- SIMULATED_SECONDS]`
 //! (default 0.25 s on EN 50318; the oracle runs its whole 0.72 s pass).
 //! Environment overrides for comparing levers: `PERF_ABS_TOL` (N), `PERF_REL_TOL`,
 //! `PERF_SLOW_RATIO`, `PERF_NEWTON` (`full`, `per-step`, `modified`), `PERF_TRACE` (a file: uplift under the load

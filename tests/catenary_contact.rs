@@ -9,17 +9,14 @@
 //! - monolithic coupling against a fine-step co-simulation of the same models;
 //! - bad input: unknown line, supercritical speed, pantograph off the line, NaN input.
 
-#[path = "support/lumped_adapter.rs"]
-mod lumped_adapter;
-
 use catenary::coupling::MonolithicPantograph;
 use catenary::dynamics::NewtonMode;
 use catenary::line::{builtin_line, resolve_line};
 use catenary::simulation::{
     CatenarySimulation, HeadInput, PantographPlacement, SimulationConfig, SimulationError,
 };
-use lumped_adapter::LumpedPantograph;
 use pantograph_lumped::{PantographParameters, ThreeMassPantograph};
+use pantograph_lumped_coupling::LumpedPantograph;
 
 fn wire_config(speed: f64, placements: &[(f64, f64)]) -> SimulationConfig {
     SimulationConfig::new(

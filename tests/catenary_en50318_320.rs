@@ -1,10 +1,9 @@
-//! Issue 4 validation: the EN 50318 reference case at 320 km/h, monolithic (catenary + the
+//! Validation of the catenary dynamics: the EN 50318 reference case at 320 km/h, monolithic (catenary + the
 //! three-mass pantograph in one Newton iteration), statistics over the central analysis
 //! section (220–330 m) against seed Table 2. Heavy: ~8 000 steps on 20 582 unknowns
 //! (minutes in release). The published table is docs/validation.md, produced by
 //! `cargo run --release -p contactline --example validate_en50318`; this test uses the same
-//! statistics code (crate `contactline-stats`, a dev-dependency: the catenary crate may not
-//! depend on the host; zero-phase 4th-order Butterworth, odd-extension edges, band f1–f2 =
+//! statistics code (crate `contactline-stats`; zero-phase 4th-order Butterworth, odd-extension edges, band f1–f2 =
 //! high-pass then low-pass). With `CATENARY_EN50318_RECORD` naming a saved record it checks
 //! that record instead of simulating.
 //!
@@ -77,7 +76,15 @@ fn en50318_at_320_kmh_matches_seed_table_2() {
     };
     let (s, lost) = statistics(&x, &force, 2000.0);
     let names = ["Fm", "σ", "σ0-2", "σ0-5", "σ5-20", "Fmax", "Fmin"];
-    let target = [169.0, 53.91, 38.27, 41.04, 34.80, 313.22, 60.40];
+    // Seed Table 2 in the order of `statistics` (tests/reference/seed.toml).
+    let table = &contactline_reference::seed().table_2;
+    let target: Vec<f64> = [
+        "mean", "std", "std_0_2", "std_0_5", "std_5_20", "max", "min",
+    ]
+    .iter()
+    .map(|k| table.value(k))
+    .collect();
+    let tolerance = |k: &str| contactline_reference::tolerances().table_2.of(k);
     for ((n, v), t) in names.iter().zip(&s).zip(&target) {
         eprintln!(
             "{n:6} {v:8.2} N  target {t:7.2} N  {:+.1} %",
@@ -86,10 +93,10 @@ fn en50318_at_320_kmh_matches_seed_table_2() {
     }
     let err = |i: usize| (s[i] - target[i]) / target[i];
     assert_eq!(lost, 0.0, "contact loss {lost}");
-    assert!(err(1).abs() <= 0.05, "σ(0–20 Hz)");
-    assert!(err(5).abs() <= 0.05, "Fmax");
-    assert!(err(3).abs() <= 0.10, "σ(0–5 Hz)");
-    assert!(err(4).abs() <= 0.10, "σ(5–20 Hz)");
+    assert!(err(1).abs() <= tolerance("std"), "σ(0–20 Hz)");
+    assert!(err(5).abs() <= tolerance("max"), "Fmax");
+    assert!(err(3).abs() <= tolerance("std_0_5"), "σ(0–5 Hz)");
+    assert!(err(4).abs() <= tolerance("std_5_20"), "σ(5–20 Hz)");
     // Known misses, held at their documented values (docs/validation.md baseline).
     let documented = [(0, 162.44), (2, 31.96), (6, 64.28)];
     for (i, value) in documented {

@@ -4,11 +4,8 @@
 //! Catenary FMU does per step, without the FMI call overhead), plus per-stage timers and the
 //! peak resident memory.
 //!
-//! Run: `taskset -c 0 cargo bench -p catenary --bench dynamics [-- SIMULATED_SECONDS]`
+//! Run: `taskset -c 0 cargo bench -p integration-tests --bench dynamics [-- SIMULATED_SECONDS]`
 //! (default 0.5 s = 1000 steps from the start of the line).
-
-#[path = "../tests/support/lumped_adapter.rs"]
-mod lumped_adapter;
 
 use std::time::Instant;
 
@@ -16,8 +13,8 @@ use catenary::coupling::MonolithicPantograph;
 use catenary::dynamics::LinearSolver;
 use catenary::line::builtin_line;
 use catenary::simulation::{CatenarySimulation, HeadInput, PantographPlacement, SimulationConfig};
-use lumped_adapter::LumpedPantograph;
 use pantograph_lumped::{PantographParameters, ThreeMassPantograph};
+use pantograph_lumped_coupling::LumpedPantograph;
 
 mod support;
 use support::{cpu_seconds, peak_memory_mib};

@@ -9,8 +9,8 @@ use fmi_export::{
 };
 use serde::{Deserialize, Serialize};
 
-use crate::pantograph::{PantographState, ThreeMassPantograph};
-use crate::parameters::PantographParameters;
+use pantograph_lumped::pantograph::{PantographState, ThreeMassPantograph};
+use pantograph_lumped::parameters::PantographParameters;
 
 /// Value references (stable: the token and the XML depend on them).
 pub mod vr {

@@ -11,10 +11,10 @@ use fmi_export::{
 };
 use serde::{Deserialize, Serialize};
 
-use crate::linearisation::Linearisation;
-use crate::model::{MultibodyPantograph, Snapshot};
-use crate::parameters::PantographParameters;
-use crate::statics::StaticSetup;
+use pantograph_multibody::linearisation::Linearisation;
+use pantograph_multibody::model::{MultibodyPantograph, Snapshot};
+use pantograph_multibody::parameters::PantographParameters;
+use pantograph_multibody::statics::StaticSetup;
 
 /// Value references (stable: the token and the XML depend on them).
 pub mod vr {

@@ -3,7 +3,7 @@
 
 use fmi_export::Model;
 use fmi_export::description::{fmi2_xml, fmi3_xml};
-use pantograph_multibody::fmu::PantographMultibodyFmu;
+use pantograph_multibody_fmu::PantographMultibodyFmu;
 
 fn committed(version: u32) -> String {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
