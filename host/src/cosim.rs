@@ -106,16 +106,7 @@ fn hint_for(path: &Path) -> String {
     let is_ours = path.components().any(|c| c.as_os_str() == "fmu")
         && path.components().any(|c| c.as_os_str() == "target");
     if is_ours {
-        let catenary = path
-            .file_name()
-            .is_some_and(|n| n.to_string_lossy().starts_with("Catenary"));
-        if catenary {
-            " (build the FMUs with `cargo xtask fmus`; the Catenary FMU comes with issue 4 and \
-             is not packaged yet)"
-                .to_string()
-        } else {
-            " (build the FMUs with `cargo xtask fmus`)".to_string()
-        }
+        " (build the FMUs with `cargo xtask fmus`)".to_string()
     } else {
         String::new()
     }

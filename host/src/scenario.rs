@@ -334,7 +334,7 @@ pub struct Scenario {
 pub const BUILTIN_DEFAULT: &str = include_str!("scenario/default.toml");
 
 /// Default distance between consecutive pantographs, m (EN 50318 double-pantograph case;
-/// recalled-unverified value of reference/en50318.toml, an assumption).
+/// a recalled, unverified value: an assumption).
 pub const DEFAULT_PANTOGRAPH_SPACING_M: f64 = 200.0;
 
 impl Scenario {

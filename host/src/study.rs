@@ -32,7 +32,7 @@ pub enum StudyError {
     /// The scenario cannot be retimed.
     #[error(transparent)]
     Scenario(#[from] ScenarioError),
-    /// The monolithic reference is not available.
+    /// The monolithic reference run could not be set up.
     #[error(transparent)]
     Monolithic(#[from] MonolithicError),
     /// A run could not be set up.

@@ -1,6 +1,6 @@
 //! The `Catenary` FMU: the variable table and the [`Model`] adapter over
 //! [`CatenarySimulation`]. A crate of its own, so that the catenary rlib exports no FMI
-//! symbols and links beside a pantograph crate in a monolithic run. Interface of the design (`shared/design.md`): per pantograph
+//! symbols and links beside a pantograph crate in a monolithic run. Interface: per pantograph
 //! (1-based, `pantograph[1]` leads, up to [`MAX_PANTOGRAPHS`]) inputs `head_position` and
 //! `head_velocity`, outputs `contact_force`, `wire_height` and `x`; per support (up to
 //! [`MAX_SUPPORTS`]) outputs `x` and `uplift`; parameters `line`, `speed`,

@@ -1,7 +1,7 @@
-//! Issue 4 oracle: a 120 N upward force moving at 300 km/h along the single oracle wire
+//! Moving-load oracle: a 120 N upward force moving at 300 km/h along the single oracle wire
 //! (L = 60 m, 240 elements, 20 kN, pinned ends, no gravity), Newmark average acceleration,
-//! dt = 0.5 ms. Reference: Exudyn ANCF cable with the same inputs (research/peers.md §1.3,
-//! which also gives a 200-mode analytical solution within ~1 % of it).
+//! dt = 0.5 ms. Reference: Exudyn ANCF cable with the same inputs (tests/reference/oracles.toml,
+//! with its source; a 200-mode analytical solution lies within ~1 % of it).
 //!
 //! Also checks that [`Stepper::step`] does not allocate (a counting global allocator,
 //! per thread) once the run is going.

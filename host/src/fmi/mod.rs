@@ -7,7 +7,7 @@
 //! over both versions (get/set Float64, doStep, FMU state, terminate/free on drop).
 //!
 //! Why not the `fmi` crate: 0.8 cannot read FMI 3 `unit=` attributes and lacks FMI 3 state
-//! get/set (design.md, research/fmi.md §0).
+//! get/set.
 
 pub mod api2;
 pub mod api3;

@@ -1,6 +1,6 @@
 //! EN 50318 contact-force statistics of one pantograph over an analysis window.
 //!
-//! Definitions (reference/en50318.toml §10): Fm = mean of the 0–20 Hz filtered force, σ its
+//! Definitions (EN 50318 / EN 50317 conventions): Fm = mean of the 0–20 Hz filtered force, σ its
 //! population standard deviation, statistical max/min = Fm ± 3σ, actual max/min = extremes of the
 //! filtered force, loss of contact = share of samples with unfiltered F ≤ 0, band σ from the same
 //! record filtered to 0–2, 0–5 and 5–20 Hz. The whole record is filtered before the window is cut.

@@ -1,6 +1,6 @@
 //! EN 50367 acceptance checks on contact-force statistics, as a versioned rule set.
 //!
-//! Rule set [`RULE_SET`] (AC lines, v > 200 km/h; reference/en50318.toml §8):
+//! Rule set [`RULE_SET`] (AC lines, v > 200 km/h; EN 50367 as quoted by the seed paper):
 //! 1. `mean_force`: 0.00047 v² + 60 < Fm < 0.00097 v² + 70 N (v in km/h; only defined above
 //!    200 km/h, otherwise not evaluated);
 //! 2. `statistical_min`: Fm − 3σ > 0;

@@ -37,8 +37,7 @@
 //! Axial strain is the **engineering** strain $\varepsilon = \|r'\| - 1$ and
 //! $N = EA\,\varepsilon$ is the true wire tension: a design tension $T$ in the sagged state
 //! means $\|r'\| = 1 + T/EA$ (with Green strain the tension would be $EA\varepsilon_G\|r'\|$;
-//! see research/peers.md §3.2 — form-finding and dynamics must use the same measure, and
-//! both use this one). `rho_a` is mass per unit **unstrained** length: give
+//! form-finding and dynamics must use the same measure, and both use this one). `rho_a` is mass per unit **unstrained** length: give
 //! $\rho A_\text{design}\,L/l_0$ if the catalogue value refers to the tensioned wire.
 //! The axial law acts on the element mean strain $\bar\varepsilon$ (linear deviation about it):
 //! identical to $\tfrac12 EA\int\varepsilon^2$ for the beam, tension-only as a whole for the cable.
