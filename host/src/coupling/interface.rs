@@ -52,6 +52,43 @@ pub enum InterfaceError {
         /// Type found.
         found: String,
     },
+    /// Two interface variables are the same value (FMI 2 aliases sharing a value reference).
+    #[error(
+        "FMU {fmu}: '{first}' and '{second}' share valueReference {reference} (FMI 2 aliases of \
+         one value), but the {interface} interface needs them as separate variables"
+    )]
+    SharedReference {
+        /// FMU label.
+        fmu: String,
+        /// Interface name.
+        interface: &'static str,
+        /// The first variable.
+        first: String,
+        /// The second variable.
+        second: String,
+        /// The shared value reference.
+        reference: u32,
+    },
+}
+
+/// Refuses two interface variables (name, reference) that share a reference.
+fn distinct(
+    fmu: &str,
+    interface: &'static str,
+    ports: &[(&str, u32)],
+) -> Result<(), InterfaceError> {
+    for (i, (first, reference)) in ports.iter().enumerate() {
+        if let Some((second, _)) = ports[i + 1..].iter().find(|(_, r)| r == reference) {
+            return Err(InterfaceError::SharedReference {
+                fmu: fmu.to_string(),
+                interface,
+                first: first.to_string(),
+                second: second.to_string(),
+                reference: *reference,
+            });
+        }
+    }
+    Ok(())
 }
 
 /// Value references of one pantograph FMU's interface.
@@ -154,7 +191,7 @@ pub fn resolve_pantograph(
     names: &PantographNames,
 ) -> Result<PantographPorts, InterfaceError> {
     const P: &str = "pantograph";
-    Ok(PantographPorts {
+    let ports = PantographPorts {
         contact_force: check(
             md,
             fmu,
@@ -179,7 +216,17 @@ pub fn resolve_pantograph(
             "output head velocity, m/s",
             Causality::Output,
         )?,
-    })
+    };
+    distinct(
+        fmu,
+        P,
+        &[
+            (&names.contact_force, ports.contact_force),
+            (&names.head_position, ports.head_position),
+            (&names.head_velocity, ports.head_velocity),
+        ],
+    )?;
+    Ok(ports)
 }
 
 fn indexed(pattern: &str, key: &str, index: usize) -> String {
@@ -270,6 +317,17 @@ pub fn resolve_catenary(
             support_positions.push(position);
         }
     }
+    let mut coupled: Vec<(&str, u32)> = Vec::new();
+    for slot in &slots {
+        for (name, reference) in [
+            &slot.head_position,
+            &slot.head_velocity,
+            &slot.contact_force,
+        ] {
+            coupled.push((name, *reference));
+        }
+    }
+    distinct(fmu, C, &coupled)?;
     let present = |name: &str| Some(name.to_string()).filter(|n| md.variable(n).is_some());
     Ok(CatenaryPorts {
         slots,

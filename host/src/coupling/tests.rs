@@ -70,3 +70,37 @@ fn an_input_used_as_output_is_a_causality_error() {
     let err = resolve_catenary(&fixture(0), "cat", &names, 1).unwrap_err();
     assert!(err.to_string().contains("causality Parameter"), "{err}");
 }
+
+#[test]
+fn pantograph_ports_that_are_fmi2_aliases_of_one_value_are_refused_naming_both() {
+    // A valid FMI 2 alias set (no start values, nothing settable twice) that the parser
+    // accepts, but head_velocity would then always equal head_position.
+    let xml = crate::fmi::tests::FMI2_XML
+        .replace(
+            r#"name="head_velocity" valueReference="3""#,
+            r#"name="head_velocity" valueReference="2""#,
+        )
+        .replace(r#"<Real unit="m" start="0"/>"#, r#"<Real unit="m"/>"#)
+        .replace(r#"<Real unit="m/s" start="0"/>"#, r#"<Real unit="m/s"/>"#);
+    let md = ModelDescription::parse(&xml).unwrap();
+    let err = super::interface::resolve_pantograph(
+        &md,
+        "p.fmu",
+        &crate::scenario::PantographNames::default(),
+    )
+    .unwrap_err();
+    assert_eq!(
+        err,
+        InterfaceError::SharedReference {
+            fmu: "p.fmu".into(),
+            interface: "pantograph",
+            first: "head_position".into(),
+            second: "head_velocity".into(),
+            reference: 2,
+        }
+    );
+    assert!(
+        err.to_string()
+            .contains("'head_position' and 'head_velocity'")
+    );
+}

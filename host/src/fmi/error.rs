@@ -42,6 +42,14 @@ pub enum FmuError {
         /// The platform folder name.
         platform: &'static str,
     },
+    /// The binary resolves to a file outside the unpacked FMU.
+    #[error("FMU {path}: {library} resolves to a file outside the unpacked FMU; not loaded")]
+    OutsideArchive {
+        /// The FMU file.
+        path: PathBuf,
+        /// The library path inside the archive that was looked for.
+        library: String,
+    },
     /// This host platform has no FMI platform folder.
     #[error("FMU {path}: this host platform has no FMI {version} binary folder")]
     UnsupportedPlatform {

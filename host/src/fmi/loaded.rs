@@ -12,7 +12,7 @@ use super::error::FmuError;
 use super::instance::FmuInstance;
 use super::model_description::{FmiVersion, ModelDescription};
 use super::platform::{binary_folder, library_extension};
-use super::{api2, api3};
+use super::{api2, api3, unpack_dir};
 
 /// Options for [`Fmu::load`].
 #[derive(Debug, Clone)]
@@ -46,6 +46,10 @@ pub(crate) struct Loaded {
     pub(crate) description: ModelDescription,
     pub(crate) path: PathBuf,
     pub(crate) resources: PathBuf,
+    /// The unpacked archive inside the private directory.
+    pub(crate) root: PathBuf,
+    /// Held while the FMU is loaded: marks the private directory as in use.
+    pub(crate) _lock: fs::File,
     pub(crate) _directory: TempDir,
 }
 
@@ -76,17 +80,19 @@ impl Fmu {
             path: path.to_path_buf(),
             source,
         })?;
-        let mut builder = tempfile::Builder::new();
-        builder.prefix("contactline-fmu-");
-        let directory = match &options.temp_parent {
-            Some(parent) => builder.tempdir_in(parent),
-            None => builder.tempdir(),
-        }
-        .map_err(|source| FmuError::Open {
+        let parent = options
+            .temp_parent
+            .clone()
+            .unwrap_or_else(std::env::temp_dir);
+        unpack_dir::remove_stale(&parent);
+        let open_error = |source| FmuError::Open {
             path: path.to_path_buf(),
             source,
-        })?;
-        archive::extract(file, directory.path(), options.max_unpacked_bytes).map_err(|source| {
+        };
+        let (directory, lock) = unpack_dir::create(&parent).map_err(open_error)?;
+        let root = directory.path().join(unpack_dir::CONTENT);
+        fs::create_dir(&root).map_err(open_error)?;
+        archive::extract(file, &root, options.max_unpacked_bytes).map_err(|source| {
             FmuError::Archive {
                 path: path.to_path_buf(),
                 source,
@@ -96,12 +102,11 @@ impl Fmu {
             path: path.to_path_buf(),
             source,
         };
-        let xml =
-            fs::read_to_string(directory.path().join("modelDescription.xml")).map_err(|e| {
-                xml_error(super::model_description::ModelDescriptionError::Xml(
-                    format!("cannot read: {e}"),
-                ))
-            })?;
+        let xml = fs::read_to_string(root.join("modelDescription.xml")).map_err(|e| {
+            xml_error(super::model_description::ModelDescriptionError::Xml(
+                format!("cannot read: {e}"),
+            ))
+        })?;
         let description = ModelDescription::parse(&xml).map_err(xml_error)?;
         let version_text = description.version.as_str();
         let platform = binary_folder(description.version).ok_or(FmuError::UnsupportedPlatform {
@@ -113,12 +118,24 @@ impl Fmu {
             description.co_simulation.model_identifier,
             library_extension()
         );
-        let library_path = directory.path().join(&relative);
+        let library_path = root.join(&relative);
         if !library_path.is_file() {
             return Err(FmuError::MissingBinary {
                 path: path.to_path_buf(),
                 expected: relative,
                 platform,
+            });
+        }
+        // The identifier is a plain name (checked by the parser) and the archive holds no
+        // links; still, load nothing that does not resolve to inside the unpacked FMU.
+        let inside = match (library_path.canonicalize(), root.canonicalize()) {
+            (Ok(library), Ok(root)) => library.starts_with(root),
+            _ => false,
+        };
+        if !inside {
+            return Err(FmuError::OutsideArchive {
+                path: path.to_path_buf(),
+                library: relative,
             });
         }
         // SAFETY: loading a shared library runs its initialisers; an FMU binary is trusted code
@@ -142,7 +159,7 @@ impl Fmu {
                 Functions::V3(unsafe { api3::Api::resolve(&library) }.map_err(missing)?)
             }
         };
-        let resources = directory.path().join("resources");
+        let resources = root.join("resources");
         Ok(Self {
             inner: Arc::new(Loaded {
                 functions,
@@ -150,6 +167,8 @@ impl Fmu {
                 description,
                 path: path.to_path_buf(),
                 resources,
+                root,
+                _lock: lock,
                 _directory: directory,
             }),
         })
@@ -167,7 +186,7 @@ impl Fmu {
 
     /// The directory the FMU was unpacked into (removed when the FMU and its instances drop).
     pub fn unpacked_directory(&self) -> &Path {
-        self.inner._directory.path()
+        &self.inner.root
     }
 
     /// Instantiates the FMU for co-simulation under `instance_name`; `echo_log` prints its log

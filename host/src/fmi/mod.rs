@@ -18,6 +18,7 @@ mod loaded;
 mod log;
 pub mod model_description;
 pub mod platform;
+pub mod unpack_dir;
 mod value;
 
 pub use error::FmuError;
@@ -27,4 +28,4 @@ pub use log::LogSink;
 pub use value::Value;
 
 #[cfg(test)]
-mod tests;
+pub(crate) mod tests;

@@ -37,9 +37,28 @@ pub enum ModelDescriptionError {
         /// The value found.
         value: String,
     },
+    /// The modelIdentifier is not a C identifier (it names the binary, so it may not be a path).
+    #[error(
+        "<CoSimulation> modelIdentifier=\"{0}\" is not a C identifier (letters, digits and '_', \
+         not starting with a digit, as FMI requires): it names the binary \
+         binaries/<platform>/<modelIdentifier> and may not be a path"
+    )]
+    ModelIdentifier(String),
     /// The fmiVersion is neither 2.0 nor 3.x.
     #[error("fmiVersion \"{0}\" is not supported (2.0 or 3.0 expected)")]
     Version(String),
+    /// Two variables share a value reference where the standard does not allow it.
+    #[error("variables '{first}' and '{second}' have the same valueReference {reference}: {rule}")]
+    DuplicateValueReference {
+        /// The shared value reference.
+        reference: u32,
+        /// The variable declared first.
+        first: String,
+        /// The variable declared later.
+        second: String,
+        /// The rule broken (FMI 3 uniqueness, or which FMI 2 alias rule).
+        rule: &'static str,
+    },
     /// No `<CoSimulation>` element: the FMU cannot be co-simulated.
     #[error("the FMU does not support co-simulation (no <CoSimulation> element)")]
     NoCoSimulation,
@@ -165,6 +184,24 @@ impl ModelDescription {
         self.variables.iter().find(|v| v.name == name)
     }
 
+    /// The other variables sharing `name`'s value reference and base type (FMI 2 aliases), in
+    /// document order; empty for FMI 3, where every variable has its own value reference.
+    pub fn aliases_of(&self, name: &str) -> Vec<&str> {
+        let Some(variable) = self.variable(name) else {
+            return Vec::new();
+        };
+        let base = base_type(&variable.value_type);
+        self.variables
+            .iter()
+            .filter(|v| {
+                v.name != name
+                    && v.value_reference == variable.value_reference
+                    && base_type(&v.value_type) == base
+            })
+            .map(|v| v.name.as_str())
+            .collect()
+    }
+
     /// Parses the text of a `modelDescription.xml`.
     ///
     /// # Errors
@@ -268,6 +305,108 @@ const FMI3_TYPES: &[&str] = &[
 /// FMI 2 type elements inside `<ScalarVariable>`.
 const FMI2_TYPES: &[&str] = &["Real", "Integer", "Boolean", "String", "Enumeration"];
 
+/// FMI 2 base types for aliasing: Integer and Enumeration share one (FMI 2.0 §2.2.7); FMI 3
+/// has no aliasing through value references, so its types never matter here.
+fn base_type(value_type: &ValueType) -> &str {
+    match value_type {
+        ValueType::Float64 => "Real",
+        ValueType::Other(name) if name == "Enumeration" => "Integer",
+        ValueType::Other(name) => name,
+    }
+}
+
+/// A C identifier: `[A-Za-z_][A-Za-z0-9_]*` (FMI 2.0 and 3.0: the modelIdentifier is "a valid
+/// C identifier" and the file name of the binary without extension).
+fn is_c_identifier(text: &str) -> bool {
+    let mut chars = text.chars();
+    chars
+        .next()
+        .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+        && chars.all(|c| c.is_ascii_alphanumeric() || c == '_')
+}
+
+/// `3.<minor>`, optionally `.<patch>` and a `-<pre-release>` tag such as `3.0-beta.1` (FMI 3.0:
+/// "3.0", future minor revisions "3.1", "3.2", development versions "3.0-alpha.2").
+fn is_fmi3_version(text: &str) -> bool {
+    let (release, pre_release) = match text.split_once('-') {
+        Some((release, tag)) => (release, Some(tag)),
+        None => (text, None),
+    };
+    let numbers: Vec<&str> = release.split('.').collect();
+    let number = |n: &&str| !n.is_empty() && n.bytes().all(|b| b.is_ascii_digit());
+    numbers.first() == Some(&"3")
+        && (2..=3).contains(&numbers.len())
+        && numbers.iter().all(number)
+        && pre_release.is_none_or(|tag| {
+            !tag.is_empty()
+                && tag
+                    .split('.')
+                    .all(|part| !part.is_empty() && part.bytes().all(|b| b.is_ascii_alphanumeric()))
+        })
+}
+
+/// Checks that value references are used as the standard allows: FMI 3 gives every variable
+/// its own (aliases are `<Alias>` children, FMI 3.0 §2.4.7.4); FMI 2 lets variables of one base
+/// type share one only as aliases of the same value (FMI 2.0 §2.2.7), of which at most one may
+/// have a start value and at most one may be set by the importer (input or parameter).
+fn check_value_references(
+    version: FmiVersion,
+    variables: &[Variable],
+) -> Result<(), ModelDescriptionError> {
+    let mut first_of: HashMap<(u32, &str), usize> = HashMap::new();
+    // Per alias set (keyed by its first member): the members with a start and the settable one.
+    let mut with_start: HashMap<usize, usize> = HashMap::new();
+    let mut settable: HashMap<usize, usize> = HashMap::new();
+    for (index, variable) in variables.iter().enumerate() {
+        let base = match version {
+            FmiVersion::V3 => "",
+            FmiVersion::V2 => base_type(&variable.value_type),
+        };
+        let first = *first_of
+            .entry((variable.value_reference, base))
+            .or_insert(index);
+        let collision = |other: usize, rule| ModelDescriptionError::DuplicateValueReference {
+            reference: variable.value_reference,
+            first: variables[other].name.clone(),
+            second: variable.name.clone(),
+            rule,
+        };
+        if version == FmiVersion::V3 {
+            if first != index {
+                return Err(collision(
+                    first,
+                    "FMI 3 requires a unique valueReference for every variable (aliases are \
+                     <Alias> elements of one variable)",
+                ));
+            }
+            continue;
+        }
+        let has_start = variable.start.is_some() && variable.variability != Variability::Constant;
+        if has_start {
+            if let Some(&other) = with_start.get(&first) {
+                return Err(collision(
+                    other,
+                    "FMI 2 aliases (same base type and valueReference) may give a start value \
+                     only once",
+                ));
+            }
+            with_start.insert(first, index);
+        }
+        let is_settable = matches!(variable.causality, Causality::Input | Causality::Parameter);
+        if is_settable {
+            if let Some(&other) = settable.get(&first) {
+                return Err(collision(
+                    other,
+                    "FMI 2 aliases (same base type and valueReference) may contain only one \
+                     input or parameter",
+                ));
+            }
+            settable.insert(first, index);
+        }
+    }
+    Ok(())
+}
+
 #[derive(Default)]
 struct Parser {
     version: Option<FmiVersion>,
@@ -323,6 +462,7 @@ impl Parser {
             .co_simulation
             .ok_or(ModelDescriptionError::NoCoSimulation)?;
         let mut variables = self.variables;
+        check_value_references(version, &variables)?;
         for variable in &mut variables {
             if variable.unit.is_none()
                 && let Some(declared) = &variable.declared_type
@@ -352,8 +492,12 @@ impl Parser {
         }
         match (self.parent(), name.as_str()) {
             (Some("fmiModelDescription"), "CoSimulation") => {
+                let model_identifier = required(&attrs, &name, "modelIdentifier")?;
+                if !is_c_identifier(&model_identifier) {
+                    return Err(ModelDescriptionError::ModelIdentifier(model_identifier));
+                }
                 self.co_simulation = Some(CoSimulation {
-                    model_identifier: required(&attrs, &name, "modelIdentifier")?,
+                    model_identifier,
                     can_get_and_set_state: flag(
                         &attrs,
                         &["canGetAndSetFMUstate", "canGetAndSetFMUState"],
@@ -440,7 +584,7 @@ impl Parser {
         let version = required(attrs, name, "fmiVersion")?;
         self.version = Some(if version == "2.0" {
             FmiVersion::V2
-        } else if version.starts_with("3.") {
+        } else if is_fmi3_version(&version) {
             FmiVersion::V3
         } else {
             return Err(ModelDescriptionError::Version(version));

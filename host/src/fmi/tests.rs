@@ -457,3 +457,204 @@ fn resource_uri_is_percent_encoded() {
         "file:///tmp/a%20b/%C3%BC/resources"
     );
 }
+
+#[test]
+fn fmi3_variables_sharing_a_value_reference_are_refused_naming_both() {
+    // FMI 3: every variable has its own valueReference; aliases are <Alias> children.
+    let shared = FMI3_XML.replace(
+        r#"name="head_velocity" valueReference="3""#,
+        r#"name="head_velocity" valueReference="2""#,
+    );
+    let err = ModelDescription::parse(&shared).unwrap_err();
+    assert!(
+        matches!(
+            &err,
+            ModelDescriptionError::DuplicateValueReference { reference: 2, first, second, .. }
+                if first == "head_position" && second == "head_velocity"
+        ),
+        "{err:?}"
+    );
+    let message = err.to_string();
+    assert!(
+        message.contains("'head_position'") && message.contains("'head_velocity'"),
+        "{message}"
+    );
+    // Across types too (an input sharing an output's reference).
+    let across = FMI3_XML.replace(
+        r#"name="mode" valueReference="5""#,
+        r#"name="mode" valueReference="1""#,
+    );
+    assert!(matches!(
+        ModelDescription::parse(&across),
+        Err(ModelDescriptionError::DuplicateValueReference { reference: 1, .. })
+    ));
+    // An <Alias> child is not a second variable.
+    let alias = FMI3_XML.replace(
+        r#"<Float64 name="head_velocity" valueReference="3" causality="output" unit="m/s"/>"#,
+        r#"<Float64 name="head_velocity" valueReference="3" causality="output" unit="m/s"><Alias name="collector_velocity"/></Float64>"#,
+    );
+    assert_ne!(alias, FMI3_XML);
+    assert!(ModelDescription::parse(&alias).is_ok());
+}
+
+#[test]
+fn fmi2_value_reference_collisions_within_a_type_are_refused_unless_valid_aliases() {
+    // head_position and head_velocity both carry a start value: not a valid FMI 2 alias set.
+    let shared = FMI2_XML.replace(
+        r#"name="head_velocity" valueReference="3""#,
+        r#"name="head_velocity" valueReference="2""#,
+    );
+    let err = ModelDescription::parse(&shared).unwrap_err();
+    assert!(
+        matches!(
+            &err,
+            ModelDescriptionError::DuplicateValueReference { reference: 2, first, second, .. }
+                if first == "head_position" && second == "head_velocity"
+        ),
+        "{err:?}"
+    );
+    // Two settable variables (input and parameter) in one alias set.
+    let settable = FMI2_XML
+        .replace(
+            r#"name="static_force" valueReference="4""#,
+            r#"name="static_force" valueReference="1""#,
+        )
+        .replace(r#"<Real unit="N" start="120"/>"#, r#"<Real unit="N"/>"#);
+    assert!(matches!(
+        ModelDescription::parse(&settable),
+        Err(ModelDescriptionError::DuplicateValueReference { reference: 1, .. })
+    ));
+    // The same number in another base type is not a collision (Integer 'mode' vs Real).
+    let other_type = FMI2_XML.replace(
+        r#"name="mode" valueReference="5""#,
+        r#"name="mode" valueReference="2""#,
+    );
+    assert!(ModelDescription::parse(&other_type).is_ok());
+    // A valid alias (one start value, one settable member at most) is accepted and known.
+    let alias = FMI2_XML.replace(
+        r#"<ScalarVariable name="mode""#,
+        r#"<ScalarVariable name="collector_position" valueReference="2" causality="local">
+      <Real unit="m"/></ScalarVariable>
+    <ScalarVariable name="mode""#,
+    );
+    let md = ModelDescription::parse(&alias).unwrap();
+    assert_eq!(md.aliases_of("head_position"), ["collector_position"]);
+}
+
+#[test]
+fn model_identifier_must_be_a_plain_c_identifier() {
+    for bad in [
+        "../outside",
+        "../../../../tmp/evil",
+        "sub/dir",
+        "/abs",
+        "a.b",
+        "",
+        "1abc",
+        "with space",
+        "back\\slash",
+    ] {
+        let xml = FMI3_XML.replace(
+            r#"modelIdentifier="PantographTest""#,
+            &format!(r#"modelIdentifier="{bad}""#),
+        );
+        let err = ModelDescription::parse(&xml).unwrap_err();
+        assert!(
+            err == ModelDescriptionError::ModelIdentifier(bad.to_string()),
+            "{bad:?}: {err:?}"
+        );
+    }
+    for good in ["PantographTest", "_x1", "A_B_C"] {
+        let xml = FMI3_XML.replace(
+            r#"modelIdentifier="PantographTest""#,
+            &format!(r#"modelIdentifier="{good}""#),
+        );
+        assert!(ModelDescription::parse(&xml).is_ok(), "{good}");
+    }
+}
+
+#[test]
+fn fmi_version_must_be_2_0_or_a_3_x_version() {
+    for bad in [
+        "3.junk", "3.", "3", "3.0junk", "3.0 ", "2.0.1", "2", "4.0", "3.-1",
+    ] {
+        let (template, from) = if bad.starts_with('2') {
+            (FMI2_XML, r#"fmiVersion="2.0""#)
+        } else {
+            (FMI3_XML, r#"fmiVersion="3.0""#)
+        };
+        let xml = template.replace(from, &format!(r#"fmiVersion="{bad}""#));
+        assert_eq!(
+            ModelDescription::parse(&xml),
+            Err(ModelDescriptionError::Version(bad.into())),
+            "{bad}"
+        );
+    }
+    for good in ["3.0", "3.1", "3.0.1", "3.0-beta.1", "3.0-alpha.2"] {
+        let xml = FMI3_XML.replace(r#"fmiVersion="3.0""#, &format!(r#"fmiVersion="{good}""#));
+        assert_eq!(
+            ModelDescription::parse(&xml).map(|md| md.version),
+            Ok(FmiVersion::V3),
+            "{good}"
+        );
+    }
+}
+
+#[test]
+fn a_model_identifier_pointing_outside_the_unpacked_fmu_is_not_loaded() {
+    let scratch = Scratch::new();
+    let folder = super::platform::binary_folder(FmiVersion::V3).unwrap();
+    let extension = super::platform::library_extension();
+    // binaries/<platform>/../../../outside.so from the unpack directory is tmp/outside.so.
+    std::fs::write(
+        scratch.root.path().join(format!("tmp/outside.{extension}")),
+        b"x",
+    )
+    .unwrap();
+    let xml = FMI3_XML.replace(
+        r#"modelIdentifier="PantographTest""#,
+        r#"modelIdentifier="../../../outside""#,
+    );
+    write_zip(
+        &scratch.fmu("traversal.fmu"),
+        &[
+            ("modelDescription.xml", xml.as_bytes()),
+            (
+                &format!("binaries/{folder}/PantographTest.{extension}"),
+                b"x",
+            ),
+        ],
+    );
+    let err = scratch.load("traversal.fmu").unwrap_err();
+    assert!(
+        matches!(
+            &err,
+            FmuError::ModelDescription {
+                source: ModelDescriptionError::ModelIdentifier(_),
+                ..
+            }
+        ),
+        "{err:?}"
+    );
+}
+
+#[test]
+fn unpack_directories_are_private_and_stale_ones_are_removed() {
+    use std::os::unix::fs::PermissionsExt;
+    let scratch = Scratch::new();
+    let parent = scratch.root.path().join("tmp");
+    let (live, live_lock) = super::unpack_dir::create(&parent).unwrap();
+    let mode = std::fs::metadata(live.path()).unwrap().permissions().mode();
+    assert_eq!(mode & 0o777, 0o700, "{mode:o}");
+    // A killed process: its directory stays, nobody holds its lock.
+    let (dead, dead_lock) = super::unpack_dir::create(&parent).unwrap();
+    let dead = dead.keep();
+    drop(dead_lock);
+    // Not ours: other names and links are left alone.
+    std::fs::create_dir(parent.join("someone-else")).unwrap();
+    assert_eq!(super::unpack_dir::remove_stale(&parent), 1);
+    assert!(!dead.exists());
+    assert!(live.path().is_dir());
+    assert!(parent.join("someone-else").is_dir());
+    drop(live_lock);
+}
