@@ -49,6 +49,9 @@ pub struct PantographResult {
     pub verdict: Verdict,
     /// Sample indices of the section.
     pub window: Range<usize>,
+    /// End of the part of the section analysed, m: the section end, or for an incomplete run
+    /// the position the pantograph reached.
+    pub analysed_to_m: f64,
 }
 
 /// Support positions (m) for marks and for choosing the supports inside the section: the
@@ -90,7 +93,8 @@ fn max_support_uplift(scenario: &Scenario, outcome: &RunOutcome) -> Option<f64> 
 /// Computes the statistics and verdicts of every pantograph.
 ///
 /// # Errors
-/// [`AnalysisError`] when a pantograph did not cover the section or a sample is not finite.
+/// [`AnalysisError`] when a pantograph did not cover the section (for an incomplete run: did
+/// not enter it) or a sample is not finite.
 pub fn analyse(
     scenario: &Scenario,
     outcome: &RunOutcome,
@@ -105,7 +109,9 @@ pub fn analyse(
             let positions = &outcome.series.columns[p.position];
             let reached = positions.last().copied().unwrap_or(f64::NEG_INFINITY);
             let first = positions.first().copied().unwrap_or(f64::INFINITY);
-            if reached < end || first > start {
+            // An incomplete run (failed or interrupted) is analysed over the part it covered.
+            let incomplete = outcome.failure.is_some();
+            if first > start || reached <= start || (reached < end && !incomplete) {
                 return Err(AnalysisError::SectionNotReached {
                     pantograph: p.name.clone(),
                     start_m: start,
@@ -131,6 +137,7 @@ pub fn analyse(
                 stats,
                 verdict,
                 window,
+                analysed_to_m: reached.min(end),
             })
         })
         .collect()

@@ -37,16 +37,42 @@ pub enum RunError {
     Interface(#[from] InterfaceError),
     /// Initialisation exchange failed.
     #[error("initialisation: {0}")]
-    Initialization(MasterError),
+    Initialization(Box<MasterError>),
     /// The pantographs would leave the line during the run.
     #[error(transparent)]
     Track(#[from] crate::scenario::track::TrackError),
+    /// The recorder could not start (e.g. the output file cannot be created).
+    #[error("{0}")]
+    Output(String),
 }
 
-/// Progress reports during stepping.
+/// Progress reports during stepping, and where recorded rows and interrupts come from.
 pub trait Progress {
     /// Called after step `n` of `total` at simulated time `time` (s).
     fn step(&mut self, n: usize, total: usize, time: f64);
+
+    /// Called once after set-up, before the first step, with the column names of the rows to
+    /// come; an error stops the run before stepping (a set-up error).
+    ///
+    /// # Errors
+    /// A message saying what failed (e.g. the output file cannot be created).
+    fn start(&mut self, _names: &[String]) -> Result<(), String> {
+        Ok(())
+    }
+
+    /// Called with every recorded row (t0 first); an error ends the run early as a failure.
+    ///
+    /// # Errors
+    /// A message saying what failed (e.g. the disk is full).
+    fn row(&mut self, _row: &[f64]) -> Result<(), String> {
+        Ok(())
+    }
+
+    /// Asked before every step: Some(reason) stops the run there (e.g. an interrupt signal);
+    /// the run then ends as a failure with that reason.
+    fn stop(&mut self) -> Option<String> {
+        None
+    }
 }
 
 impl<F: FnMut(usize, usize, f64)> Progress for F {
@@ -344,15 +370,16 @@ pub fn run(
     }
     let mut system = CoupledSystem::new(slaves, connections, probes);
     let order: Vec<usize> = (0..system.slaves.len()).collect();
-    master::initialize(&mut system, &order, sim.start_time_s).map_err(RunError::Initialization)?;
+    master::initialize(&mut system, &order, sim.start_time_s)
+        .map_err(|e| RunError::Initialization(Box::new(e)))?;
     for slave in &mut system.slaves {
         slave.exit_initialization()?;
     }
     system.refresh_all(sim.start_time_s).map_err(|source| {
-        RunError::Initialization(MasterError::System {
+        RunError::Initialization(Box::new(MasterError::System {
             time: sim.start_time_s,
             source,
-        })
+        }))
     })?;
     let mut support_positions = Vec::new();
     for name in &catenary_ports.support_positions {
@@ -391,8 +418,11 @@ pub fn run(
             row[column] = system.probe_value(probe);
         }
         series.push(&row);
+        row
     };
-    record(&system, sim.start_time_s, &mut series);
+    progress.start(&series.names).map_err(RunError::Output)?;
+    let first_row = record(&system, sim.start_time_s, &mut series);
+    let mut failure = progress.row(&first_row).err();
 
     let master = match sim.master {
         MasterKind::Jacobi => Master::Jacobi { hold: sim.hold },
@@ -405,19 +435,31 @@ pub fn run(
     let total_steps = scenario.step_count();
     let mut completed_steps = 0;
     let started = Instant::now();
-    let result = master::run_steps(
-        &master,
-        &mut system,
-        sim.start_time_s,
-        sim.step_s,
-        total_steps,
-        |system, n, time, _| {
-            record(system, time, &mut series);
-            completed_steps = n;
-            progress.step(n, total_steps, time);
-            true
-        },
-    );
+    if failure.is_none() {
+        failure = progress.stop();
+    }
+    if failure.is_none() {
+        let result = master::run_steps(
+            &master,
+            &mut system,
+            sim.start_time_s,
+            sim.step_s,
+            total_steps,
+            |system, n, time, _| {
+                let row = record(system, time, &mut series);
+                completed_steps = n;
+                progress.step(n, total_steps, time);
+                failure = progress.row(&row).err();
+                if failure.is_none() && n < total_steps {
+                    failure = progress.stop();
+                }
+                failure.is_none()
+            },
+        );
+        if let Err(error) = result {
+            failure = Some(error.to_string());
+        }
+    }
     let wall_time_s = started.elapsed().as_secs_f64();
     let pantographs = scenario
         .pantographs
@@ -442,6 +484,6 @@ pub fn run(
         completed_steps,
         total_steps,
         wall_time_s,
-        failure: result.err().map(|e| e.to_string()),
+        failure,
     })
 }

@@ -12,6 +12,7 @@ pub mod coupling;
 pub mod fmi;
 pub mod master;
 pub mod monolithic;
+pub mod output;
 pub mod record;
 pub mod report;
 pub mod scenario;

@@ -1,9 +1,11 @@
 //! `contactline`: co-simulate a catenary FMU with pantograph FMUs and report EN 50318 / EN 50367
 //! results (`contactline run`), or analyse a line statically (`contactline statics`).
 
+mod interrupt;
 mod statics_cmd;
 
 use std::path::PathBuf;
+use std::process::ExitCode;
 use std::time::Instant;
 
 use anyhow::{Context, Result, bail};
@@ -11,12 +13,16 @@ use clap::{Args, Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
 
 use contactline::analysis::{PantographResult, analyse};
-use contactline::cosim::{self, RunOptions};
-use contactline::report::{RunInfo, write_results};
+use contactline::cosim::{self, Progress, RunOptions};
+use contactline::output::{CsvStream, OutputDir};
+use contactline::report::{RunInfo, write_summary};
 use contactline::scenario::overrides::Overrides;
 use contactline::scenario::{Hold, MasterKind, Scenario};
 use contactline::stats::band::FilterKind;
 use contactline::study::{Reference, run_study, study_table};
+
+/// Most `cosim-study --jobs`: a study has a few dozen runs at most, each on one core.
+const MAX_JOBS: i64 = 64;
 
 #[derive(Parser)]
 #[command(
@@ -52,9 +58,9 @@ struct StudyArgs {
     /// What the runs are compared with.
     #[arg(long, value_enum, default_value = "monolithic")]
     reference: Reference,
-    /// Runs at a time (each uses one core; the machine may be shared).
-    #[arg(long, default_value_t = 2)]
-    jobs: usize,
+    /// Runs at a time, 1 to 64 (each uses one core; the machine may be shared).
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u16).range(1..=MAX_JOBS))]
+    jobs: u16,
     /// Write the Markdown table to this file as well as to stdout.
     #[arg(long, value_name = "FILE")]
     out: Option<PathBuf>,
@@ -103,20 +109,37 @@ struct RunArgs {
     fmu_log: bool,
 }
 
-fn main() -> std::process::ExitCode {
+fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::Run(args) => run(args),
-        Command::CosimStudy(args) => study(args),
-        Command::Statics(args) => statics_cmd::run(args),
+        Command::CosimStudy(args) => study(args).map(|()| ExitCode::SUCCESS),
+        Command::Statics(args) => statics_cmd::run(args).map(|()| ExitCode::SUCCESS),
     };
     match result {
-        Ok(()) => std::process::ExitCode::SUCCESS,
+        Ok(code) => code,
         Err(error) => {
-            eprintln!("error: {error:#}");
-            std::process::ExitCode::FAILURE
+            eprintln!("error: {}", error_chain(&error));
+            ExitCode::FAILURE
         }
     }
+}
+
+/// The error and its causes, "a: b: c", without repeating a cause that an error's own message
+/// already contains (our error types print their source in their message).
+fn error_chain(error: &anyhow::Error) -> String {
+    let mut text = String::new();
+    for cause in error.chain() {
+        let message = cause.to_string();
+        if text.contains(&message) {
+            continue;
+        }
+        if !text.is_empty() {
+            text.push_str(": ");
+        }
+        text.push_str(&message);
+    }
+    text
 }
 
 fn progress_bar(total: usize, quiet: bool) -> ProgressBar {
@@ -177,7 +200,56 @@ fn load_scenario(path: Option<&std::path::Path>) -> Result<Scenario> {
     })
 }
 
-fn run(args: &RunArgs) -> Result<()> {
+/// What `contactline run` does while the run steps: progress bar, streamed time series,
+/// interrupt check.
+struct Recorder<'a> {
+    out: &'a mut OutputDir,
+    csv: Option<CsvStream>,
+    bar: &'a ProgressBar,
+    started: Instant,
+    step_s: f64,
+    interrupt: &'a interrupt::Interrupt,
+    last: (usize, f64),
+}
+
+impl Progress for Recorder<'_> {
+    fn step(&mut self, n: usize, _total: usize, time: f64) {
+        self.last = (n, time);
+        if n.is_multiple_of(50) {
+            let elapsed = self.started.elapsed().as_secs_f64().max(1e-9);
+            let simulated = n as f64 * self.step_s;
+            self.bar.set_position(n as u64);
+            self.bar.set_message(format!(
+                "t = {time:.3} s, real-time factor {:.3}",
+                simulated / elapsed
+            ));
+        }
+    }
+
+    fn start(&mut self, names: &[String]) -> Result<(), String> {
+        self.csv = Some(self.out.begin(names).map_err(|e| e.to_string())?);
+        Ok(())
+    }
+
+    fn row(&mut self, row: &[f64]) -> Result<(), String> {
+        match &mut self.csv {
+            Some(csv) => csv.row(row),
+            None => Ok(()),
+        }
+    }
+
+    fn stop(&mut self) -> Option<String> {
+        let (n, time) = self.last;
+        self.interrupt.received().map(|signal| {
+            format!(
+                "interrupted by {} after step {n} (t = {time} s)",
+                interrupt::name(signal)
+            )
+        })
+    }
+}
+
+fn run(args: &RunArgs) -> Result<ExitCode> {
     let mut scenario = load_scenario(args.scenario.as_deref())?;
     scenario.apply(&Overrides {
         catenary: args.catenary.clone(),
@@ -196,31 +268,57 @@ fn run(args: &RunArgs) -> Result<()> {
     } else {
         scenario.simulation.master.as_str()
     };
+    // Checked and locked before anything is loaded; the previous run's files are replaced only
+    // once stepping starts.
+    let dir = scenario.output.dir.clone();
+    let mut out = OutputDir::prepare(&dir)?;
+    let interrupt =
+        interrupt::Interrupt::install().context("installing the SIGINT/SIGTERM/SIGHUP handlers")?;
     let bar = progress_bar(scenario.step_count(), args.quiet);
-    let started = Instant::now();
     let step_s = scenario.simulation.step_s;
-    let mut progress = |n: usize, _total: usize, time: f64| {
-        if n.is_multiple_of(50) {
-            let elapsed = started.elapsed().as_secs_f64().max(1e-9);
-            let simulated = n as f64 * step_s;
-            bar.set_position(n as u64);
-            bar.set_message(format!(
-                "t = {time:.3} s, real-time factor {:.3}",
-                simulated / elapsed
-            ));
-        }
+    let mut recorder = Recorder {
+        out: &mut out,
+        csv: None,
+        bar: &bar,
+        started: Instant::now(),
+        step_s,
+        interrupt: &interrupt,
+        last: (0, scenario.simulation.start_time_s),
     };
     let options = RunOptions {
         echo_fmu_log: args.fmu_log,
         temp_parent: None,
     };
     let outcome = if args.monolithic {
-        contactline::monolithic::run(&scenario, &mut progress)?
+        contactline::monolithic::run(&scenario, &mut recorder).map_err(anyhow::Error::from)
     } else {
-        cosim::run(&scenario, &options, &mut progress)
-            .with_context(|| format!("setting up the co-simulation of '{}'", scenario.title))?
+        cosim::run(&scenario, &options, &mut recorder)
+            .with_context(|| format!("setting up the co-simulation of '{}'", scenario.title))
+    };
+    let csv = recorder.csv.take();
+    let mut outcome = match outcome {
+        Ok(outcome) => outcome,
+        Err(error) => {
+            bar.finish_and_clear();
+            if csv.is_none() {
+                out.abandon();
+            }
+            return Err(error);
+        }
     };
     bar.finish_and_clear();
+    let mut files = Vec::new();
+    if let Some(csv) = csv {
+        match csv.finish() {
+            Ok(path) => files.push(path),
+            Err(error) => {
+                outcome.failure = Some(match outcome.failure.take() {
+                    Some(failure) => format!("{failure}\n({error})"),
+                    None => error,
+                })
+            }
+        }
+    }
     let (results, failure) = match analyse(&scenario, &outcome) {
         Ok(results) => (results, outcome.failure.clone()),
         Err(error) => {
@@ -236,9 +334,11 @@ fn run(args: &RunArgs) -> Result<()> {
         master: master_name,
         failure: failure.clone(),
     };
-    let dir = &scenario.output.dir;
-    let files = write_results(dir, &info, &outcome, &results)
-        .with_context(|| format!("writing results to {}", dir.display()))?;
+    files.extend(
+        write_summary(&dir, &info, &outcome, &results)
+            .with_context(|| format!("writing results to {}", dir.display()))?,
+    );
+    out.record_files(&files)?;
     if !args.quiet {
         if !results.is_empty() {
             print_table(&results);
@@ -255,6 +355,17 @@ fn run(args: &RunArgs) -> Result<()> {
             files.len()
         );
     }
+    if let Some(signal) = interrupt.received() {
+        eprintln!(
+            "{}: the run stopped after {} of {} steps; what it produced is in {} (marked \
+             INCOMPLETE)",
+            interrupt::name(signal),
+            outcome.completed_steps,
+            outcome.total_steps,
+            dir.display()
+        );
+        return Ok(ExitCode::from(128 + signal as u8));
+    }
     if let Some(failure) = failure {
         bail!(
             "the run is incomplete ({} of {} steps); partial results in {}: {failure}",
@@ -263,7 +374,7 @@ fn run(args: &RunArgs) -> Result<()> {
             dir.display()
         );
     }
-    Ok(())
+    Ok(ExitCode::SUCCESS)
 }
 
 fn study(args: &StudyArgs) -> Result<()> {
@@ -310,24 +421,29 @@ fn study(args: &StudyArgs) -> Result<()> {
             study_table(&reference_name, study)
         )
     };
-    let study = run_study(&scenario, args.reference, args.jobs, &|row, partial| {
-        let s = &row.stats;
-        eprintln!(
-            "{} at {} ms: Fm {:.3} N, σ {:.3} N, max {:.2} N, min {:.2} N ({:.1} s wall)",
-            row.master,
-            row.step_s * 1e3,
-            s.mean,
-            s.std,
-            s.max,
-            s.min,
-            row.wall_time_s
-        );
-        if let Some(path) = &args.out
-            && let Err(error) = std::fs::write(path, render(partial, false))
-        {
-            eprintln!("cannot write {}: {error}", path.display());
-        }
-    })?;
+    let study = run_study(
+        &scenario,
+        args.reference,
+        usize::from(args.jobs),
+        &|row, partial| {
+            let s = &row.stats;
+            eprintln!(
+                "{} at {} ms: Fm {:.3} N, σ {:.3} N, max {:.2} N, min {:.2} N ({:.1} s wall)",
+                row.master,
+                row.step_s * 1e3,
+                s.mean,
+                s.std,
+                s.max,
+                s.min,
+                row.wall_time_s
+            );
+            if let Some(path) = &args.out
+                && let Err(error) = std::fs::write(path, render(partial, false))
+            {
+                eprintln!("cannot write {}: {error}", path.display());
+            }
+        },
+    )?;
     let table = render(&study, true);
     print!("{table}");
     if let Some(path) = &args.out {

@@ -41,6 +41,9 @@ pub enum MonolithicError {
     /// The pantographs would leave the line during the run.
     #[error("monolithic run: {0}")]
     Track(#[from] crate::scenario::track::TrackError),
+    /// The recorder could not start (e.g. the output file cannot be created).
+    #[error("monolithic run: {0}")]
+    Output(String),
 }
 
 fn number(owner: &str, name: &str, value: &Value) -> Result<f64, MonolithicError> {
@@ -190,13 +193,23 @@ pub fn run(
         }
         row.extend(sim.support_uplifts());
         series.push(&row);
+        row
     };
-    record(&mut sim, &pantographs, start, &mut series);
+    progress
+        .start(&series.names)
+        .map_err(MonolithicError::Output)?;
+    let first_row = record(&mut sim, &pantographs, start, &mut series);
     let total_steps = scenario.step_count();
     let started = std::time::Instant::now();
     let mut completed_steps = 0;
-    let mut failure = None;
+    let mut failure = progress.row(&first_row).err();
     for n in 1..=total_steps {
+        if failure.is_none() {
+            failure = progress.stop();
+        }
+        if failure.is_some() {
+            break;
+        }
         let mut refs: Vec<&mut dyn MonolithicPantograph> = pantographs
             .iter_mut()
             .map(|p| p as &mut dyn MonolithicPantograph)
@@ -206,9 +219,10 @@ pub fn run(
             break;
         }
         let time = start + n as f64 * sim_settings.step_s;
-        record(&mut sim, &pantographs, time, &mut series);
+        let row = record(&mut sim, &pantographs, time, &mut series);
         completed_steps = n;
         progress.step(n, total_steps, time);
+        failure = progress.row(&row).err();
     }
     Ok(RunOutcome {
         series,

@@ -333,6 +333,13 @@ pub struct Scenario {
 /// directory.
 pub const BUILTIN_DEFAULT: &str = include_str!("scenario/default.toml");
 
+/// Largest scenario file read, bytes (1 MiB; ours are a few kB).
+pub const MAX_SCENARIO_BYTES: u64 = 1 << 20;
+
+/// Most communication steps a run may have: 2 000 000 (1000 s at the default 0.5 ms step,
+/// hours of wall time, and a record of the order of 10^8 values; the EN 50318 case has 8000).
+pub const MAX_STEPS: usize = 2_000_000;
+
 /// Default distance between consecutive pantographs, m (EN 50318 double-pantograph case;
 /// a recalled, unverified value: an assumption).
 pub const DEFAULT_PANTOGRAPH_SPACING_M: f64 = 200.0;
@@ -343,16 +350,43 @@ impl Scenario {
     /// # Errors
     /// [`ScenarioError`] for unreadable, malformed or inconsistent files.
     pub fn from_file(path: &Path) -> Result<Self, ScenarioError> {
-        let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Read {
+        let read_error = |source| ScenarioError::Read {
             path: path.to_path_buf(),
             source,
-        })?;
+        };
+        // Regular files only, read with a cap: a FIFO or /dev/zero is refused, not waited on.
+        let meta = std::fs::metadata(path).map_err(read_error)?;
+        if !meta.is_file() {
+            return Err(read_error(std::io::Error::other("not a regular file")));
+        }
+        let mut text = String::new();
+        std::io::Read::read_to_string(
+            &mut std::io::Read::take(
+                std::fs::File::open(path).map_err(read_error)?,
+                MAX_SCENARIO_BYTES + 1,
+            ),
+            &mut text,
+        )
+        .map_err(read_error)?;
+        if text.len() as u64 > MAX_SCENARIO_BYTES {
+            return Err(read_error(std::io::Error::other(format!(
+                "larger than the limit of {MAX_SCENARIO_BYTES} bytes"
+            ))));
+        }
+        let base = path.parent().unwrap_or(Path::new("."));
+        Self::from_toml(&text, path, base)
+    }
+
+    /// Parses scenario text as if read from `path`; relative paths become relative to `base`.
+    ///
+    /// # Errors
+    /// [`ScenarioError`] for malformed or inconsistent text.
+    pub fn from_toml(text: &str, path: &Path, base: &Path) -> Result<Self, ScenarioError> {
         let mut scenario: Scenario =
-            toml::from_str(&text).map_err(|source| ScenarioError::Parse {
+            toml::from_str(text).map_err(|source| ScenarioError::Parse {
                 path: path.to_path_buf(),
                 source,
             })?;
-        let base = path.parent().unwrap_or(Path::new("."));
         scenario.rebase(base);
         scenario.validate(&path.display().to_string())?;
         Ok(scenario)
@@ -456,6 +490,22 @@ impl Scenario {
             ));
         }
         let steps = (s.stop_time_s - s.start_time_s) / s.step_s;
+        if steps.is_nan() || steps > MAX_STEPS as f64 {
+            return invalid(format!(
+                "{} s to {} s at step_s = {} s is {steps:.3e} communication steps, more than \
+                 the maximum of {MAX_STEPS} (the run would not end in reasonable time and its \
+                 record would not fit in memory); use a larger step, a higher speed or a \
+                 shorter run",
+                s.start_time_s, s.stop_time_s, s.step_s
+            ));
+        }
+        if steps.round() < 1.0 {
+            return invalid(format!(
+                "stop_time_s - start_time_s = {} s is less than one step_s = {} s",
+                s.stop_time_s - s.start_time_s,
+                s.step_s
+            ));
+        }
         if (steps - steps.round()).abs() > 1e-6 * steps.max(1.0) {
             return invalid(format!(
                 "(stop_time_s - start_time_s) / step_s = {steps} is not a whole number of steps"

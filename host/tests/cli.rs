@@ -97,3 +97,53 @@ fn bad_arguments_and_scenarios_exit_non_zero() {
     assert!(stderr.contains("newton"), "{stderr}");
     assert!(entries(cwd.path()).is_empty());
 }
+
+#[test]
+fn study_jobs_outside_1_to_64_are_refused() {
+    let cwd = tempfile::tempdir().unwrap();
+    for jobs in ["0", "65", "100000"] {
+        let (ok, _, stderr) = contactline(cwd.path(), &["cosim-study", "--jobs", jobs]);
+        assert!(!ok, "--jobs {jobs} accepted");
+        assert!(stderr.contains("1..=64"), "{jobs}: {stderr}");
+    }
+    assert!(entries(cwd.path()).is_empty());
+}
+
+#[test]
+fn a_speed_that_implies_too_many_steps_is_refused_at_once() {
+    let cwd = tempfile::tempdir().unwrap();
+    let started = std::time::Instant::now();
+    let (ok, _, stderr) = contactline(cwd.path(), &["run", "--speed", "1e-300"]);
+    assert!(!ok);
+    assert!(
+        stderr.contains("communication steps, more than the maximum of 2000000"),
+        "{stderr}"
+    );
+    assert!(started.elapsed().as_secs() < 60);
+    assert!(entries(cwd.path()).is_empty());
+}
+
+#[test]
+fn a_load_error_names_its_cause_once() {
+    let cwd = tempfile::tempdir().unwrap();
+    std::fs::write(cwd.path().join("notes.fmu"), "plain text").unwrap();
+    let (ok, _, stderr) = contactline(
+        cwd.path(),
+        &[
+            "run",
+            "--catenary",
+            "notes.fmu",
+            "--pantograph",
+            packaged_fmu("fmi3", "PantographLumped").to_str().unwrap(),
+            "--out",
+            "res",
+        ],
+    );
+    assert!(!ok);
+    let cause = "not a valid zip archive";
+    assert_eq!(stderr.matches(cause).count(), 1, "{stderr}");
+    let (ok, _, stderr) = contactline(cwd.path(), &["run", "missing.toml"]);
+    assert!(!ok);
+    let io = "No such file or directory";
+    assert_eq!(stderr.matches(io).count(), 1, "{stderr}");
+}

@@ -102,7 +102,15 @@ pub fn report(
         a.end_m,
         results
             .first()
-            .map(|r| format!(" ({} samples)", r.window.len()))
+            .map(|r| if r.analysed_to_m < a.end_m {
+                format!(
+                    " ({} samples; the run is incomplete: analysed only up to {:.2} m)",
+                    r.window.len(),
+                    r.analysed_to_m
+                )
+            } else {
+                format!(" ({} samples)", r.window.len())
+            })
             .unwrap_or_default()
     );
     let _ = writeln!(

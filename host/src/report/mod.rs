@@ -49,13 +49,14 @@ pub struct RunInfo<'a> {
 }
 
 fn write(path: &Path, text: &str) -> Result<(), ReportError> {
-    std::fs::write(path, text).map_err(|source| ReportError::Write {
+    crate::output::write_new(path, text).map_err(|error| ReportError::Write {
         path: path.to_path_buf(),
-        source,
+        source: std::io::Error::other(error.to_string()),
     })
 }
 
-/// Writes every result file into `dir` (created if needed). Returns the files written.
+/// Writes every result file into `dir` (created if needed), the time series included. Returns
+/// the files written.
 ///
 /// # Errors
 /// [`ReportError`] for the first file that cannot be written.
@@ -69,8 +70,7 @@ pub fn write_results(
         path: dir.to_path_buf(),
         source,
     })?;
-    let mut written = Vec::new();
-    let csv = dir.join("timeseries.csv");
+    let csv = dir.join(crate::output::TIMESERIES);
     outcome
         .series
         .write_csv(&csv)
@@ -78,24 +78,39 @@ pub fn write_results(
             path: csv.clone(),
             source,
         })?;
-    written.push(csv);
-    let marker = dir.join("INCOMPLETE");
+    let mut written = vec![csv];
+    written.extend(write_summary(dir, info, outcome, results)?);
+    Ok(written)
+}
+
+/// Writes everything but the time series (which `contactline run` streams during the run):
+/// `INCOMPLETE` (or removes it for a complete run), `stats.json`, the plots and `report.md`.
+/// Returns the files written.
+///
+/// # Errors
+/// [`ReportError`] for the first file that cannot be written.
+pub fn write_summary(
+    dir: &Path,
+    info: &RunInfo<'_>,
+    outcome: &RunOutcome,
+    results: &[PantographResult],
+) -> Result<Vec<PathBuf>, ReportError> {
+    let mut written = Vec::new();
+    let marker = dir.join(crate::output::INCOMPLETE);
     match &info.failure {
         Some(failure) => {
             write(&marker, &format!("{failure}\n"))?;
             written.push(marker);
         }
         None => {
-            if marker.exists() {
-                std::fs::remove_file(&marker).map_err(|source| ReportError::Write {
-                    path: marker.clone(),
-                    source,
-                })?;
-            }
+            crate::output::remove_if_present(&marker).map_err(|error| ReportError::Write {
+                path: marker.clone(),
+                source: std::io::Error::other(error.to_string()),
+            })?;
         }
     }
+    let json_path = dir.join("stats.json");
     if !results.is_empty() {
-        let json_path = dir.join("stats.json");
         let text = serde_json::to_string_pretty(&stats_json(info, outcome, results))
             .expect("stats are plain numbers and strings");
         write(&json_path, &text)?;

@@ -40,6 +40,18 @@ pub fn draw_all(
     outcome: &RunOutcome,
     results: &[PantographResult],
 ) -> Result<Vec<String>, ReportError> {
+    // No plot of an earlier run stays beside this run's; links are removed, not followed.
+    for name in [
+        "force_vs_position.svg",
+        "spectrum.svg",
+        "support_uplift.svg",
+    ] {
+        let path = dir.join(name);
+        crate::output::remove_if_present(&path).map_err(|error| ReportError::Plot {
+            path,
+            message: error.to_string(),
+        })?;
+    }
     let mut files = Vec::new();
     if outcome.series.len() >= 2 {
         force_vs_position(&dir.join("force_vs_position.svg"), info, outcome, results)?;
