@@ -345,16 +345,25 @@ fn is_fmi3_version(text: &str) -> bool {
         })
 }
 
+/// Whether two start values (as written) are the same value: numerically when both are numbers.
+fn same_value(a: Option<&str>, b: &str) -> bool {
+    let Some(a) = a else { return true };
+    match (a.trim().parse::<f64>(), b.trim().parse::<f64>()) {
+        (Ok(x), Ok(y)) => x == y,
+        _ => a == b,
+    }
+}
+
 /// Checks that value references are used as the standard allows: FMI 3 gives every variable
 /// its own (aliases are `<Alias>` children, FMI 3.0 §2.4.7.4); FMI 2 lets variables of one base
-/// type share one only as aliases of the same value (FMI 2.0 §2.2.7), of which at most one may
-/// have a start value and at most one may be set by the importer (input or parameter).
+/// type share one only as aliases of one value (FMI 2.0 §2.2.7), so their start values may not
+/// differ and at most one of them may be set by the importer (input or parameter).
 fn check_value_references(
     version: FmiVersion,
     variables: &[Variable],
 ) -> Result<(), ModelDescriptionError> {
     let mut first_of: HashMap<(u32, &str), usize> = HashMap::new();
-    // Per alias set (keyed by its first member): the members with a start and the settable one.
+    // Per alias set (keyed by its first member): the first member with a start, the settable one.
     let mut with_start: HashMap<usize, usize> = HashMap::new();
     let mut settable: HashMap<usize, usize> = HashMap::new();
     for (index, variable) in variables.iter().enumerate() {
@@ -381,16 +390,20 @@ fn check_value_references(
             }
             continue;
         }
-        let has_start = variable.start.is_some() && variable.variability != Variability::Constant;
-        if has_start {
-            if let Some(&other) = with_start.get(&first) {
-                return Err(collision(
-                    other,
-                    "FMI 2 aliases (same base type and valueReference) may give a start value \
-                     only once",
-                ));
+        if let Some(start) = &variable.start {
+            match with_start.get(&first) {
+                Some(&other) if !same_value(variables[other].start.as_deref(), start) => {
+                    return Err(collision(
+                        other,
+                        "FMI 2 aliases (same base type and valueReference) are one value, but \
+                         their start values differ",
+                    ));
+                }
+                Some(_) => {}
+                None => {
+                    with_start.insert(first, index);
+                }
             }
-            with_start.insert(first, index);
         }
         let is_settable = matches!(variable.causality, Causality::Input | Causality::Parameter);
         if is_settable {

@@ -499,11 +499,16 @@ fn fmi3_variables_sharing_a_value_reference_are_refused_naming_both() {
 
 #[test]
 fn fmi2_value_reference_collisions_within_a_type_are_refused_unless_valid_aliases() {
-    // head_position and head_velocity both carry a start value: not a valid FMI 2 alias set.
-    let shared = FMI2_XML.replace(
-        r#"name="head_velocity" valueReference="3""#,
-        r#"name="head_velocity" valueReference="2""#,
-    );
+    // head_position and head_velocity with different start values: not one value.
+    let shared = FMI2_XML
+        .replace(
+            r#"name="head_velocity" valueReference="3""#,
+            r#"name="head_velocity" valueReference="2""#,
+        )
+        .replace(
+            r#"<Real unit="m/s" start="0"/>"#,
+            r#"<Real unit="m/s" start="0.5"/>"#,
+        );
     let err = ModelDescription::parse(&shared).unwrap_err();
     assert!(
         matches!(
