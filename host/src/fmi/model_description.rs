@@ -305,7 +305,7 @@ const FMI3_TYPES: &[&str] = &[
 /// FMI 2 type elements inside `<ScalarVariable>`.
 const FMI2_TYPES: &[&str] = &["Real", "Integer", "Boolean", "String", "Enumeration"];
 
-/// FMI 2 base types for aliasing: Integer and Enumeration share one (FMI 2.0 §2.2.7); FMI 3
+/// FMI 2 base types for aliasing: Integer and Enumeration share one (FMI 2 standard); FMI 3
 /// has no aliasing through value references, so its types never matter here.
 fn base_type(value_type: &ValueType) -> &str {
     match value_type {
@@ -355,9 +355,9 @@ fn same_value(a: Option<&str>, b: &str) -> bool {
 }
 
 /// Checks that value references are used as the standard allows: FMI 3 gives every variable
-/// its own (aliases are `<Alias>` children, FMI 3.0 §2.4.7.4); FMI 2 lets variables of one base
-/// type share one only as aliases of one value (FMI 2.0 §2.2.7), so their start values may not
-/// differ and at most one of them may be set by the importer (input or parameter).
+/// its own (aliases are `<Alias>` children); FMI 2 lets variables of one base type share one
+/// only as aliases of one value, so their start values may not differ and at most one of them
+/// may be set by the importer (input or parameter).
 fn check_value_references(
     version: FmiVersion,
     variables: &[Variable],
