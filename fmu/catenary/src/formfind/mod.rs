@@ -9,14 +9,17 @@
 //! Entry point: [`form_find`]. Newton on the augmented system
 //! $\begin{bmatrix}K & B\\ G & 0\end{bmatrix}\begin{bmatrix}\delta u\\ \delta p\end{bmatrix}
 //! = -\begin{bmatrix}R\\ c\end{bmatrix}$, $B = \partial R/\partial p$, $G$ the selection of the
-//! targeted heights, $c$ the height errors, solved through the Schur complement
-//! $G K^{-1} B$ (one sparse factorisation and one solve per unknown $p$ per iteration).
+//! targeted heights, $c$ the height errors. $G\,\delta u = -c$ fixes the increment of every
+//! targeted coordinate, so its column of $K$ moves to the right-hand side and the column of
+//! its unknown $p$ (a dropper's, steady arm's or spring's: local, inside the pattern of $K$)
+//! takes its place: one square sparse system with the pattern of $K$, factorised by LU, per
+//! iteration. Cost and memory are linear in the number of unknowns (a Schur complement
+//! $G K^{-1} B$ would need one dense solve per target: quadratic in the line length).
 
 use crate::assembly::{Assembly, AssemblyError, LoadCase};
 use crate::linalg::{LinalgError, SparseFactor};
 use crate::mesh::FormUnknown;
-use faer::Mat;
-use faer::linalg::solvers::Solve;
+use faer::sparse::SparseColMat;
 use nalgebra::SVector;
 
 /// Form-finding parameters.
@@ -76,6 +79,15 @@ pub enum FormFindError {
         /// Which target.
         target: String,
     },
+    /// A sensitivity falls outside the column of its target (a mesh defect: the unknown
+    /// does not act on an element at the targeted coordinate).
+    #[error(
+        "form-finding: the unknown of the {target} does not act at the targeted coordinate (mesh defect)"
+    )]
+    Structure {
+        /// Which target.
+        target: String,
+    },
     /// A dropper became slack or its length non-positive.
     #[error("form-finding: {0}")]
     Element(#[from] AssemblyError),
@@ -125,9 +137,9 @@ fn set_value(
     Ok(())
 }
 
-/// Column $\partial R/\partial p$ of one unknown, over the unknowns.
-fn sensitivity(asm: &Assembly, q: &[f64], u: FormUnknown, out: &mut [f64]) {
-    out.iter_mut().for_each(|x| *x = 0.0);
+/// Column $\partial R/\partial p$ of one unknown: (unknown index, value) pairs, at most 12.
+fn sensitivity(asm: &Assembly, q: &[f64], u: FormUnknown, out: &mut Vec<(usize, f64)>) {
+    out.clear();
     let mesh = &asm.mesh;
     match u {
         FormUnknown::DropperLength(i) => {
@@ -137,7 +149,7 @@ fn sensitivity(asm: &Assembly, q: &[f64], u: FormUnknown, out: &mut [f64]) {
             let d = kernel.d_internal_force_d_l0(&e) - kernel.d_gravity_force_d_l0(mesh.gravity);
             for k in 0..12 {
                 if let Some(dof) = mesh.dof(ids[k]) {
-                    out[dof.0] += d[k];
+                    out.push((dof.0, d[k]));
                 }
             }
         }
@@ -147,17 +159,52 @@ fn sensitivity(asm: &Assembly, q: &[f64], u: FormUnknown, out: &mut [f64]) {
             let (_, k) = asm.steady_arm_kernels()[i].internal_force_and_tangent(&e);
             for r in 0..6 {
                 if let Some(dof) = mesh.dof(ids[r]) {
-                    out[dof.0] += k[(r, 5)];
+                    out.push((dof.0, k[(r, 5)]));
                 }
             }
         }
         FormUnknown::SpringRest(i) => {
             let s = &mesh.springs[i];
             if let Some(dof) = mesh.dof(s.coordinate) {
-                out[dof.0] -= s.stiffness;
+                out.push((dof.0, -s.stiffness));
             }
         }
     }
+}
+
+/// Turns $K$ into the matrix of the form-finding step: the column of each targeted unknown
+/// `rows[j]` becomes the sensitivity of unknown `j`, and `rhs` (holding $-R$) gets the moved
+/// columns times the prescribed increments `increments[j]` ($z_j - q_j$).
+fn replace_target_columns(
+    asm: &Assembly,
+    q: &[f64],
+    targets: &[crate::mesh::HeightTarget],
+    rows: &[usize],
+    increments: &[f64],
+    k: &mut SparseColMat<usize, f64>,
+    rhs: &mut [f64],
+) -> Result<(), FormFindError> {
+    let col_ptr = k.symbolic().col_ptr().to_vec();
+    let row_idx = k.symbolic().row_idx().to_vec();
+    let values = k.val_mut();
+    let mut column = Vec::with_capacity(12);
+    for (j, t) in targets.iter().enumerate() {
+        let (a, b) = (col_ptr[rows[j]], col_ptr[rows[j] + 1]);
+        for (r, v) in row_idx[a..b].iter().zip(&mut values[a..b]) {
+            rhs[*r] -= *v * increments[j];
+            *v = 0.0;
+        }
+        sensitivity(asm, q, t.unknown, &mut column);
+        for &(r, v) in &column {
+            let Ok(slot) = row_idx[a..b].binary_search(&r) else {
+                return Err(FormFindError::Structure {
+                    target: unknown_label(asm, t.unknown),
+                });
+            };
+            values[a + slot] += v;
+        }
+    }
+    Ok(())
 }
 
 /// Runs the form-finding on `asm` from configuration `q` (updated in place to the
@@ -182,10 +229,21 @@ pub fn form_find(
                 .0
         })
         .collect();
+    // Two targets on one coordinate would make the step singular.
+    let mut seen = vec![false; n];
+    for (t, &r) in targets.iter().zip(&rows) {
+        if std::mem::replace(&mut seen[r], true) {
+            return Err(FormFindError::Singular {
+                target: unknown_label(asm, t.unknown),
+            });
+        }
+    }
+    drop(seen);
     let mut factor = SparseFactor::try_new(asm.pattern().symbolic())?;
     let mut residual = vec![0.0; n];
     let mut values = vec![0.0; asm.value_count()];
-    let mut columns = vec![0.0; n * (np + 1)];
+    let mut step = vec![0.0; n];
+    let mut increments = vec![0.0; np];
     let mut last = (f64::INFINITY, f64::INFINITY, 0usize);
     for iteration in 0..=options.max_iterations {
         // Dropper weights follow their unstrained lengths.
@@ -208,35 +266,27 @@ pub fn form_find(
         if iteration == options.max_iterations {
             break;
         }
-        let k = asm.pattern().matrix(&values);
-        let f = factor.factorize(&k)?;
-        // Columns: y = K⁻¹R, X = K⁻¹B.
-        columns[..n].copy_from_slice(&residual);
-        for (j, t) in targets.iter().enumerate() {
-            sensitivity(asm, q, t.unknown, &mut columns[(j + 1) * n..(j + 2) * n]);
+        // K δu + B δp = −R with δu = z − q at the targets: unknowns (δu off the targets, δp).
+        for (inc, t) in increments.iter_mut().zip(&targets) {
+            *inc = t.z - q[t.coordinate.0];
         }
-        f.solve_in_place(&mut columns, n);
-        // (G X) δp = c − G y.
-        let s = Mat::from_fn(np, np, |i, j| columns[(j + 1) * n + rows[i]]);
-        let mut rhs = Mat::from_fn(np, 1, |i, _| {
-            (q[targets[i].coordinate.0] - targets[i].z) - columns[rows[i]]
-        });
-        s.partial_piv_lu().solve_in_place(rhs.as_mut());
-        if let Some(j) = (0..np).find(|&j| !rhs[(j, 0)].is_finite()) {
+        step.iter_mut().zip(&residual).for_each(|(s, r)| *s = -r);
+        let mut k = asm.pattern().matrix(&values);
+        replace_target_columns(asm, q, &targets, &rows, &increments, &mut k, &mut step)?;
+        let f = factor.factorize_general(&k)?;
+        f.solve_in_place(&mut step, n);
+        if let Some(j) = (0..np).find(|&j| !step[rows[j]].is_finite()) {
             return Err(FormFindError::Singular {
                 target: unknown_label(asm, targets[j].unknown),
             });
         }
-        // δu = −y − X δp.
-        let mut du: Vec<f64> = columns[..n].iter().map(|v| -v).collect();
-        for j in 0..np {
-            let dp = rhs[(j, 0)];
-            let col = &columns[(j + 1) * n..(j + 2) * n];
-            du.iter_mut().zip(col).for_each(|(d, x)| *d -= x * dp);
+        let dp: Vec<f64> = rows.iter().map(|&r| step[r]).collect();
+        for (&r, &inc) in rows.iter().zip(&increments) {
+            step[r] = inc;
         }
-        asm.add_to_unknowns(&du, q, 1.0);
+        asm.add_to_unknowns(&step, q, 1.0);
         for (j, t) in targets.iter().enumerate() {
-            let v = value_of(asm, q, t.unknown) + rhs[(j, 0)];
+            let v = value_of(asm, q, t.unknown) + dp[j];
             set_value(asm, q, t.unknown, v)?;
         }
     }
@@ -249,3 +299,6 @@ pub fn form_find(
         residual: last.1,
     })
 }
+
+#[cfg(test)]
+mod tests;

@@ -50,19 +50,28 @@ impl SparseFactor {
     ) -> Result<Factorization, LinalgError> {
         match Llt::try_new_with_symbolic(self.llt.clone(), matrix.as_ref(), Side::Lower) {
             Ok(llt) => Ok(Factorization::Cholesky(llt)),
-            Err(_) => {
-                if self.lu.is_none() {
-                    self.lu = Some(
-                        SymbolicLu::try_new(self.pattern.as_ref())
-                            .map_err(|e| LinalgError::Symbolic(format!("{e:?}")))?,
-                    );
-                }
-                let lu =
-                    Lu::try_new_with_symbolic(self.lu.clone().expect("set above"), matrix.as_ref())
-                        .map_err(|e| LinalgError::Singular(format!("{e:?}")))?;
-                Ok(Factorization::Lu(lu))
-            }
+            Err(_) => self.factorize_general(matrix),
         }
+    }
+
+    /// Factorises `matrix` (same pattern, values not necessarily symmetric) by LU with
+    /// partial pivoting.
+    ///
+    /// # Errors
+    /// [`LinalgError::Singular`] if the factorisation fails.
+    pub fn factorize_general(
+        &mut self,
+        matrix: &SparseColMat<usize, f64>,
+    ) -> Result<Factorization, LinalgError> {
+        if self.lu.is_none() {
+            self.lu = Some(
+                SymbolicLu::try_new(self.pattern.as_ref())
+                    .map_err(|e| LinalgError::Symbolic(format!("{e:?}")))?,
+            );
+        }
+        let lu = Lu::try_new_with_symbolic(self.lu.clone().expect("set above"), matrix.as_ref())
+            .map_err(|e| LinalgError::Singular(format!("{e:?}")))?;
+        Ok(Factorization::Lu(lu))
     }
 }
 

@@ -11,6 +11,9 @@ use crate::linalg::SparseFactor;
 use crate::mesh::WirePoint;
 use nalgebra::Vector3;
 
+/// Load cases solved together by [`elasticity_tangent`] (memory 8 n bytes each).
+const POINTS_PER_SOLVE: usize = 16;
+
 /// Elasticity (m/N) at each point, from the tangent at equilibrium `q`.
 ///
 /// # Errors
@@ -24,16 +27,23 @@ pub fn elasticity_tangent(
     let k = asm.tangent(q);
     let mut factor = SparseFactor::try_new(asm.pattern().symbolic())?;
     let f = factor.factorize(&k)?;
-    let mut rhs = Vec::with_capacity(n * points.len());
-    for p in points {
-        rhs.extend(asm.point_load(*p, Vector3::new(0.0, 0.0, 1.0)));
+    // A few load cases per solve: the right-hand sides stay a bounded multiple of n.
+    let mut out = Vec::with_capacity(points.len());
+    let mut rhs = Vec::with_capacity(n * POINTS_PER_SOLVE.min(points.len()));
+    for chunk in points.chunks(POINTS_PER_SOLVE) {
+        rhs.clear();
+        for p in chunk {
+            rhs.extend(asm.point_load(*p, Vector3::new(0.0, 0.0, 1.0)));
+        }
+        f.solve_in_place(&mut rhs, n);
+        out.extend(
+            chunk
+                .iter()
+                .enumerate()
+                .map(|(i, p)| asm.vertical_displacement(*p, &rhs[i * n..(i + 1) * n])),
+        );
     }
-    f.solve_in_place(&mut rhs, n);
-    Ok(points
-        .iter()
-        .enumerate()
-        .map(|(i, p)| asm.vertical_displacement(*p, &rhs[i * n..(i + 1) * n]))
-        .collect())
+    Ok(out)
 }
 
 /// Elasticity (m/N) at `point` from a nonlinear static solve with an upward force `force`
