@@ -1,0 +1,364 @@
+//! Scaling and memory of the catenary with the line length (docs/performance.md, "Scaling and
+//! memory"): lines of 5, 10, 20 and 50 spans built from the EN 50318 line data, the two-section
+//! line, and the pinned 600 m wire of the comparison with Exudyn. Prints figures; asserts
+//! nothing about speed.
+//!
+//! Run: `taskset -c 0 cargo bench -p integration-tests --bench scaling [-- CASE ... [--steps N]]`
+//! with CASE among `5 10 20 50 two-sections wire` (default: all), N the time steps of each
+//! dynamics run (default 300). Each case runs in a child process of its own, so its peak
+//! resident memory (VmHWM) is its own. One core: faer runs sequentially.
+//!
+//! Per line: unknowns (and the estimate of `catenary::line::estimate_size` made before
+//! meshing), CPU of the static analysis (meshing + form-finding + equilibrium), peak memory
+//! after it, CPU per simulated second of the dynamics (Catenary model with the three-mass
+//! pantograph, co-simulated as the Catenary FMU steps: head extrapolated, no FMI layer;
+//! EN 50318 speed 320 km/h from x = 0), peak memory of the whole run, bytes per unknown.
+//!
+//! The wire: static sag under gravity, the first vertical eigenfrequencies (no gravity, by
+//! subspace iteration with the sparse factor of K), and CPU per Newmark step of the free
+//! vibration that `examples/peers/exudyn_pinned_wire.py` times in Exudyn.
+
+use std::process::Command;
+use std::time::Instant;
+
+use catenary::analysis::StaticAnalysis;
+use catenary::assembly::{Assembly, LoadCase};
+use catenary::dynamics::{DynamicState, DynamicsParams, Stepper, StructureSystem};
+use catenary::linalg::{SparseFactor, generalized_eigen};
+use catenary::line::{Line, estimate_size, load_line, parse_line};
+use catenary::mesh::mesh_line;
+use catenary::simulation::{CatenarySimulation, HeadInput, PantographPlacement, SimulationConfig};
+use catenary::statics::{NewtonOptions, solve_equilibrium};
+use faer::Mat;
+use pantograph_lumped::{PantographParameters, ThreeMassPantograph};
+
+const CASES: &[&str] = &["5", "10", "20", "50", "two-sections", "wire"];
+
+/// EN 50318 line data (examples/lines/en50318.toml) with `spans` spans in its one section.
+fn en50318_with_spans(spans: usize) -> Line {
+    let text = include_str!("../../examples/lines/en50318.toml");
+    assert!(text.contains("count = 10") && text.contains("last_support = 10"));
+    let text = text
+        .replace("count = 10", &format!("count = {spans}"))
+        .replace("last_support = 10", &format!("last_support = {spans}"));
+    parse_line(&text, &format!("EN 50318 line data, {spans} spans")).expect("line")
+}
+
+fn example(name: &str) -> Line {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../examples/lines")
+        .join(name);
+    load_line(&path).expect("line")
+}
+
+/// Peak resident memory of this process (MiB), `VmHWM`.
+fn peak_mib() -> f64 {
+    std::fs::read_to_string("/proc/self/status")
+        .ok()
+        .and_then(|s| {
+            s.lines()
+                .find(|l| l.starts_with("VmHWM:"))
+                .and_then(|l| l.split_whitespace().nth(1)?.parse::<f64>().ok())
+        })
+        .map_or(f64::NAN, |kib| kib / 1024.0)
+}
+
+/// CPU time of this thread (s) from /proc/thread-self/schedstat (ns resolution; the
+/// process ticks of /proc/self/stat are 10 ms).
+fn thread_cpu() -> f64 {
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()
+        .and_then(|s| s.split_whitespace().next()?.parse::<f64>().ok())
+        .map_or(f64::NAN, |ns| ns * 1e-9)
+}
+
+fn line_case(name: &str, steps: usize) {
+    let line = match name {
+        "two-sections" => example("two-sections.toml"),
+        spans => en50318_with_spans(spans.parse().expect("span count")),
+    };
+    let estimate = estimate_size(&line);
+    let base = peak_mib();
+    let t = thread_cpu();
+    let analysis = StaticAnalysis::run(&line).expect("static analysis");
+    let statics_cpu = thread_cpu() - t;
+    let unknowns = analysis.assembly.dof_count();
+    let form_unknowns = analysis.assembly.mesh.height_targets.len();
+    let statics_peak = peak_mib();
+    drop(analysis);
+
+    let speed = 320.0 / 3.6;
+    let config = SimulationConfig::new(
+        line.clone(),
+        speed,
+        vec![PantographPlacement {
+            x0: 0.0,
+            static_force: 169.0,
+        }],
+    );
+    let mut sim = CatenarySimulation::try_new(&config).expect("set-up");
+    let mut pantograph =
+        ThreeMassPantograph::try_new(PantographParameters::default()).expect("pantograph");
+    let (mut iterations, mut factorizations) = (0, 0);
+    let t = thread_cpu();
+    let wall = Instant::now();
+    for _ in 0..steps {
+        let head = HeadInput {
+            position: pantograph.head_position(),
+            velocity: pantograph.head_velocity(),
+        };
+        let r = sim.step_extrapolated(&[head]).expect("step");
+        iterations += r.iterations;
+        factorizations += r.factorizations;
+        pantograph.set_contact_force(sim.contacts()[0].force);
+        pantograph.step(sim.dt()).expect("pantograph step");
+    }
+    let cpu = thread_cpu() - t;
+    let wall = wall.elapsed().as_secs_f64();
+    let simulated = steps as f64 * sim.dt();
+    let peak = peak_mib();
+    let mib = 1024.0 * 1024.0;
+    println!(
+        "ROW {name} spans={} unknowns={unknowns} estimated_unknowns={} form_unknowns={form_unknowns} statics_cpu_s={statics_cpu:.3} statics_peak_mib={statics_peak:.1} cpu_per_simulated_s={:.2} wall_per_simulated_s={:.2} steps={steps} iterations_per_step={:.2} factorizations_per_step={:.3} peak_mib={peak:.1} estimated_mib={:.1} base_mib={base:.1} bytes_per_unknown={:.0}",
+        line.spans.len(),
+        estimate.unknowns,
+        cpu / simulated,
+        wall / simulated,
+        iterations as f64 / steps as f64,
+        factorizations as f64 / steps as f64,
+        estimate.bytes as f64 / mib,
+        (peak - base) * mib / unknowns as f64,
+    );
+}
+
+/// z position and z slope unknowns of the wire's nodes with their design x.
+fn vertical_unknowns(asm: &Assembly) -> Vec<(f64, Option<usize>, Option<usize>)> {
+    let mesh = &asm.mesh;
+    mesh.nodes
+        .iter()
+        .map(|n| {
+            (
+                n.x,
+                mesh.dof(n.position[2]).map(|d| d.0),
+                mesh.dof(n.slope[2]).map(|d| d.0),
+            )
+        })
+        .collect()
+}
+
+/// Lowest `count` vertical eigenfrequencies (Hz) of the wire at configuration `q` by subspace
+/// iteration: start vectors sin(kπx/L) in z only (y and z decouple on the straight wire),
+/// X ← K⁻¹MX, Rayleigh–Ritz on span(X) each round.
+fn vertical_frequencies(asm: &Assembly, q: &[f64], length: f64, count: usize) -> Vec<f64> {
+    let n = asm.dof_count();
+    let k = asm.tangent(q);
+    let m = asm.mass_matrix();
+    let mut factor = SparseFactor::try_new(asm.pattern().symbolic()).expect("symbolic");
+    let f = factor.factorize(&k).expect("K factor");
+    let block = count + 4;
+    let nodes = vertical_unknowns(asm);
+    let mut x = vec![0.0; n * block];
+    for j in 0..block {
+        let kx = (j + 1) as f64 * std::f64::consts::PI / length;
+        for &(xn, z, dz) in &nodes {
+            if let Some(z) = z {
+                x[j * n + z] = (kx * xn).sin();
+            }
+            if let Some(dz) = dz {
+                x[j * n + dz] = kx * (kx * xn).cos();
+            }
+        }
+    }
+    let product = |a: &faer::sparse::SparseColMat<usize, f64>, v: &[f64], out: &mut [f64]| {
+        out.iter_mut().for_each(|o| *o = 0.0);
+        let (cp, ri, val) = (a.symbolic().col_ptr(), a.symbolic().row_idx(), a.val());
+        for j in 0..n {
+            for p in cp[j]..cp[j + 1] {
+                out[ri[p]] += val[p] * v[j];
+            }
+        }
+    };
+    let mut values = vec![0.0; block];
+    let mut kx = vec![0.0; n * block];
+    let mut mx = vec![0.0; n * block];
+    for _round in 0..12 {
+        // X ← K⁻¹ M X.
+        for j in 0..block {
+            let (src, dst) = (&x[j * n..(j + 1) * n], &mut mx[j * n..(j + 1) * n]);
+            product(&m, src, dst);
+        }
+        x.copy_from_slice(&mx);
+        f.solve_in_place(&mut x, n);
+        // Rayleigh–Ritz: (XᵀKX) y = λ (XᵀMX) y.
+        for j in 0..block {
+            product(&k, &x[j * n..(j + 1) * n], &mut kx[j * n..(j + 1) * n]);
+            product(&m, &x[j * n..(j + 1) * n], &mut mx[j * n..(j + 1) * n]);
+        }
+        let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(p, q)| p * q).sum::<f64>();
+        let kr = Mat::from_fn(block, block, |a, b| {
+            dot(&x[a * n..(a + 1) * n], &kx[b * n..(b + 1) * n])
+        });
+        let mr = Mat::from_fn(block, block, |a, b| {
+            dot(&x[a * n..(a + 1) * n], &mx[b * n..(b + 1) * n])
+        });
+        let eig = generalized_eigen(&kr, &mr).expect("Ritz problem");
+        let mut next = vec![0.0; n * block];
+        for j in 0..block {
+            for a in 0..block {
+                let c = eig.vectors[(a, j)];
+                let col = &x[a * n..(a + 1) * n];
+                next[j * n..(j + 1) * n]
+                    .iter_mut()
+                    .zip(col)
+                    .for_each(|(o, v)| *o += c * v);
+            }
+        }
+        x = next;
+        values.copy_from_slice(&eig.values);
+    }
+    values[..count]
+        .iter()
+        .map(|w2| w2.sqrt() / (2.0 * std::f64::consts::PI))
+        .collect()
+}
+
+fn wire_case(steps: usize) {
+    let line = example("pinned-wire-600m.toml");
+    let length = line.spans[0].length;
+    let base = peak_mib();
+    let asm = Assembly::try_new(mesh_line(&line).expect("mesh")).expect("assembly");
+    let n = asm.dof_count();
+    println!(
+        "wire: {length} m, {} elements, {n} unknowns ({} coordinates)",
+        asm.mesh.beams.len(),
+        asm.mesh.coordinate_count()
+    );
+    let t = thread_cpu();
+    let frequencies = vertical_frequencies(&asm, &asm.mesh.reference, length, 3);
+    println!(
+        "wire: vertical frequencies without gravity {:.6?} Hz (subspace iteration, {:.2} s CPU)",
+        frequencies,
+        thread_cpu() - t
+    );
+    // Static sag: 30 m from a straight start, in small load steps.
+    let mut q = asm.mesh.reference.clone();
+    let options = NewtonOptions {
+        load_steps: 40,
+        ..Default::default()
+    };
+    let t = thread_cpu();
+    let report = solve_equilibrium(&asm, &mut q, LoadCase::default(), None, options)
+        .expect("static equilibrium");
+    let mid = asm.mesh.contact_wire_points_at(0.5 * length)[0];
+    let sag = -asm.mesh.position_of(mid, &q).z;
+    println!(
+        "wire: static sag at midspan under gravity {sag:.5} m ({} Newton iterations, {:.2} s CPU)",
+        report.iterations,
+        thread_cpu() - t
+    );
+    // Free vibration about the static state: v_z = v0 sin(πx/L), Newmark, 0.5 ms, no damping.
+    let v0 = 0.1;
+    let mut system = StructureSystem::try_new(&asm, LoadCase::default(), &q).expect("system");
+    let mut state = DynamicState::at_rest(0.0, system.unknowns_of(&q));
+    let kx = std::f64::consts::PI / length;
+    for (x, z, dz) in vertical_unknowns(&asm) {
+        if let Some(z) = z {
+            state.v[z] = v0 * (kx * x).sin();
+        }
+        if let Some(dz) = dz {
+            state.v[dz] = v0 * kx * (kx * x).cos();
+        }
+    }
+    let params = DynamicsParams::default();
+    let mut stepper = Stepper::try_new(&mut system, params, &mut state).expect("stepper");
+    let (mut iterations, mut factorizations) = (0, 0);
+    let t = thread_cpu();
+    let wall = Instant::now();
+    for _ in 0..steps {
+        let r = stepper.step(&mut system, &mut state).expect("step");
+        iterations += r.iterations;
+        factorizations += r.factorizations;
+    }
+    let cpu = thread_cpu() - t;
+    let wall = wall.elapsed().as_secs_f64();
+    println!(
+        "wire: free vibration, {steps} Newmark steps of {} ms: {:.3} ms CPU/step ({:.3} ms wall/step), {:.2} Newton iterations and {:.3} factorisations per step",
+        params.dt * 1e3,
+        cpu / steps as f64 * 1e3,
+        wall / steps as f64 * 1e3,
+        iterations as f64 / steps as f64,
+        factorizations as f64 / steps as f64
+    );
+    let per_step = |d: std::time::Duration| d.as_secs_f64() / steps as f64 * 1e3;
+    let timers = stepper.timers();
+    println!(
+        "wire: stages (wall ms/step): predict {:.3}, force {:.3}, residual/assembly {:.3}, factorisation {:.3}, solves {:.3}, commit {:.3}",
+        per_step(timers.predict),
+        per_step(timers.force),
+        per_step(timers.assemble),
+        per_step(timers.factorize),
+        per_step(timers.solve),
+        per_step(timers.commit)
+    );
+    println!(
+        "ROW wire unknowns={n} sag_m={sag:.5} f1_hz={:.6} f2_hz={:.6} f3_hz={:.6} ms_per_step={:.3} peak_mib={:.1} base_mib={base:.1}",
+        frequencies[0],
+        frequencies[1],
+        frequencies[2],
+        cpu / steps as f64 * 1e3,
+        peak_mib()
+    );
+}
+
+fn main() {
+    faer::set_global_parallelism(faer::Par::Seq);
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let steps = args
+        .iter()
+        .position(|a| a == "--steps")
+        .and_then(|i| args.get(i + 1)?.parse::<usize>().ok())
+        .unwrap_or(300);
+    if let Some(i) = args.iter().position(|a| a == "--case") {
+        match args[i + 1].as_str() {
+            "wire" => wire_case(steps),
+            name => line_case(name, steps),
+        }
+        return;
+    }
+    let chosen: Vec<&str> = CASES
+        .iter()
+        .copied()
+        .filter(|c| args.iter().any(|a| a == c))
+        .collect();
+    let chosen = if chosen.is_empty() {
+        CASES.to_vec()
+    } else {
+        chosen
+    };
+    let exe = std::env::current_exe().expect("own executable");
+    println!(
+        "load average before: {}",
+        std::fs::read_to_string("/proc/loadavg")
+            .unwrap_or_default()
+            .trim()
+    );
+    for case in chosen {
+        let out = Command::new(&exe)
+            .args(["--case", case, "--steps", &steps.to_string()])
+            .output()
+            .expect("child");
+        print!("{}", String::from_utf8_lossy(&out.stdout));
+        if !out.status.success() {
+            println!(
+                "case {case} failed: {}",
+                String::from_utf8_lossy(&out.stderr)
+            );
+        }
+    }
+    println!(
+        "load average after: {}",
+        std::fs::read_to_string("/proc/loadavg")
+            .unwrap_or_default()
+            .trim()
+    );
+}
