@@ -140,10 +140,14 @@ def timed_run(w, static):
     k = math.pi / w["L"]
     set_initial(mbs, nodes, w, velocity=lambda x: (V0 * math.sin(k * x), V0 * k * math.cos(k * x)))
     s = settings(STEPS, DT)
+    solver = exu.MainSolverImplicitSecondOrder()
     t, wall = time.process_time(), time.perf_counter()
-    mbs.SolveDynamic(s)
+    solver.SolveSystem(mbs, s)
     cpu, wall = time.process_time() - t, time.perf_counter() - wall
-    return cpu, wall, node_z(mbs, nodes[n // 2])
+    newton = solver.it.newtonStepsCount / STEPS
+    jacobians = solver.it.newtonJacobiCount / STEPS
+    tolerance = (s.timeIntegration.newton.relativeTolerance, s.timeIntegration.newton.absoluteTolerance)
+    return cpu, wall, newton, jacobians, tolerance
 
 
 def frequency(w, mode):
@@ -182,10 +186,12 @@ def main():
     print(f"Exudyn {exu.config.Version()}: pinned wire {w['L']} m, {n} ANCF cable elements, {6 * (n + 1)} coordinates")
     sag, cpu_static, static = static_sag(w)
     print(f"static sag at midspan under gravity: {sag:.5f} m (static solve {cpu_static:.2f} s CPU)")
-    cpu, wall, z_mid = timed_run(w, static)
+    cpu, wall, newton, jacobians, (rel, abs_) = timed_run(w, static)
     print(
         f"free vibration about the static state, {STEPS} Newmark steps of {DT * 1e3} ms: "
-        f"{cpu / STEPS * 1e3:.2f} ms CPU/step ({wall / STEPS * 1e3:.2f} ms wall/step)"
+        f"{cpu / STEPS * 1e3:.2f} ms CPU/step ({wall / STEPS * 1e3:.2f} ms wall/step), "
+        f"{newton:.2f} Newton iterations and {jacobians:.3f} Jacobians per step "
+        f"(Newton tolerances: relative {rel:g}, absolute {abs_:g})"
     )
     for mode in (1, 2, 3):
         print(f"vertical frequency {mode}: {frequency(w, mode):.6f} Hz")

@@ -222,6 +222,61 @@ fn vertical_frequencies(asm: &Assembly, q: &[f64], length: f64, count: usize) ->
         .collect()
 }
 
+/// The timed run of the wire: the static state `q` released with v_z = v0 sin(πx/L), Newmark,
+/// no damping; prints the cost per step and its stages; returns the CPU ms per step.
+fn free_vibration(
+    asm: &Assembly,
+    q: &[f64],
+    length: f64,
+    steps: usize,
+    params: DynamicsParams,
+    label: &str,
+) -> f64 {
+    let v0 = 0.1;
+    let mut system = StructureSystem::try_new(asm, LoadCase::default(), q).expect("system");
+    let mut state = DynamicState::at_rest(0.0, system.unknowns_of(q));
+    let kx = std::f64::consts::PI / length;
+    for (x, z, dz) in vertical_unknowns(asm) {
+        if let Some(z) = z {
+            state.v[z] = v0 * (kx * x).sin();
+        }
+        if let Some(dz) = dz {
+            state.v[dz] = v0 * kx * (kx * x).cos();
+        }
+    }
+    let mut stepper = Stepper::try_new(&mut system, params, &mut state).expect("stepper");
+    let (mut iterations, mut factorizations) = (0, 0);
+    let t = thread_cpu();
+    let wall = Instant::now();
+    for _ in 0..steps {
+        let r = stepper.step(&mut system, &mut state).expect("step");
+        iterations += r.iterations;
+        factorizations += r.factorizations;
+    }
+    let cpu = thread_cpu() - t;
+    let wall = wall.elapsed().as_secs_f64();
+    println!(
+        "wire ({label}): free vibration, {steps} Newmark steps of {} ms: {:.3} ms CPU/step ({:.3} ms wall/step), {:.2} Newton iterations and {:.3} factorisations per step",
+        params.dt * 1e3,
+        cpu / steps as f64 * 1e3,
+        wall / steps as f64 * 1e3,
+        iterations as f64 / steps as f64,
+        factorizations as f64 / steps as f64
+    );
+    let per_step = |d: std::time::Duration| d.as_secs_f64() / steps as f64 * 1e3;
+    let timers = stepper.timers();
+    println!(
+        "wire ({label}): stages (wall ms/step): predict {:.3}, force {:.3}, residual/assembly {:.3}, factorisation {:.3}, solves {:.3}, commit {:.3}",
+        per_step(timers.predict),
+        per_step(timers.force),
+        per_step(timers.assemble),
+        per_step(timers.factorize),
+        per_step(timers.solve),
+        per_step(timers.commit)
+    );
+    cpu / steps as f64 * 1e3
+}
+
 fn wire_case(steps: usize) {
     let line = example("pinned-wire-600m.toml");
     let length = line.spans[0].length;
@@ -256,56 +311,26 @@ fn wire_case(steps: usize) {
         report.iterations,
         thread_cpu() - t
     );
-    // Free vibration about the static state: v_z = v0 sin(πx/L), Newmark, 0.5 ms, no damping.
-    let v0 = 0.1;
-    let mut system = StructureSystem::try_new(&asm, LoadCase::default(), &q).expect("system");
-    let mut state = DynamicState::at_rest(0.0, system.unknowns_of(&q));
-    let kx = std::f64::consts::PI / length;
-    for (x, z, dz) in vertical_unknowns(&asm) {
-        if let Some(z) = z {
-            state.v[z] = v0 * (kx * x).sin();
-        }
-        if let Some(dz) = dz {
-            state.v[dz] = v0 * kx * (kx * x).cos();
-        }
-    }
-    let params = DynamicsParams::default();
-    let mut stepper = Stepper::try_new(&mut system, params, &mut state).expect("stepper");
-    let (mut iterations, mut factorizations) = (0, 0);
-    let t = thread_cpu();
-    let wall = Instant::now();
-    for _ in 0..steps {
-        let r = stepper.step(&mut system, &mut state).expect("step");
-        iterations += r.iterations;
-        factorizations += r.factorizations;
-    }
-    let cpu = thread_cpu() - t;
-    let wall = wall.elapsed().as_secs_f64();
-    println!(
-        "wire: free vibration, {steps} Newmark steps of {} ms: {:.3} ms CPU/step ({:.3} ms wall/step), {:.2} Newton iterations and {:.3} factorisations per step",
-        params.dt * 1e3,
-        cpu / steps as f64 * 1e3,
-        wall / steps as f64 * 1e3,
-        iterations as f64 / steps as f64,
-        factorizations as f64 / steps as f64
+    // Default tolerances (the Catenary FMU's), then tight ones closer to Exudyn's.
+    let ms = free_vibration(
+        &asm,
+        &q,
+        length,
+        steps,
+        DynamicsParams::default(),
+        "default",
     );
-    let per_step = |d: std::time::Duration| d.as_secs_f64() / steps as f64 * 1e3;
-    let timers = stepper.timers();
-    println!(
-        "wire: stages (wall ms/step): predict {:.3}, force {:.3}, residual/assembly {:.3}, factorisation {:.3}, solves {:.3}, commit {:.3}",
-        per_step(timers.predict),
-        per_step(timers.force),
-        per_step(timers.assemble),
-        per_step(timers.factorize),
-        per_step(timers.solve),
-        per_step(timers.commit)
-    );
+    let tight = DynamicsParams {
+        relative_tolerance: 1e-7,
+        ..DynamicsParams::default()
+    };
+    free_vibration(&asm, &q, length, steps, tight, "relative tolerance 1e-7");
     println!(
         "ROW wire unknowns={n} sag_m={sag:.5} f1_hz={:.6} f2_hz={:.6} f3_hz={:.6} ms_per_step={:.3} peak_mib={:.1} base_mib={base:.1}",
         frequencies[0],
         frequencies[1],
         frequencies[2],
-        cpu / steps as f64 * 1e3,
+        ms,
         peak_mib()
     );
 }

@@ -87,12 +87,10 @@ fn section_size(line: &Line, section: &Section) -> (u64, u64) {
     // Contact wire through supports, droppers and stitch droppers.
     let mut cw = Vec::new();
     let mut droppers = 0_u64;
-    for sp in first..last {
-        cw.push(sup[sp].x);
-        for d in &line.spans[sp].droppers {
-            cw.push(sup[sp].x + d.x_in_span);
-        }
-        droppers += line.spans[sp].droppers.len() as u64;
+    for (support, span) in sup[first..last].iter().zip(&line.spans[first..last]) {
+        cw.push(support.x);
+        cw.extend(span.droppers.iter().map(|d| support.x + d.x_in_span));
+        droppers += span.droppers.len() as u64;
     }
     cw.push(sup[last].x);
     let intermediate = first + 1..last;
