@@ -24,12 +24,11 @@ use std::time::Instant;
 use catenary::analysis::StaticAnalysis;
 use catenary::assembly::{Assembly, LoadCase};
 use catenary::dynamics::{DynamicState, DynamicsParams, Stepper, StructureSystem};
-use catenary::linalg::{SparseFactor, generalized_eigen};
+use catenary::linalg::subspace_iteration;
 use catenary::line::{Line, estimate_size, load_line, parse_line};
 use catenary::mesh::mesh_line;
 use catenary::simulation::{CatenarySimulation, HeadInput, PantographPlacement, SimulationConfig};
 use catenary::statics::{NewtonOptions, solve_equilibrium};
-use faer::Mat;
 use pantograph_lumped::{PantographParameters, ThreeMassPantograph};
 
 const CASES: &[&str] = &["5", "10", "20", "50", "two-sections", "wire"];
@@ -146,77 +145,26 @@ fn vertical_unknowns(asm: &Assembly) -> Vec<(f64, Option<usize>, Option<usize>)>
         .collect()
 }
 
-/// Lowest `count` vertical eigenfrequencies (Hz) of the wire at configuration `q` by subspace
-/// iteration: start vectors sin(kπx/L) in z only (y and z decouple on the straight wire),
-/// X ← K⁻¹MX, Rayleigh–Ritz on span(X) each round.
+/// Lowest `count` vertical eigenfrequencies (Hz) of the wire at configuration `q`: subspace
+/// iteration from start vectors sin(kπx/L) in z only (y and z decouple on the straight wire).
 fn vertical_frequencies(asm: &Assembly, q: &[f64], length: f64, count: usize) -> Vec<f64> {
     let n = asm.dof_count();
-    let k = asm.tangent(q);
-    let m = asm.mass_matrix();
-    let mut factor = SparseFactor::try_new(asm.pattern().symbolic()).expect("symbolic");
-    let f = factor.factorize(&k).expect("K factor");
     let block = count + 4;
+    let mut start = vec![0.0; n * block];
     let nodes = vertical_unknowns(asm);
-    let mut x = vec![0.0; n * block];
     for j in 0..block {
         let kx = (j + 1) as f64 * std::f64::consts::PI / length;
         for &(xn, z, dz) in &nodes {
             if let Some(z) = z {
-                x[j * n + z] = (kx * xn).sin();
+                start[j * n + z] = (kx * xn).sin();
             }
             if let Some(dz) = dz {
-                x[j * n + dz] = kx * (kx * xn).cos();
+                start[j * n + dz] = kx * (kx * xn).cos();
             }
         }
     }
-    let product = |a: &faer::sparse::SparseColMat<usize, f64>, v: &[f64], out: &mut [f64]| {
-        out.iter_mut().for_each(|o| *o = 0.0);
-        let (cp, ri, val) = (a.symbolic().col_ptr(), a.symbolic().row_idx(), a.val());
-        for j in 0..n {
-            for p in cp[j]..cp[j + 1] {
-                out[ri[p]] += val[p] * v[j];
-            }
-        }
-    };
-    let mut values = vec![0.0; block];
-    let mut kx = vec![0.0; n * block];
-    let mut mx = vec![0.0; n * block];
-    for _round in 0..12 {
-        // X ← K⁻¹ M X.
-        for j in 0..block {
-            let (src, dst) = (&x[j * n..(j + 1) * n], &mut mx[j * n..(j + 1) * n]);
-            product(&m, src, dst);
-        }
-        x.copy_from_slice(&mx);
-        f.solve_in_place(&mut x, n);
-        // Rayleigh–Ritz: (XᵀKX) y = λ (XᵀMX) y.
-        for j in 0..block {
-            product(&k, &x[j * n..(j + 1) * n], &mut kx[j * n..(j + 1) * n]);
-            product(&m, &x[j * n..(j + 1) * n], &mut mx[j * n..(j + 1) * n]);
-        }
-        let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(p, q)| p * q).sum::<f64>();
-        let kr = Mat::from_fn(block, block, |a, b| {
-            dot(&x[a * n..(a + 1) * n], &kx[b * n..(b + 1) * n])
-        });
-        let mr = Mat::from_fn(block, block, |a, b| {
-            dot(&x[a * n..(a + 1) * n], &mx[b * n..(b + 1) * n])
-        });
-        let eig = generalized_eigen(&kr, &mr).expect("Ritz problem");
-        let mut next = vec![0.0; n * block];
-        for j in 0..block {
-            for a in 0..block {
-                let c = eig.vectors[(a, j)];
-                let col = &x[a * n..(a + 1) * n];
-                next[j * n..(j + 1) * n]
-                    .iter_mut()
-                    .zip(col)
-                    .for_each(|(o, v)| *o += c * v);
-            }
-        }
-        x = next;
-        values.copy_from_slice(&eig.values);
-    }
-    values[..count]
+    let eig = subspace_iteration(&asm.tangent(q), &asm.mass_matrix(), start, 12).expect("modes");
+    eig.values[..count]
         .iter()
         .map(|w2| w2.sqrt() / (2.0 * std::f64::consts::PI))
         .collect()
