@@ -31,6 +31,11 @@ use catenary::simulation::{CatenarySimulation, HeadInput, PantographPlacement, S
 use catenary::statics::{NewtonOptions, solve_equilibrium};
 use pantograph_lumped::{PantographParameters, ThreeMassPantograph};
 
+// The support's process CPU clock (10 ms ticks) is unused here: the thread clock below is finer.
+#[allow(dead_code)]
+mod support;
+use support::peak_memory_mib;
+
 const CASES: &[&str] = &["5", "10", "20", "50", "two-sections", "wire"];
 
 /// EN 50318 line data (examples/lines/en50318.toml) with `spans` spans in its one section.
@@ -50,18 +55,6 @@ fn example(name: &str) -> Line {
     load_line(&path).expect("line")
 }
 
-/// Peak resident memory of this process (MiB), `VmHWM`.
-fn peak_mib() -> f64 {
-    std::fs::read_to_string("/proc/self/status")
-        .ok()
-        .and_then(|s| {
-            s.lines()
-                .find(|l| l.starts_with("VmHWM:"))
-                .and_then(|l| l.split_whitespace().nth(1)?.parse::<f64>().ok())
-        })
-        .map_or(f64::NAN, |kib| kib / 1024.0)
-}
-
 /// CPU time of this thread (s) from /proc/thread-self/schedstat (ns resolution; the
 /// process ticks of /proc/self/stat are 10 ms).
 fn thread_cpu() -> f64 {
@@ -77,13 +70,13 @@ fn line_case(name: &str, steps: usize) {
         spans => en50318_with_spans(spans.parse().expect("span count")),
     };
     let estimate = estimate_size(&line);
-    let base = peak_mib();
+    let base = peak_memory_mib();
     let t = thread_cpu();
     let analysis = StaticAnalysis::run(&line).expect("static analysis");
     let statics_cpu = thread_cpu() - t;
     let unknowns = analysis.assembly.dof_count();
     let form_unknowns = analysis.assembly.mesh.height_targets.len();
-    let statics_peak = peak_mib();
+    let statics_peak = peak_memory_mib();
     drop(analysis);
 
     let speed = 320.0 / 3.6;
@@ -115,7 +108,7 @@ fn line_case(name: &str, steps: usize) {
     let cpu = thread_cpu() - t;
     let wall = wall.elapsed().as_secs_f64();
     let simulated = steps as f64 * sim.dt();
-    let peak = peak_mib();
+    let peak = peak_memory_mib();
     let mib = 1024.0 * 1024.0;
     println!(
         "ROW {name} spans={} unknowns={unknowns} estimated_unknowns={} form_unknowns={form_unknowns} statics_cpu_s={statics_cpu:.3} statics_peak_mib={statics_peak:.1} cpu_per_simulated_s={:.2} wall_per_simulated_s={:.2} steps={steps} iterations_per_step={:.2} factorizations_per_step={:.3} peak_mib={peak:.1} estimated_mib={:.1} base_mib={base:.1} bytes_per_unknown={:.0}",
@@ -228,7 +221,7 @@ fn free_vibration(
 fn wire_case(steps: usize) {
     let line = example("pinned-wire-600m.toml");
     let length = line.spans[0].length;
-    let base = peak_mib();
+    let base = peak_memory_mib();
     let asm = Assembly::try_new(mesh_line(&line).expect("mesh")).expect("assembly");
     let n = asm.dof_count();
     println!(
@@ -279,7 +272,7 @@ fn wire_case(steps: usize) {
         frequencies[1],
         frequencies[2],
         ms,
-        peak_mib()
+        peak_memory_mib()
     );
 }
 

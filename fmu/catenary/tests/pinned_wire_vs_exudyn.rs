@@ -1,5 +1,5 @@
 //! The pinned 600 m wire (examples/lines/pinned-wire-600m.toml) against Exudyn's ANCF cable
-//! (examples/peers/exudyn_pinned_wire_results.toml, made by examples/peers/exudyn_pinned_wire.py):
+//! (tests/reference/oracles.toml `pinned_wire_600m`, made by examples/peers/exudyn_pinned_wire.py):
 //! static sag under gravity and the first vertical eigenfrequencies, an outside check of the
 //! wire element at a length where the sag (14 m) is far from the string formula's small-sag
 //! regime.
@@ -9,26 +9,16 @@ use catenary::linalg::subspace_iteration;
 use catenary::line::load_line;
 use catenary::mesh::mesh_line;
 use catenary::statics::{NewtonOptions, solve_equilibrium};
+use contactline_reference::{PinnedWire, oracles};
 use std::path::Path;
 
-#[derive(serde::Deserialize)]
-struct ExudynResults {
-    static_sag_m: f64,
-    vertical_frequencies_hz: Vec<f64>,
-    sag_tolerance: f64,
-    frequency_tolerance: f64,
-}
-
-fn setup() -> (Assembly, ExudynResults, f64) {
+fn setup() -> (Assembly, &'static PinnedWire, f64) {
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
     let line = load_line(&root.join("examples/lines/pinned-wire-600m.toml")).unwrap();
-    let text = std::fs::read_to_string(root.join("examples/peers/exudyn_pinned_wire_results.toml"))
-        .unwrap();
-    let results: ExudynResults = toml::from_str(&text).unwrap();
     let length = line.spans[0].length;
     (
         Assembly::try_new(mesh_line(&line).unwrap()).unwrap(),
-        results,
+        &oracles().pinned_wire_600m,
         length,
     )
 }
@@ -44,11 +34,12 @@ fn pinned_600m_wire_sag_matches_exudyn() {
     solve_equilibrium(&asm, &mut q, LoadCase::default(), None, options).unwrap();
     let mid = asm.mesh.contact_wire_points_at(0.5 * length)[0];
     let sag = -asm.mesh.position_of(mid, &q).z;
-    eprintln!("sag {sag:.5} m, Exudyn {:.5} m", exudyn.static_sag_m);
+    let reference = &exudyn.static_sag;
+    eprintln!("sag {sag:.5} m, Exudyn {:.5} m", reference.value);
     assert!(
-        (sag / exudyn.static_sag_m - 1.0).abs() < exudyn.sag_tolerance,
+        (sag / reference.value - 1.0).abs() < reference.tolerance,
         "sag {sag} m vs Exudyn {} m",
-        exudyn.static_sag_m
+        reference.value
     );
 }
 
@@ -56,7 +47,8 @@ fn pinned_600m_wire_sag_matches_exudyn() {
 fn pinned_600m_wire_vertical_frequencies_match_exudyn() {
     let (asm, exudyn, length) = setup();
     let n = asm.dof_count();
-    let count = exudyn.vertical_frequencies_hz.len();
+    let reference = &exudyn.vertical_eigenfrequencies;
+    let count = reference.values.len();
     let block = count + 4;
     // Vertical start vectors sin(kπx/L) (y and z decouple on the straight wire).
     let mut start = vec![0.0; n * block];
@@ -73,15 +65,15 @@ fn pinned_600m_wire_vertical_frequencies_match_exudyn() {
     }
     let q = &asm.mesh.reference; // straight and prestressed: equilibrium without gravity
     let eig = subspace_iteration(&asm.tangent(q), &asm.mass_matrix(), start, 12).unwrap();
-    for (i, reference) in exudyn.vertical_frequencies_hz.iter().enumerate() {
+    for (i, reference_hz) in reference.values.iter().enumerate() {
         let f = eig.values[i].sqrt() / (2.0 * std::f64::consts::PI);
         eprintln!(
-            "vertical frequency {}: {f:.6} Hz, Exudyn {reference:.6} Hz",
+            "vertical frequency {}: {f:.6} Hz, Exudyn {reference_hz:.6} Hz",
             i + 1
         );
         assert!(
-            (f / reference - 1.0).abs() < exudyn.frequency_tolerance,
-            "mode {}: {f} Hz vs Exudyn {reference} Hz",
+            (f / reference_hz - 1.0).abs() < reference.tolerance,
+            "mode {}: {f} Hz vs Exudyn {reference_hz} Hz",
             i + 1
         );
     }

@@ -106,10 +106,18 @@ pub struct OracleWire {
     pub moving_load: MovingLoadOracle,
 }
 
+/// The pinned 600 m wire's oracles (`examples/lines/pinned-wire-600m.toml`).
+#[derive(Debug, Clone, Deserialize)]
+pub struct PinnedWire {
+    pub static_sag: ScalarOracle,
+    pub vertical_eigenfrequencies: ListOracle,
+}
+
 /// `oracles.toml`.
 #[derive(Debug, Clone, Deserialize)]
 pub struct Oracles {
     pub oracle_wire: OracleWire,
+    pub pinned_wire_600m: PinnedWire,
 }
 
 /// Statics tolerances against seed Table 1.
