@@ -2,11 +2,13 @@
 //!
 //! Entry points: [`load_line`] (a path), [`parse_line`] (text), [`builtin_line`] /
 //! [`resolve_line`] (the built-in name or a path, as the Catenary FMU parameter `line`).
-//! The file format is documented in `docs/line-format.md`.
+//! The file format is documented in `docs/line-format.md`. [`estimate_size`] gives the
+//! unknowns and memory of a line before it is meshed.
 
 mod error;
 mod file;
 mod model;
+mod size;
 mod validate;
 
 #[cfg(test)]
@@ -14,6 +16,7 @@ mod tests;
 
 pub use error::LineError;
 pub use model::*;
+pub use size::{BASE_BYTES, BYTES_PER_UNKNOWN, SizeEstimate, estimate_size};
 
 use std::path::Path;
 
