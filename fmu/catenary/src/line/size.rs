@@ -9,16 +9,17 @@
 use super::model::{Anchor, Line, Section};
 
 /// Peak resident memory per unknown of a run (bytes): static analysis (mesh, form-finding,
-/// equilibrium, elasticity) followed by the dynamics with one pantograph; the larger of the
-/// two stages. Slope of the peak resident memory over the unknowns, measured by
-/// `cargo bench -p integration-tests --bench scaling` on lines of 5 to 50 spans
-/// (docs/performance.md, "Scaling and memory"). [`estimate_size`] is within 25 % of the
-/// measured peak of a 20-span run (test `size_estimate_matches_measured_memory`).
-pub const BYTES_PER_UNKNOWN: u64 = 3_300;
+/// equilibrium, elasticity; its own peak is ~2.4 kB per unknown) followed by the dynamics with
+/// one pantograph (the run's peak). Slope of the peak resident memory over the unknowns,
+/// measured by `cargo bench -p integration-tests --bench scaling` on the EN 50318 line data
+/// with 5, 10, 20 and 50 spans (7 112 to 71 102 unknowns: 25.4 to 202.1 MiB, within 3 % of
+/// this line; docs/performance.md, "Scaling and memory"). The test
+/// `size_estimate_matches_measured_memory` holds a 20-span run to 25 %.
+pub const BYTES_PER_UNKNOWN: u64 = 2_900;
 
 /// Memory of a run that does not grow with the line (bytes): code, the allocator, buffers
-/// of fixed size. Measured as [`BYTES_PER_UNKNOWN`] (intercept).
-pub const BASE_BYTES: u64 = 12 * 1024 * 1024;
+/// of fixed size; the intercept of the same fit.
+pub const BASE_BYTES: u64 = 6 * 1024 * 1024;
 
 /// Estimated size of a line's model.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -86,12 +87,10 @@ fn section_size(line: &Line, section: &Section) -> (u64, u64) {
     // Contact wire through supports, droppers and stitch droppers.
     let mut cw = Vec::new();
     let mut droppers = 0_u64;
-    for sp in first..last {
-        cw.push(sup[sp].x);
-        for d in &line.spans[sp].droppers {
-            cw.push(sup[sp].x + d.x_in_span);
-        }
-        droppers += line.spans[sp].droppers.len() as u64;
+    for (support, span) in sup[first..last].iter().zip(&line.spans[first..last]) {
+        cw.push(support.x);
+        cw.extend(span.droppers.iter().map(|d| support.x + d.x_in_span));
+        droppers += span.droppers.len() as u64;
     }
     cw.push(sup[last].x);
     let intermediate = first + 1..last;
