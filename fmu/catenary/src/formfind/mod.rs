@@ -76,6 +76,24 @@ pub enum FormFindError {
         /// Which target.
         target: String,
     },
+    /// The design pre-sag needs a dropper of no length (or less): the contact wire cannot
+    /// hang that high (or the messenger sags below it).
+    #[error(
+        "form-finding: the design {design} at dropper {dropper} of span {span} (section {section}) cannot be reached: it needs that dropper to be {length:.3} m long (unstrained); lower the contact wire there (a larger pre-sag) or raise the messenger (a larger encumbrance)"
+    )]
+    ImpossiblePreSag {
+        /// Section index.
+        section: usize,
+        /// Span index.
+        span: usize,
+        /// Dropper number in the span (1-based; stitch droppers from 101).
+        dropper: usize,
+        /// The design value that cannot be met: `pre-sag 0.9 m` (regular droppers) or
+        /// `contact-wire height 5.2 m` (stitch droppers).
+        design: String,
+        /// Unstrained length the Newton step asked for (m, ≤ 0).
+        length: f64,
+    },
     /// A dropper became slack or its length non-positive.
     #[error("form-finding: {0}")]
     Element(#[from] AssemblyError),
@@ -160,6 +178,35 @@ fn sensitivity(asm: &Assembly, q: &[f64], u: FormUnknown, out: &mut [f64]) {
     }
 }
 
+fn impossible_pre_sag(asm: &Assembly, i: usize, length: f64) -> FormFindError {
+    let mesh = &asm.mesh;
+    let dropper = &mesh.droppers[i];
+    let (section, span, number) = dropper.label;
+    // The design pre-sag of the contact-wire node the dropper hangs from.
+    let cw_z = mesh.nodes[dropper.nodes[0].0].position[2];
+    let design = match mesh
+        .contact_points
+        .iter()
+        .find(|p| mesh.nodes[p.node.0].position[2] == cw_z)
+    {
+        Some(point) => format!("pre-sag {} m", point.pre_sag),
+        None => format!(
+            "contact-wire height {} m",
+            mesh.height_targets
+                .iter()
+                .find(|t| t.coordinate == cw_z)
+                .map_or(f64::NAN, |t| t.z)
+        ),
+    };
+    FormFindError::ImpossiblePreSag {
+        section,
+        span,
+        dropper: number,
+        design,
+        length,
+    }
+}
+
 /// Runs the form-finding on `asm` from configuration `q` (updated in place to the
 /// equilibrium; dropper lengths, hinge heights and spring rests are changed in `asm`).
 ///
@@ -237,6 +284,11 @@ pub fn form_find(
         asm.add_to_unknowns(&du, q, 1.0);
         for (j, t) in targets.iter().enumerate() {
             let v = value_of(asm, q, t.unknown) + rhs[(j, 0)];
+            if let FormUnknown::DropperLength(i) = t.unknown
+                && (v.is_nan() || v <= 0.0)
+            {
+                return Err(impossible_pre_sag(asm, i, v));
+            }
             set_value(asm, q, t.unknown, v)?;
         }
     }
