@@ -32,6 +32,11 @@ use catenary::simulation::{
 pub const MAX_PANTOGRAPHS: usize = 4;
 /// Largest number of supports with outputs.
 pub const MAX_SUPPORTS: usize = 24;
+/// Most internal steps one `do_step` runs (5 s of model time at the default 0.5 ms
+/// `time_step`; on the EN 50318 line about 30 s of wall time on one core). FMI gives a host no
+/// way to interrupt a `doStep`, so a longer communication step is refused with fmiError
+/// instead of running for hours; split it.
+pub const MAX_INTERNAL_STEPS_PER_DO_STEP: u64 = 10_000;
 
 /// Value references (stable: the token and the XML depend on them).
 pub mod vr {
@@ -304,7 +309,10 @@ fn invalid(name: impl Into<String>, reason: impl Into<String>) -> ModelError {
 /// The variable a set-up error is about, for the FMU log.
 fn setup_error(error: SimulationError) -> ModelError {
     let name = match &error {
-        SimulationError::Line(_) => "line".to_string(),
+        SimulationError::Line(_)
+        | SimulationError::Analysis(catenary::analysis::AnalysisError::Mesh(_)) => {
+            "line".to_string()
+        }
         SimulationError::Supercritical { .. } => "speed".to_string(),
         SimulationError::Parameter { name, .. } => (*name).to_string(),
         SimulationError::Pantograph { index, .. } => format!("pantograph[{index}].offset"),
@@ -512,13 +520,33 @@ impl Model for CatenaryFmu {
             return Err(ModelError::Failed("not initialised".into()));
         };
         let dt = sim.dt();
+        if !(step.is_finite() && step > 0.0) {
+            return Err(invalid(
+                "communication step",
+                format!("{step} s is not finite and positive"),
+            ));
+        }
         let steps = (step / dt).round();
+        if steps > MAX_INTERNAL_STEPS_PER_DO_STEP as f64 {
+            return Err(invalid(
+                "communication step",
+                format!(
+                    "{step} s needs {steps} internal steps of time_step = {dt} s, more than the \
+                     limit of {MAX_INTERNAL_STEPS_PER_DO_STEP} per doStep (a doStep cannot be \
+                     interrupted): use communication steps of at most {} s",
+                    MAX_INTERNAL_STEPS_PER_DO_STEP as f64 * dt
+                ),
+            ));
+        }
         if steps < 1.0 || (steps * dt - step).abs() > 1e-6 * dt {
             return Err(invalid(
                 "communication step",
                 format!("{step} s is not a whole multiple of time_step = {dt} s"),
             ));
         }
+        // Refused before any internal step, so the state stays at the start of the step.
+        sim.check_on_line(sim.time() + steps * dt)
+            .map_err(|e| invalid("communication step", e.to_string()))?;
         let count = sim.pantograph_count();
         let mut heads = [HeadInput::default(); MAX_PANTOGRAPHS];
         for (i, head) in heads.iter_mut().enumerate().take(count) {

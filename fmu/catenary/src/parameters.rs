@@ -106,12 +106,18 @@ pub const RAYLEIGH_BETA: RealParameter = RealParameter {
 };
 
 /// Internal time step (s); 0.5 ms = 2 kHz, the step of the seed and of docs/validation.md.
+/// At most 2 ms: measured on the EN 50318 line at 320 km/h (one pantograph, monolithic and
+/// co-simulated, 2 s), 2, 3 and 4 ms run; at 5 ms the iteration matrix
+/// $K + M/(\beta\Delta t^2)$ stops being positive definite after 0.5–1 s and at 10–50 ms after
+/// 0.2 s (slack droppers and the moving contact make $K$ indefinite, and the mass term that
+/// outweighs it falls as $1/\Delta t^2$). The contact-force statistics need far shorter steps
+/// anyway (docs/cosimulation.md compares 0.25–1 ms).
 pub const TIME_STEP: RealParameter = RealParameter {
     name: "time_step",
     unit: "s",
     default: 5e-4,
     min: 1e-6,
-    max: f64::MAX,
+    max: 2e-3,
     description: "internal time step; the communication step must be a whole multiple of it",
 };
 

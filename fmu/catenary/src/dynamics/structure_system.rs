@@ -151,7 +151,8 @@ impl<'a> StructureSystem<'a> {
             };
             let x_first = mesh.nodes[mesh.beams[first.0].nodes[0].0].x;
             let x_last = mesh.nodes[mesh.beams[last.0].nodes[1].0].x;
-            if x < x_first || x > x_last {
+            let margin = crate::mesh::CONTACT_WIRE_END_TOLERANCE;
+            if x < x_first - margin || x > x_last + margin {
                 continue;
             }
             let k = wire

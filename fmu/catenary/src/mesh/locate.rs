@@ -14,6 +14,10 @@ pub struct WirePoint {
     pub xi: f64,
 }
 
+/// How far beyond the first or last node of a contact wire a design x still finds its end
+/// element (m): rounding in x = x0 + v t must not turn the last support into "off the line".
+pub const CONTACT_WIRE_END_TOLERANCE: f64 = 1e-6;
+
 impl Mesh {
     /// Contact-wire points at design position `x` (m), one per contact wire passing there
     /// (two in an overlap), using the nodes' design x.
@@ -22,7 +26,7 @@ impl Mesh {
         for wire in self.wires.iter().filter(|w| w.kind == WireKind::Contact) {
             let first = self.nodes[self.beams[wire.elements[0].0].nodes[0].0].x;
             let last = self.nodes[self.beams[wire.elements.last().unwrap().0].nodes[1].0].x;
-            if x < first || x > last {
+            if x < first - CONTACT_WIRE_END_TOLERANCE || x > last + CONTACT_WIRE_END_TOLERANCE {
                 continue;
             }
             // Elements are ordered along x: binary search on the end node's x.

@@ -16,5 +16,5 @@ mod tests;
 
 pub use build::{DROPPER_BENDING_STIFFNESS, MeshError, mesh_line};
 pub use ids::{CoordId, Dof, ElementId, NodeId};
-pub use locate::WirePoint;
+pub use locate::{CONTACT_WIRE_END_TOLERANCE, WirePoint};
 pub use model::*;

@@ -130,6 +130,18 @@ impl SimulationConfig {
             }
         }
         self.dynamics.validate()?;
+        let max_time_step = parameters::TIME_STEP.max;
+        if self.dynamics.dt > max_time_step {
+            return Err(SimulationError::Parameter {
+                name: "time_step",
+                value: self.dynamics.dt,
+                expected: format!(
+                    "at most {max_time_step} s: longer internal steps make the iteration matrix \
+                     lose positive definiteness mid-run (slack droppers, moving contact); use a \
+                     communication step that is a whole multiple of a time_step <= {max_time_step} s"
+                ),
+            });
+        }
         Ok(())
     }
 }
@@ -198,6 +210,22 @@ pub enum SimulationError {
         /// Value.
         value: f64,
     },
+    /// A pantograph would leave the contact wire (1-based index).
+    #[error(
+        "pantograph[{index}] would leave the line: at t = {t:.6} s its contact point is at x = {x:.3} m, outside the contact wire ({first} m to {last} m)"
+    )]
+    LeavesLine {
+        /// 1-based pantograph index.
+        index: usize,
+        /// Time at which it is off the line (s).
+        t: f64,
+        /// Its design x then (m).
+        x: f64,
+        /// First x of the contact wire (m).
+        first: f64,
+        /// Last x of the contact wire (m).
+        last: f64,
+    },
     /// Wrong number of head inputs or pantographs.
     #[error("{given} pantograph inputs for {expected} pantographs")]
     Count {
@@ -221,6 +249,14 @@ pub enum SimulationError {
     /// Time integration.
     #[error(transparent)]
     Step(#[from] StepError),
+    /// An internal step failed (the state is the one before it).
+    #[error("{source} (internal time step {dt} s)")]
+    StepFailed {
+        /// Why.
+        source: StepError,
+        /// The internal time step (s).
+        dt: f64,
+    },
     /// A monolithic pantograph failed.
     #[error("pantograph[{index}] model: {message}")]
     PantographModel {

@@ -44,6 +44,8 @@ pub struct CatenarySimulation {
     state: DynamicState,
     support_x: Vec<f64>,
     support_static_height: Vec<f64>,
+    /// First and last design x of the contact wires (m).
+    contact_wire_extent: (f64, f64),
     dt: f64,
 }
 
@@ -74,10 +76,11 @@ impl CatenarySimulation {
             assembly, mut q, ..
         } = analysis;
         let mesh = &assembly.mesh;
+        let extent = contact_wire_extent(&assembly);
         let mut extra = vec![0.0; assembly.dof_count()];
         for (i, p) in config.pantographs.iter().enumerate() {
             let Some(point) = mesh.contact_wire_at(p.x0, &q) else {
-                let (first, last) = contact_wire_extent(&assembly);
+                let (first, last) = extent;
                 return Err(SimulationError::Pantograph {
                     index: i + 1,
                     message: format!(
@@ -140,6 +143,7 @@ impl CatenarySimulation {
                 state,
                 support_x,
                 support_static_height,
+                contact_wire_extent: extent,
                 dt: config.dynamics.dt,
             }),
             Err(e) => {
@@ -249,12 +253,47 @@ impl CatenarySimulation {
         Ok(())
     }
 
+    /// First and last design x of the contact wires (m): where a pantograph may be.
+    pub fn contact_wire_extent(&self) -> (f64, f64) {
+        self.contact_wire_extent
+    }
+
+    /// Checks that every pantograph is still on the contact wire at time `t`.
+    ///
+    /// # Errors
+    /// [`SimulationError::LeavesLine`] for the first one that is not.
+    pub fn check_on_line(&self, t: f64) -> Result<(), SimulationError> {
+        let (first, last) = self.contact_wire_extent;
+        for (i, c) in self.system.collectors().iter().enumerate() {
+            let x = c.x(t);
+            if !(x >= first - EXTENT_TOLERANCE && x <= last + EXTENT_TOLERANCE) {
+                return Err(SimulationError::LeavesLine {
+                    index: i + 1,
+                    t,
+                    x,
+                    first,
+                    last,
+                });
+            }
+        }
+        Ok(())
+    }
+
     /// One internal step with the collector laws as they are.
     ///
     /// # Errors
-    /// [`SimulationError::Step`]; the state is unchanged then.
+    /// [`SimulationError::LeavesLine`] if a pantograph would end the step off the contact
+    /// wire (a contact force of 0 there would be a silent wrong result);
+    /// [`SimulationError::StepFailed`]. The state is unchanged then.
     pub fn step_once(&mut self) -> Result<StepReport, SimulationError> {
-        let report = self.stepper.step(&mut *self.system, &mut self.state)?;
+        self.check_on_line(self.state.t + self.dt)?;
+        let report = self
+            .stepper
+            .step(&mut *self.system, &mut self.state)
+            .map_err(|source| SimulationError::StepFailed {
+                source,
+                dt: self.dt,
+            })?;
         self.system.evaluate_contacts(self.state.t, &self.state.q);
         Ok(report)
     }
@@ -346,6 +385,12 @@ impl CatenarySimulation {
         Ok(())
     }
 }
+
+/// How far past the ends of the contact wire a pantograph may be (m): time accumulated
+/// over many steps lands a pantograph driven exactly to the last support a few ulps beyond it.
+/// [`crate::mesh::Mesh::contact_wire_points_at`] and the contact search of the dynamics accept
+/// the same margin.
+const EXTENT_TOLERANCE: f64 = crate::mesh::CONTACT_WIRE_END_TOLERANCE;
 
 fn contact_wire_extent(assembly: &Assembly) -> (f64, f64) {
     let mesh = &assembly.mesh;
