@@ -32,6 +32,17 @@ pub struct LineFile {
     pub supports: SupportsFile,
     /// Tension sections.
     pub sections: Vec<SectionFile>,
+    /// Size limits of the model (defaults in [`crate::line::SizeLimits`]).
+    #[serde(default)]
+    pub limits: LimitsFile,
+}
+
+/// `[limits]`: raise (or lower) the size limits for this line.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LimitsFile {
+    pub max_unknowns: Option<usize>,
+    pub max_memory_gib: Option<f64>,
 }
 
 /// A wire type.

@@ -19,6 +19,37 @@ pub struct Line {
     pub spans: Vec<Span>,
     /// Tension sections, ordered along x.
     pub sections: Vec<Section>,
+    /// Largest model this line may build (`[limits]` of the line file).
+    pub limits: SizeLimits,
+}
+
+/// Largest model a line may build, checked against the size estimate before meshing
+/// (`[limits]` in the line file; docs/line-format.md).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SizeLimits {
+    /// Most unknowns (default [`SizeLimits::DEFAULT_MAX_UNKNOWNS`]).
+    pub max_unknowns: usize,
+    /// Most memory the estimate may reach (GiB, default
+    /// [`SizeLimits::DEFAULT_MAX_MEMORY_GIB`]).
+    pub max_memory_gib: f64,
+}
+
+impl SizeLimits {
+    /// Default unknowns limit: 40 times the EN 50318 line (about 25 000 unknowns), whose
+    /// step then takes roughly 40 times as long (about 0.1 s on one core).
+    pub const DEFAULT_MAX_UNKNOWNS: usize = 1_000_000;
+    /// Default memory limit (GiB): a sixth of a 24 GiB machine, so that a mistaken line
+    /// fails with a message instead of taking the machine (or the host process) down.
+    pub const DEFAULT_MAX_MEMORY_GIB: f64 = 4.0;
+}
+
+impl Default for SizeLimits {
+    fn default() -> Self {
+        Self {
+            max_unknowns: Self::DEFAULT_MAX_UNKNOWNS,
+            max_memory_gib: Self::DEFAULT_MAX_MEMORY_GIB,
+        }
+    }
 }
 
 /// A support (mast/cantilever) position with what it carries.

@@ -9,6 +9,16 @@ use std::collections::BTreeMap;
 pub const DEFAULT_ELEMENT_LENGTH: f64 = 0.25;
 /// Shortest dropper the form-finding will accept (m).
 pub const MIN_DROPPER_LENGTH: f64 = 0.05;
+/// Shortest span (m): the mesher merges points closer than 1e-9 m, and nothing shorter is
+/// a span of an overhead line.
+pub const MIN_SPAN_LENGTH: f64 = 1.0;
+/// Closest a dropper may be to another dropper or to a support of its span (m): every one
+/// needs a node of its own.
+pub const MIN_HARD_POINT_SPACING: f64 = 1e-3;
+/// Most spans in a line (about 500 km of 50 m spans). The size limits of
+/// [`super::SizeLimits`] refuse long lines much earlier; this bound only keeps the validator
+/// itself from building an absurd span list (`count = 9223372036854775807`).
+pub const MAX_SPANS: usize = 10_000;
 /// Closest two wires of overlapping sections may come at a shared support (m).
 pub const MIN_OVERLAP_CLEARANCE: f64 = 0.05;
 
@@ -137,6 +147,12 @@ pub fn validate(raw: LineFile, file: &str) -> Result<Line, LineError> {
     for (name, st) in &raw.span_types {
         let k = |f: &str| format!("span_types.{name}.{f}");
         let length = c.positive(&k("length"), st.length)?;
+        if length < MIN_SPAN_LENGTH {
+            return Err(c.err(
+                k("length"),
+                format!("{length} m is shorter than the shortest span, {MIN_SPAN_LENGTH} m"),
+            ));
+        }
         if st.dropper_x.len() != st.pre_sag.len() {
             return Err(c.err(
                 k("pre_sag"),
@@ -168,11 +184,20 @@ pub fn validate(raw: LineFile, file: &str) -> Result<Line, LineError> {
                     ),
                 ));
             }
-            if i > 0 && x <= previous {
+            if x < MIN_HARD_POINT_SPACING || x > length - MIN_HARD_POINT_SPACING {
                 return Err(c.err(
                     key,
                     format!(
-                        "dropper {} at {x} m is not after dropper {i} at {previous} m",
+                        "dropper {} at {x} m is closer than {MIN_HARD_POINT_SPACING} m to a support",
+                        i + 1
+                    ),
+                ));
+            }
+            if i > 0 && x < previous + MIN_HARD_POINT_SPACING {
+                return Err(c.err(
+                    key,
+                    format!(
+                        "dropper {} at {x} m is not at least {MIN_HARD_POINT_SPACING} m after dropper {i} at {previous} m",
                         i + 1
                     ),
                 ));
@@ -188,7 +213,7 @@ pub fn validate(raw: LineFile, file: &str) -> Result<Line, LineError> {
         span_types.insert(name.clone(), Span { length, droppers });
     }
 
-    // Spans and supports.
+    // Spans and supports; the count is bounded before any span is built.
     let mut spans = Vec::new();
     for (i, s) in raw.spans.iter().enumerate() {
         let key = format!("spans[{i}].type");
@@ -196,6 +221,15 @@ pub fn validate(raw: LineFile, file: &str) -> Result<Line, LineError> {
         let count = s.count.unwrap_or(1);
         if count == 0 {
             return Err(c.err(format!("spans[{i}].count"), "must be at least 1"));
+        }
+        if count > MAX_SPANS - spans.len() {
+            return Err(c.err(
+                format!("spans[{i}].count"),
+                format!(
+                    "{count} more spans after {} would exceed the limit of {MAX_SPANS} spans in a line",
+                    spans.len()
+                ),
+            ));
         }
         spans.extend(std::iter::repeat_n(st.clone(), count));
     }
@@ -241,6 +275,12 @@ pub fn validate(raw: LineFile, file: &str) -> Result<Line, LineError> {
             support
         })
         .collect();
+    if !x.is_finite() {
+        return Err(c.err(
+            "spans",
+            format!("the line is {x} m long: the span lengths must add up to a finite length"),
+        ));
+    }
     for (j, o) in sup.overrides.iter().enumerate() {
         let key = format!("supports.overrides[{j}]");
         if o.index >= n_supports {
@@ -408,6 +448,16 @@ pub fn validate(raw: LineFile, file: &str) -> Result<Line, LineError> {
                 })
             }
         };
+        if s.start_anchor == AnchorFile::BalanceWeight && s.end_anchor == AnchorFile::BalanceWeight
+        {
+            return Err(c.err(
+                k("end_anchor"),
+                format!(
+                    "section `{}` has balance weights at both ends: make one end \"fixed\", otherwise nothing holds the section along x",
+                    s.name
+                ),
+            ));
+        }
         let anchor = |a: AnchorFile| match a {
             AnchorFile::Fixed => Anchor::Fixed,
             AnchorFile::BalanceWeight => Anchor::BalanceWeight,
@@ -489,6 +539,18 @@ pub fn validate(raw: LineFile, file: &str) -> Result<Line, LineError> {
             }
         }
     }
+    let defaults = SizeLimits::default();
+    let max_unknowns = raw.limits.max_unknowns.unwrap_or(defaults.max_unknowns);
+    if max_unknowns == 0 {
+        return Err(c.err("limits.max_unknowns", "must be at least 1"));
+    }
+    let limits = SizeLimits {
+        max_unknowns,
+        max_memory_gib: c.positive(
+            "limits.max_memory_gib",
+            raw.limits.max_memory_gib.unwrap_or(defaults.max_memory_gib),
+        )?,
+    };
     Ok(Line {
         name: raw.name,
         origin: file.to_string(),
@@ -498,5 +560,6 @@ pub fn validate(raw: LineFile, file: &str) -> Result<Line, LineError> {
         supports,
         spans,
         sections,
+        limits,
     })
 }

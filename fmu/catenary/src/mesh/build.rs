@@ -16,6 +16,9 @@ pub const DROPPER_BENDING_STIFFNESS: f64 = 1.0e-2;
 /// Meshing failed.
 #[derive(Debug, thiserror::Error)]
 pub enum MeshError {
+    /// The line is larger than its size limits (checked before anything is allocated).
+    #[error(transparent)]
+    TooLarge(#[from] crate::line::LineError),
     /// A stitch wire reaches beyond the spans next to its support.
     #[error(
         "{origin}: section `{section}`: the stitch wire at support {support} ({length} m) reaches beyond the neighbouring supports"
@@ -582,8 +585,10 @@ fn mesh_section(
 /// Meshes a line.
 ///
 /// # Errors
-/// [`MeshError`] for a feature the mesher does not handle.
+/// [`MeshError::TooLarge`] for a line above its size limits ([`crate::line::check_size`],
+/// before anything is allocated); [`MeshError`] for a feature the mesher does not handle.
 pub fn mesh_line(line: &Line) -> Result<Mesh, MeshError> {
+    crate::line::check_size(line)?;
     let mut b = Builder::default();
     for (si, section) in line.sections.iter().enumerate() {
         mesh_section(&mut b, line, si, section)?;
