@@ -12,7 +12,7 @@ use fmi_export::{
 use serde::{Deserialize, Serialize};
 
 use pantograph_multibody::linearisation::Linearisation;
-use pantograph_multibody::model::{MultibodyPantograph, Snapshot};
+use pantograph_multibody::model::{MultibodyPantograph, Snapshot, StepError};
 use pantograph_multibody::parameters::PantographParameters;
 use pantograph_multibody::statics::StaticSetup;
 
@@ -362,7 +362,11 @@ impl Model for PantographMultibodyFmu {
         };
         pantograph
             .step(step, self.contact_force)
-            .map_err(|e| ModelError::StepDiscarded(e.to_string()))?;
+            .map_err(|e| match e {
+                // A smaller step would pass: not a discard but a step the model refuses.
+                StepError::TooManySubsteps { .. } => invalid("communication step", e),
+                _ => ModelError::StepDiscarded(e.to_string()),
+            })?;
         Ok(StepOutcome::Completed)
     }
 

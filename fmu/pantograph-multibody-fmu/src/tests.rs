@@ -125,3 +125,28 @@ fn bad_parameters_and_failed_steps_are_reported() {
         Err(ModelError::UnknownValueReference(999))
     ));
 }
+
+/// `do_step(t, 1e6)` once ran 1e10 RK4 sub-steps (hours, not interruptible); it is refused at
+/// once with fmiError naming the limit, and the state is unchanged.
+#[test]
+fn a_step_beyond_the_sub_step_limit_is_refused_at_once() {
+    let mut fmu = initialised();
+    let before = serde_json::to_vec(&fmu.save_state()).unwrap();
+    let started = std::time::Instant::now();
+    let error = fmu.do_step(0.0, 1e6).unwrap_err();
+    assert!(started.elapsed() < std::time::Duration::from_secs(1));
+    match error {
+        ModelError::InvalidValue { name, reason } => {
+            assert_eq!(name, "communication step");
+            let limit = pantograph_multibody::MAX_SUBSTEPS_PER_STEP.to_string();
+            for needle in ["1000000 s", "10000000000 internal steps", limit.as_str()] {
+                assert!(reason.contains(needle), "`{reason}` lacks `{needle}`");
+            }
+        }
+        other => panic!("expected InvalidValue (fmiError), got {other:?}"),
+    }
+    assert_eq!(before, serde_json::to_vec(&fmu.save_state()).unwrap());
+    // A step at the limit still runs: 1e6 sub-steps of 0.1 ms.
+    let at_limit = pantograph_multibody::MAX_SUBSTEPS_PER_STEP as f64 * 1e-4;
+    fmu.do_step(0.0, at_limit).unwrap();
+}

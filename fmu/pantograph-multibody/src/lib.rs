@@ -22,6 +22,6 @@ pub mod statics;
 
 pub use equations::{PantographState, Preload};
 pub use linearisation::{Linearisation, LumpedEquivalent};
-pub use model::{ModelError, MultibodyPantograph, Snapshot, StepError};
+pub use model::{MAX_SUBSTEPS_PER_STEP, ModelError, MultibodyPantograph, Snapshot, StepError};
 pub use parameters::{PantographParameters, ParameterError};
 pub use statics::StaticSetup;

@@ -15,6 +15,12 @@ use crate::linearisation::{Linearisation, LumpedEquivalent};
 use crate::parameters::{PantographParameters, ParameterError};
 use crate::statics::{StaticError, StaticSetup};
 
+/// Most RK4 sub-steps one [`MultibodyPantograph::step`] runs (100 s of model time at the
+/// default `max_internal_step` of 0.1 ms; its test runs one such step in about 2 s on a
+/// loaded two-core machine): a step cannot be
+/// interrupted, so a longer one is refused instead of running for hours.
+pub const MAX_SUBSTEPS_PER_STEP: u64 = 1_000_000;
+
 /// The model cannot be built.
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum ModelError {
@@ -35,6 +41,21 @@ pub enum StepError {
     /// The step size is not positive and finite.
     #[error("step size {0} s is not positive and finite")]
     InvalidStepSize(f64),
+    /// The step needs more RK4 sub-steps than [`MAX_SUBSTEPS_PER_STEP`].
+    #[error(
+        "step {dt} s needs {substeps} internal steps of at most max_internal_step = {max_internal_step} s, more than the limit of {limit} per step (a step cannot be interrupted): use steps of at most {} s",
+        *limit as f64 * max_internal_step
+    )]
+    TooManySubsteps {
+        /// Requested step (s).
+        dt: f64,
+        /// Sub-steps it needs.
+        substeps: f64,
+        /// Largest sub-step (s).
+        max_internal_step: f64,
+        /// The limit, [`MAX_SUBSTEPS_PER_STEP`].
+        limit: u64,
+    },
     /// The frame left its assembly range (collapsed or over-extended).
     #[error("frame left its assembly range: {0}")]
     Closure(#[from] ClosureError),
@@ -101,7 +122,18 @@ impl MultibodyPantograph {
         if !(dt > 0.0 && dt.is_finite()) {
             return Err(StepError::InvalidStepSize(dt));
         }
-        let n = substep_count(dt, self.parameters.max_internal_step);
+        let max_internal_step = self.parameters.max_internal_step;
+        // As `substep_count`, in f64: a huge step must not saturate the count.
+        let substeps = ((dt / max_internal_step) * (1.0 - 1e-12)).ceil();
+        if substeps > MAX_SUBSTEPS_PER_STEP as f64 {
+            return Err(StepError::TooManySubsteps {
+                dt,
+                substeps,
+                max_internal_step,
+                limit: MAX_SUBSTEPS_PER_STEP,
+            });
+        }
+        let n = substep_count(dt, max_internal_step);
         let h = dt / n as f64;
         let (p, preload) = (&self.parameters, &self.setup.preload);
         let rate = |x: &[f64; 4]| {
