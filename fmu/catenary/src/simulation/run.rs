@@ -89,12 +89,22 @@ impl CatenarySimulation {
             let load = assembly.point_load(point, Vector3::new(0.0, 0.0, p.static_force));
             extra.iter_mut().zip(&load).for_each(|(e, l)| *e += l);
         }
+        // A static force next to a dropper can leave that dropper at its slack/taut switch,
+        // where Newton stalls at a few 1e-2 N (NewtonOptions::stalled_residual_tolerance).
+        // Accept what the first dynamic step accepts anyway: its absolute tolerance plus its
+        // relative one times the static forces.
+        let total_static_force: f64 = config.pantographs.iter().map(|p| p.static_force).sum();
+        let options = NewtonOptions {
+            stalled_residual_tolerance: config.dynamics.residual_tolerance
+                + config.dynamics.relative_tolerance * total_static_force,
+            ..NewtonOptions::default()
+        };
         solve_equilibrium(
             &assembly,
             &mut q,
             LoadCase::default(),
             Some(&extra),
-            NewtonOptions::default(),
+            options,
         )?;
         let support_x: Vec<f64> = config.line.supports.iter().map(|s| s.x).collect();
         let support_static_height = support_x

@@ -20,6 +20,12 @@ pub struct NewtonOptions {
     pub step_gravity: bool,
     /// Largest change of any unknown per iteration (m), default 0.5 m.
     pub max_increment: f64,
+    /// Residual (N) accepted when `max_iterations` are used up without reaching
+    /// `residual_tolerance`, default 0 (never). A dropper whose static end point sits at its
+    /// slack/taut switch makes Newton alternate between the two tangents and leaves a few
+    /// 1e-2 N at its end node however many iterations follow (a strain of ~1e-7); a caller
+    /// whose own tolerance is coarser (the dynamics' first step) may accept that.
+    pub stalled_residual_tolerance: f64,
 }
 
 impl Default for NewtonOptions {
@@ -31,6 +37,7 @@ impl Default for NewtonOptions {
             load_steps: 1,
             step_gravity: true,
             max_increment: 0.5,
+            stalled_residual_tolerance: 0.0,
         }
     }
 }
@@ -139,6 +146,10 @@ pub fn solve_equilibrium(
         if !converged {
             asm.residual_and_tangent_into(q, &external, &mut residual, &mut values);
             let (r, worst) = max_abs(&residual);
+            if r < options.stalled_residual_tolerance {
+                last = r;
+                continue;
+            }
             return Err(StaticsError::NotConverged {
                 load_factor: factor_now,
                 residual: r,
