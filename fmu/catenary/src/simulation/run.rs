@@ -210,6 +210,22 @@ impl CatenarySimulation {
             .collect()
     }
 
+    /// The contact wire at design position `x` in the current configuration: its position
+    /// (m; the `x` component minus the design x is the longitudinal displacement of the
+    /// material point a collector at `x` touches) and its axial strain $|\mathbf r'| - 1$
+    /// there (the axial force is EA times it); None off the contact wire. A probe of the wave
+    /// field: longitudinal waves run far ahead of the transverse ones.
+    pub fn contact_wire_probe(&mut self, x: f64) -> Option<(Vector3<f64>, f64)> {
+        let structure = self.system.structure_mut();
+        let configuration = structure.configuration_of(&self.state.q).to_vec();
+        let point = structure.contact_wire_point(x)?;
+        let mesh = &structure.assembly().mesh;
+        let e = mesh.beam_coordinates(point.element, &configuration);
+        let l0 = mesh.beams[point.element.0].l0;
+        let strain = crate::element::shape::slope(&e, point.xi, l0).norm() - 1.0;
+        Some((structure.position(point), strain))
+    }
+
     /// One step of `dt` with each head extrapolated linearly from its position and velocity
     /// at the start of the step.
     ///
