@@ -173,12 +173,14 @@ fn two_moving_loads_on_a_taut_wire_match_the_modal_solution_superpose_and_respec
     let trailing = simulate(&[TRAILING_X0], steps, stride);
     let peak = pair.w.iter().flatten().fold(0.0_f64, |m, w| m.max(w.abs()));
     let arrival = transverse_arrival();
+    // Tolerances: tests/reference/oracles.toml [two_moving_loads].
+    let tolerance = &contactline_reference::oracles().two_moving_loads;
     eprintln!(
         "peak displacement {:.2} mm, transverse arrival {arrival:.4} s",
         peak * 1e3
     );
 
-    // 1. The pair against the closed form, at all four probes (2 % of the peak).
+    // 1. The pair against the closed form, at all four probes.
     let mut worst_reference: f64 = 0.0;
     for (t, w) in pair.t.iter().zip(&pair.w) {
         let xs = [LEADING_X0 + SPEED * t, TRAILING_X0 + SPEED * t, 30.0, 90.0];
@@ -193,12 +195,12 @@ fn two_moving_loads_on_a_taut_wire_match_the_modal_solution_superpose_and_respec
         100.0 * worst_reference / peak
     );
     assert!(
-        worst_reference < 0.02 * peak,
+        worst_reference < tolerance.modal_solution * peak,
         "{worst_reference} m vs the modal solution"
     );
 
     // 2. Superposition: the pair minus the two single runs, everywhere and always (the
-    //    geometric nonlinearity at ~0.1 m on 120 m is well below 0.5 % of the peak).
+    //    geometric nonlinearity: the fixed-end wire stretches under ~0.25 m of deflection).
     let mut worst_superposition: f64 = 0.0;
     for k in 0..pair.t.len() {
         for p in 0..4 {
@@ -214,14 +216,15 @@ fn two_moving_loads_on_a_taut_wire_match_the_modal_solution_superpose_and_respec
         100.0 * worst_superposition / peak
     );
     assert!(
-        worst_superposition < 0.005 * peak,
+        worst_superposition < tolerance.superposition * peak,
         "{worst_superposition} m"
     );
 
     // 3. Causality: under the trailing load, the pair equals the trailing load alone until the
     //    leading load's disturbance arrives. The beam's bending stiffness makes short waves
     //    faster than c, so the closed form has a precursor; the model's difference is bounded
-    //    by it (plus 0.1 % of the peak for the mesh, the step and the nonlinearity).
+    //    by it, plus a margin for the mesh, the step and the nonlinearity (the leading load
+    //    stretches the fixed-end wire, which reaches the trailing one at the axial speed).
     let mut worst_early: f64 = 0.0;
     let mut worst_precursor: f64 = 0.0;
     for k in (0..pair.t.len()).filter(|&k| pair.t[k] < arrival) {
@@ -242,11 +245,14 @@ fn two_moving_loads_on_a_taut_wire_match_the_modal_solution_superpose_and_respec
         after * 1e3
     );
     assert!(
-        worst_early <= worst_precursor + 1e-3 * peak,
+        worst_early <= worst_precursor + tolerance.causality * peak,
         "{worst_early} m before the arrival"
     );
     // The oracle can fail: after the arrival the leading load's wave is there.
-    assert!(after > 0.1 * peak, "{after} m after the arrival");
+    assert!(
+        after > tolerance.after_arrival * peak,
+        "{after} m after the arrival"
+    );
 
     // 4. Work–energy: kinetic + strain energy equals the work of the loads (undamped).
     let worst_energy = pair
@@ -258,7 +264,7 @@ fn two_moving_loads_on_a_taut_wire_match_the_modal_solution_superpose_and_respec
         pair.largest_energy
     );
     assert!(
-        worst_energy < 0.01 * pair.largest_energy,
+        worst_energy < tolerance.energy * pair.largest_energy,
         "{worst_energy} J"
     );
 }

@@ -113,11 +113,24 @@ pub struct PinnedWire {
     pub vertical_eigenfrequencies: ListOracle,
 }
 
+/// Tolerances of the two-moving-load oracle (fractions of the pair's peak deflection, the
+/// energy one of the largest energy).
+#[derive(Debug, Clone, Deserialize)]
+pub struct TwoMovingLoads {
+    pub source: String,
+    pub modal_solution: f64,
+    pub superposition: f64,
+    pub causality: f64,
+    pub after_arrival: f64,
+    pub energy: f64,
+}
+
 /// `oracles.toml`.
 #[derive(Debug, Clone, Deserialize)]
 pub struct Oracles {
     pub oracle_wire: OracleWire,
     pub pinned_wire_600m: PinnedWire,
+    pub two_moving_loads: TwoMovingLoads,
 }
 
 /// Statics tolerances against seed Table 1.

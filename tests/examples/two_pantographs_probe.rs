@@ -4,20 +4,17 @@
 //! strain there, as CSV to stdout. Used for docs/validation.md, "Two pantographs: the
 //! trailing pantograph" (compare a pair with the same pantograph alone).
 //!
-//! `cargo run --release -p catenary --example two_pantographs_probe -- LINE STOP_S X0[,X0...]`
+//! `cargo run --release -p integration-tests --example two_pantographs_probe -- LINE STOP_S X0[,X0...]`
 //! (LINE: built-in name or file; X0: start x of each pantograph, leading first). Optional
 //! environment: `SPEED_KMH` (default 320), `RELATIVE_TOLERANCE` and `RESIDUAL_TOLERANCE`
 //! (Newton), `RAYLEIGH_BETA`, `RAYLEIGH_ALPHA`, `NEWTON=full`.
-
-#[path = "../tests/support/lumped_adapter.rs"]
-mod lumped_adapter;
 
 use catenary::coupling::MonolithicPantograph;
 use catenary::dynamics::NewtonMode;
 use catenary::line::resolve_line;
 use catenary::simulation::{CatenarySimulation, PantographPlacement, SimulationConfig};
-use lumped_adapter::LumpedPantograph;
 use pantograph_lumped::PantographParameters;
+use pantograph_lumped_coupling::LumpedPantograph;
 
 fn env(name: &str) -> Option<f64> {
     std::env::var(name).ok().map(|v| v.parse().expect(name))
@@ -72,7 +69,7 @@ fn main() {
     }
     println!("{}", header.join(","));
     let steps = (stop / sim.dt()).round() as usize;
-    let mut print = |sim: &mut CatenarySimulation, pantographs: &[LumpedPantograph]| {
+    let print = |sim: &mut CatenarySimulation, pantographs: &[LumpedPantograph]| {
         let mut row = vec![format!("{:.6}", sim.time())];
         for (i, p) in pantographs.iter().enumerate() {
             let c = sim.contacts()[i];
