@@ -13,8 +13,8 @@
 //! $w = \sum_n q_n(t) \sin k_n x$, $k_n = n\pi/L$, $\omega_n^2 = (T k_n^2 + EI k_n^4)/\rho A$,
 //! and for a load from rest at $x_j$, with $A = 2F/(\rho A L)$, $\Omega = k_n v$,
 //! $\varphi = k_n x_j$:
-//! $q_n = \frac{A}{\omega_n^2 - \Omega^2}\left[\sin(\Omega t + \varphi) - \sin\varphi\cos\omega_n t
-//! - \frac{\Omega}{\omega_n}\cos\varphi \sin\omega_n t\right]$ (zero displacement and velocity at
+//! $q_n = \frac{A}{\omega_n^2 - \Omega^2}\left[\sin(\Omega t + \varphi) - \sin\varphi\cos\omega_n t -
+//! \frac{\Omega}{\omega_n}\cos\varphi \sin\omega_n t\right]$ (zero displacement and velocity at
 //! t = 0).
 
 use catenary::assembly::{Assembly, LoadCase};
