@@ -92,12 +92,22 @@ impl CatenarySimulation {
             let load = assembly.point_load(point, Vector3::new(0.0, 0.0, p.static_force));
             extra.iter_mut().zip(&load).for_each(|(e, l)| *e += l);
         }
+        // A static force next to a dropper can leave that dropper at its slack/taut switch,
+        // where Newton stalls at a few 1e-2 N (NewtonOptions::stalled_residual_tolerance).
+        // Accept what the first dynamic step accepts anyway: its absolute tolerance plus its
+        // relative one times the static forces.
+        let total_static_force: f64 = config.pantographs.iter().map(|p| p.static_force).sum();
+        let options = NewtonOptions {
+            stalled_residual_tolerance: config.dynamics.residual_tolerance
+                + config.dynamics.relative_tolerance * total_static_force,
+            ..NewtonOptions::default()
+        };
         solve_equilibrium(
             &assembly,
             &mut q,
             LoadCase::default(),
             Some(&extra),
-            NewtonOptions::default(),
+            options,
         )?;
         let support_x: Vec<f64> = config.line.supports.iter().map(|s| s.x).collect();
         let support_static_height = support_x
@@ -202,6 +212,22 @@ impl CatenarySimulation {
                     .map_or(0.0, |p| structure.position(p).z - z0)
             })
             .collect()
+    }
+
+    /// The contact wire at design position `x` in the current configuration: its position
+    /// (m; the `x` component minus the design x is the longitudinal displacement of the
+    /// material point a collector at `x` touches) and its axial strain $|\mathbf r'| - 1$
+    /// there (the axial force is EA times it); None off the contact wire. A probe of the wave
+    /// field: longitudinal waves run far ahead of the transverse ones.
+    pub fn contact_wire_probe(&mut self, x: f64) -> Option<(Vector3<f64>, f64)> {
+        let structure = self.system.structure_mut();
+        let configuration = structure.configuration_of(&self.state.q).to_vec();
+        let point = structure.contact_wire_point(x)?;
+        let mesh = &structure.assembly().mesh;
+        let e = mesh.beam_coordinates(point.element, &configuration);
+        let l0 = mesh.beams[point.element.0].l0;
+        let strain = crate::element::shape::slope(&e, point.xi, l0).norm() - 1.0;
+        Some((structure.position(point), strain))
     }
 
     /// One step of `dt` with each head extrapolated linearly from its position and velocity
