@@ -47,6 +47,8 @@ pub struct PantographResult {
     pub stats: ContactStatistics,
     /// EN 50367 verdict.
     pub verdict: Verdict,
+    /// Peak-to-peak head displacement in the section, m.
+    pub panhead_range: f64,
     /// Sample indices of the section.
     pub window: Range<usize>,
     /// End of the part of the section analysed, m: the section end, or for an incomplete run
@@ -74,20 +76,68 @@ pub fn support_positions(scenario: &Scenario, outcome: &RunOutcome) -> Vec<f64> 
     (0..count).map(|j| first + j as f64 * span).collect()
 }
 
-/// Largest uplift over time of the supports inside the section (all supports when their
-/// positions are unknown), m; None without uplift outputs.
-fn max_support_uplift(scenario: &Scenario, outcome: &RunOutcome) -> Option<f64> {
+/// Largest uplift of the supports inside the section while the pantograph whose track
+/// positions are `positions` passes them, m; None without uplift outputs.
+///
+/// Support uplift is a per-pantograph quantity (seed Table 5 gives the leading and the
+/// trailing pantograph their own): support j counts for a pantograph over the samples in
+/// which that pantograph is nearer to support j than to its neighbours, i.e. between the
+/// midpoints to the previous and the next support (half `span_length_m`, else the record,
+/// when a support has no neighbour). Supports whose position is unknown cannot be
+/// attributed; their largest uplift over the whole run counts for every pantograph.
+pub fn support_uplift_while_passing(
+    scenario: &Scenario,
+    outcome: &RunOutcome,
+    positions: &[f64],
+) -> Option<f64> {
     let (start, end) = (scenario.analysis.start_m, scenario.analysis.end_m);
-    let in_section: Vec<usize> = outcome
+    let mut known: Vec<(f64, usize)> = outcome
         .supports
         .iter()
-        .filter(|(_, x)| x.is_none_or(|x| x >= start && x <= end))
-        .map(|(column, _)| *column)
+        .filter_map(|&(column, x)| x.map(|x| (x, column)))
         .collect();
-    in_section
+    known.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let half_span = scenario.analysis.span_length_m.map(|s| 0.5 * s);
+    let column_max = |column: usize, window: Range<usize>| {
+        outcome.series.columns[column][window]
+            .iter()
+            .copied()
+            .reduce(f64::max)
+    };
+    let attributed = known.iter().enumerate().filter_map(|(k, &(x, column))| {
+        if x < start || x > end {
+            return None;
+        }
+        let before = k.checked_sub(1).map(|p| 0.5 * (x - known[p].0));
+        let after = known.get(k + 1).map(|n| 0.5 * (n.0 - x));
+        let (before, after) = match (
+            before.or(after).or(half_span),
+            after.or(before).or(half_span),
+        ) {
+            (Some(b), Some(a)) => (b, a),
+            _ => (f64::INFINITY, f64::INFINITY),
+        };
+        let window = window_from_positions(positions, x - before, x + after);
+        column_max(column, window)
+    });
+    let unknown = outcome
+        .supports
         .iter()
-        .flat_map(|&c| outcome.series.columns[c].iter().copied())
-        .reduce(f64::max)
+        .filter(|(_, x)| x.is_none())
+        .filter_map(|&(column, _)| column_max(column, 0..outcome.series.len()));
+    attributed.chain(unknown).reduce(f64::max)
+}
+
+/// Peak-to-peak head displacement over the sample window, m (the seed's "range of panhead
+/// vibration", Table 3).
+pub fn panhead_range(outcome: &RunOutcome, head_position: usize, window: Range<usize>) -> f64 {
+    let head = &outcome.series.columns[head_position][window];
+    let (lo, hi) = head
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &z| {
+            (lo.min(z), hi.max(z))
+        });
+    hi - lo
 }
 
 /// Computes the statistics and verdicts of every pantograph.
@@ -101,7 +151,6 @@ pub fn analyse(
 ) -> Result<Vec<PantographResult>, AnalysisError> {
     let sample_rate = 1.0 / scenario.simulation.step_s;
     let (start, end) = (scenario.analysis.start_m, scenario.analysis.end_m);
-    let uplift = max_support_uplift(scenario, outcome);
     outcome
         .pantographs
         .iter()
@@ -120,6 +169,7 @@ pub fn analyse(
                 });
             }
             let window = window_from_positions(positions, start, end);
+            let uplift = support_uplift_while_passing(scenario, outcome, positions);
             let stats = ContactStatistics::compute(
                 &outcome.series.columns[p.contact_force],
                 sample_rate,
@@ -134,6 +184,7 @@ pub fn analyse(
             let verdict = assess(&stats, scenario.simulation.speed_kmh);
             Ok(PantographResult {
                 name: p.name.clone(),
+                panhead_range: panhead_range(outcome, p.head_position, window.clone()),
                 stats,
                 verdict,
                 window,
@@ -141,4 +192,112 @@ pub fn analyse(
             })
         })
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::cosim::PantographColumns;
+    use crate::record::TimeSeries;
+
+    /// Two pantographs 200 m apart at 100 m/s over supports at 350, 400 and 450 m (section
+    /// 320–480 m) and one at 600 m outside it. Each support lifts by a short bump when a
+    /// pantograph passes it: the leading one lifts support 400 by 60 mm and the others by
+    /// 50 mm, the trailing one lifts support 450 by 80 mm and the others by 70 mm; the support
+    /// outside the section lifts 500 mm. Head positions oscillate ±10 mm (leading) and ±4 mm
+    /// (trailing) with a 30 mm step outside the section.
+    fn two_pantographs_over_supports() -> (Scenario, RunOutcome) {
+        let mut scenario = Scenario::builtin_default().unwrap();
+        scenario.simulation.speed_kmh = 360.0;
+        scenario.analysis.start_m = 320.0;
+        scenario.analysis.end_m = 480.0;
+        let h = scenario.simulation.step_s;
+        let v = 100.0;
+        let supports = [350.0, 400.0, 450.0, 600.0];
+        let bump = |t: f64, at: f64, height: f64| height * (-((t - at) / 0.02).powi(2)).exp();
+        let mut names: Vec<String> = ["leading", "trailing"]
+            .iter()
+            .flat_map(|p| {
+                [
+                    "contact_force_N",
+                    "head_position_m",
+                    "head_velocity_m_s",
+                    "x_m",
+                ]
+                .map(|c| format!("{p}.{c}"))
+            })
+            .collect();
+        names.insert(0, "time_s".into());
+        names.extend((1..=supports.len()).map(|j| format!("support[{j}].uplift_m")));
+        let mut series = TimeSeries::with_columns(names);
+        let steps = (6.0 / h) as usize;
+        for n in 0..=steps {
+            let t = n as f64 * h;
+            let (x_lead, x_trail) = (300.0 + v * t, 100.0 + v * t);
+            let head = |x: f64, amplitude: f64| {
+                let step = if (320.0..480.0).contains(&x) {
+                    0.0
+                } else {
+                    0.03
+                };
+                amplitude * (2.0 * std::f64::consts::PI * 3.0 * t).sin() + step
+            };
+            let mut row = vec![t];
+            row.extend([150.0, head(x_lead, 0.010), 0.0, x_lead]);
+            row.extend([150.0, head(x_trail, 0.004), 0.0, x_trail]);
+            for &x in &supports {
+                let (lead, trail) = match x {
+                    400.0 => (0.060, 0.070),
+                    450.0 => (0.050, 0.080),
+                    600.0 => (0.5, 0.5),
+                    _ => (0.050, 0.070),
+                };
+                row.push(bump(t, (x - 300.0) / v, lead) + bump(t, (x - 100.0) / v, trail));
+            }
+            series.push(&row);
+        }
+        let pantograph = |name: &str, base: usize| PantographColumns {
+            name: name.into(),
+            contact_force: base,
+            head_position: base + 1,
+            position: base + 3,
+            wire_height: None,
+        };
+        let outcome = RunOutcome {
+            series,
+            pantographs: vec![pantograph("leading", 1), pantograph("trailing", 5)],
+            supports: supports
+                .iter()
+                .enumerate()
+                .map(|(j, &x)| (9 + j, Some(x)))
+                .collect(),
+            completed_steps: steps,
+            total_steps: steps,
+            wall_time_s: 1.0,
+            failure: None,
+        };
+        (scenario, outcome)
+    }
+
+    #[test]
+    fn support_uplift_counts_for_the_pantograph_passing_the_support() {
+        let (scenario, outcome) = two_pantographs_over_supports();
+        let results = analyse(&scenario, &outcome).unwrap();
+        let uplift: Vec<f64> = results
+            .iter()
+            .map(|r| r.stats.max_support_uplift.unwrap())
+            .collect();
+        // Bumps 2 s apart do not overlap: each pantograph sees only its own.
+        assert!((uplift[0] - 0.060).abs() < 1e-6, "leading {}", uplift[0]);
+        assert!((uplift[1] - 0.080).abs() < 1e-6, "trailing {}", uplift[1]);
+    }
+
+    #[test]
+    fn panhead_range_is_peak_to_peak_inside_the_section() {
+        let (scenario, outcome) = two_pantographs_over_supports();
+        let results = analyse(&scenario, &outcome).unwrap();
+        // 1.6 s in the section at 3 Hz: the sine reaches both extremes.
+        assert!((results[0].panhead_range - 0.020).abs() < 1e-6);
+        assert!((results[1].panhead_range - 0.008).abs() < 1e-6);
+    }
 }

@@ -28,6 +28,7 @@ pub fn stats_json(info: &RunInfo<'_>, outcome: &RunOutcome, results: &[Pantograp
                 "min_N": s.min,
                 "loss_of_contact_pct": s.loss_of_contact * 100.0,
                 "max_support_uplift_mm": s.max_support_uplift.map(|u| u * 1e3),
+                "panhead_range_mm": r.panhead_range * 1e3,
                 "en50367": {
                     "pass": r.verdict.pass,
                     "checks": r.verdict.checks,

@@ -136,7 +136,7 @@ pub fn report(
     );
     let _ = writeln!(
         md,
-        "- support uplift: maximum over time of the catenary's support uplift outputs inside the section"
+        "- support uplift (per pantograph): largest uplift of the supports inside the section while this pantograph passes them (it is nearer to the support than to the midpoints to the neighbouring supports)\n- panhead range: peak-to-peak head displacement in the section"
     );
     let _ = writeln!(md, "- EN 50367 rule set: {RULE_SET}");
     if a.filter == FilterKind::BrickWall {
@@ -155,7 +155,7 @@ pub fn report(
             rule.push_str("---:|");
         }
         let _ = writeln!(md, "{header}\n{rule}");
-        let rows: [(&str, RowFormat); 12] = [
+        let rows: [(&str, RowFormat); 13] = [
             ("Fm (N)", |r| format!("{:.2}", r.stats.mean)),
             ("σ 0–20 Hz (N)", |r| format!("{:.2}", r.stats.std)),
             ("σ 0–2 Hz (N)", |r| format!("{:.2}", r.stats.std_0_2)),
@@ -168,10 +168,13 @@ pub fn report(
             ("loss of contact (%)", |r| {
                 format!("{:.3}", r.stats.loss_of_contact * 100.0)
             }),
-            ("max support uplift (mm)", |r| {
+            ("support uplift while passing (mm)", |r| {
                 r.stats
                     .max_support_uplift
                     .map_or("n/a".to_string(), |u| format!("{:.1}", u * 1e3))
+            }),
+            ("panhead range (mm)", |r| {
+                format!("{:.1}", r.panhead_range * 1e3)
             }),
             ("EN 50367", |r| {
                 if r.verdict.pass {
@@ -189,38 +192,12 @@ pub fn report(
             let _ = writeln!(md, "{line}");
         }
 
-        let leading = &results[0];
-        let _ = writeln!(
-            md,
-            "\n## Seed Table 2 (EN 50318 benchmark, 320 km/h) beside ours\n"
-        );
-        if (sim.speed_kmh - 320.0).abs() > 1e-9 {
-            let _ = writeln!(
-                md,
-                "*This run is at {} km/h: the benchmark values are for 320 km/h and are shown for orientation only.*\n",
-                sim.speed_kmh
-            );
+        if let Some(kind) = scenario.compare {
+            let _ = writeln!(md);
+            md.push_str(&crate::seed378::comparison_markdown(kind, results));
+        } else {
+            seed_table_2(&mut md, sim.speed_kmh, &results[0]);
         }
-        let _ = writeln!(
-            md,
-            "| quantity | seed Table 2 benchmark (N) | ours, `{}` (N) | deviation |\n|---|---:|---:|---:|",
-            leading.name
-        );
-        let table = &contactline_reference::seed().table_2;
-        for statistic in &table.statistics {
-            let (label, seed) = (&statistic.label, statistic.value);
-            let value = ours(leading, &statistic.key);
-            let _ = writeln!(
-                md,
-                "| {label} | {seed:.2} | {value:.2} | {:+.1} % |",
-                (value - seed) / seed * 100.0
-            );
-        }
-        let _ = writeln!(
-            md,
-            "\nSource: {} (`tests/reference/seed.toml`, status \"{}\"; filter and σ convention of the benchmark not stated).",
-            table.source, table.status
-        );
 
         let _ = writeln!(md, "\n## EN 50367 verdicts\n");
         for r in results {
@@ -261,4 +238,39 @@ pub fn report(
         }
     }
     md
+}
+
+/// Seed Table 2 (EN 50318 benchmark, 320 km/h) beside the leading pantograph.
+fn seed_table_2(md: &mut String, speed_kmh: f64, leading: &PantographResult) {
+    let _ = writeln!(
+        md,
+        "\n## Seed Table 2 (EN 50318 benchmark, 320 km/h) beside ours\n"
+    );
+    if (speed_kmh - 320.0).abs() > 1e-9 {
+        let _ = writeln!(
+            md,
+            "*This run is at {} km/h: the benchmark values are for 320 km/h and are shown for orientation only.*\n",
+            speed_kmh
+        );
+    }
+    let _ = writeln!(
+        md,
+        "| quantity | seed Table 2 benchmark (N) | ours, `{}` (N) | deviation |\n|---|---:|---:|---:|",
+        leading.name
+    );
+    let table = &contactline_reference::seed().table_2;
+    for statistic in &table.statistics {
+        let (label, seed) = (&statistic.label, statistic.value);
+        let value = ours(leading, &statistic.key);
+        let _ = writeln!(
+            md,
+            "| {label} | {seed:.2} | {value:.2} | {:+.1} % |",
+            (value - seed) / seed * 100.0
+        );
+    }
+    let _ = writeln!(
+        md,
+        "\nSource: {} (`tests/reference/seed.toml`, status \"{}\"; filter and σ convention of the benchmark not stated).",
+        table.source, table.status
+    );
 }

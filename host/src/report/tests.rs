@@ -108,6 +108,7 @@ fn complete_run_writes_every_file_with_the_issue_json_shape() {
         "min_N",
         "loss_of_contact_pct",
         "max_support_uplift_mm",
+        "panhead_range_mm",
         "en50367",
     ];
     expected.sort();
@@ -115,7 +116,15 @@ fn complete_run_writes_every_file_with_the_issue_json_shape() {
     // σ of the two sines ≈ sqrt(40²/2 + 20²/2) = 31.62 N (filters barely touch 1.6 and 8 Hz)
     let std = p["std_N"].as_f64().unwrap();
     assert!((std - 31.62).abs() < 0.2, "σ {std}");
-    assert!((p["max_support_uplift_mm"].as_f64().unwrap() - 60.0).abs() < 1e-9);
+    // The support at 275 m counts while the pantograph is within half a span (27.5 m) of it:
+    // the ramp 60 mm * t / 4 s is read when the pantograph leaves 302.5 m.
+    let leaves = 302.5 / scenario.speed_m_s();
+    let uplift = p["max_support_uplift_mm"].as_f64().unwrap();
+    assert!(
+        (uplift - 60.0 * leaves / 4.0).abs() < 0.05,
+        "uplift {uplift} mm"
+    );
+    assert_eq!(p["panhead_range_mm"].as_f64().unwrap(), 0.0);
     assert_eq!(p["en50367"]["pass"], true);
     assert_eq!(p["en50367"]["checks"].as_array().unwrap().len(), 5);
     let report = std::fs::read_to_string(dir.path().join("report.md")).unwrap();
