@@ -16,6 +16,7 @@ pub mod output;
 pub mod record;
 pub mod report;
 pub mod scenario;
+pub mod seed378;
 pub mod study;
 
 /// Filters, EN 50318 statistics and EN 50367 verdicts (crate `contactline-stats`, shared with

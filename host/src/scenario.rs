@@ -252,12 +252,26 @@ pub struct Pantograph {
     /// increasing down the list); default: its index times `[train] pantograph_spacing_m`.
     #[serde(default)]
     pub behind_m: Option<f64>,
+    /// A parameter set file (TOML, `[parameters]` name = value): its values are set before
+    /// those of `parameters`, which override them.
+    #[serde(default)]
+    pub parameter_file: Option<PathBuf>,
     /// Parameters set before initialisation.
     #[serde(default)]
     pub parameters: BTreeMap<String, ParameterValue>,
     /// Interface variable names.
     #[serde(default)]
     pub variables: PantographNames,
+}
+
+/// A pantograph parameter set file: what it is and the values.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ParameterFile {
+    /// What the set is and where its values come from.
+    pub description: String,
+    /// The FMU parameters (name → value).
+    pub parameters: BTreeMap<String, ParameterValue>,
 }
 
 /// Where the pantographs are on the train and where the train starts.
@@ -327,6 +341,9 @@ pub struct Scenario {
     pub analysis: Analysis,
     /// Output directory.
     pub output: Output,
+    /// Seed tables to print beside the statistics (`"seed-378-single"`, `"seed-378-double"`).
+    #[serde(default)]
+    pub compare: Option<crate::seed378::Comparison>,
 }
 
 /// The built-in default (EN 50318 reference case at 320 km/h), paths relative to the current
@@ -339,6 +356,9 @@ pub const MAX_SCENARIO_BYTES: u64 = 1 << 20;
 /// Most communication steps a run may have: 2 000 000 (1000 s at the default 0.5 ms step,
 /// hours of wall time, and a record of the order of 10^8 values; the EN 50318 case has 8000).
 pub const MAX_STEPS: usize = 2_000_000;
+
+/// Catenary parameter naming the line (a built-in name or a path to a line TOML file).
+pub const LINE_PARAMETER: &str = "line";
 
 /// Default distance between consecutive pantographs, m (EN 50318 double-pantograph case;
 /// a recalled, unverified value: an assumption).
@@ -388,6 +408,7 @@ impl Scenario {
                 source,
             })?;
         scenario.rebase(base);
+        scenario.load_parameter_files()?;
         scenario.validate(&path.display().to_string())?;
         Ok(scenario)
     }
@@ -415,8 +436,41 @@ impl Scenario {
         join(&mut self.catenary.fmu);
         for pantograph in &mut self.pantographs {
             join(&mut pantograph.fmu);
+            if let Some(file) = &mut pantograph.parameter_file {
+                join(file);
+            }
         }
         join(&mut self.output.dir);
+        // A catenary `line` given as a relative path to a TOML file is relative to the
+        // scenario file too (a built-in line name is left alone).
+        if let Some(ParameterValue::Text(line)) = self.catenary.parameters.get_mut(LINE_PARAMETER)
+            && line.ends_with(".toml")
+            && Path::new(line.as_str()).is_relative()
+        {
+            *line = base.join(line.as_str()).display().to_string();
+        }
+    }
+
+    /// Merges every pantograph's `parameter_file` under its explicit `parameters`.
+    fn load_parameter_files(&mut self) -> Result<(), ScenarioError> {
+        for pantograph in &mut self.pantographs {
+            let Some(path) = pantograph.parameter_file.clone() else {
+                continue;
+            };
+            let text = std::fs::read_to_string(&path).map_err(|source| ScenarioError::Read {
+                path: path.clone(),
+                source,
+            })?;
+            let file: ParameterFile =
+                toml::from_str(&text).map_err(|source| ScenarioError::Parse {
+                    path: path.clone(),
+                    source,
+                })?;
+            for (name, value) in file.parameters {
+                pantograph.parameters.entry(name).or_insert(value);
+            }
+        }
+        Ok(())
     }
 
     /// Number of communication steps, checked to be a whole number.

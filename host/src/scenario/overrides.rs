@@ -57,6 +57,7 @@ impl Scenario {
                         name: format!("pantograph{}", i + 1),
                         fmu: path.clone(),
                         behind_m: None,
+                        parameter_file: None,
                         parameters: Default::default(),
                         variables: PantographNames::default(),
                     }),

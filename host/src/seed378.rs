@@ -1,0 +1,587 @@
+//! The seed's 378 km/h numbers (Tables 3–5, the sweep's conclusions) from
+//! `tests/reference/seed-378.toml`, and the comparisons `contactline run` and `contactline
+//! sweep` print with them: our statistics beside the measurement and the seed's simulation,
+//! each difference against the EN 50318 line-test tolerances of seed Table 3, and the
+//! acceptance criteria of seed Tables 4 and 5 (EN 50367 as the seed applies it at 378 km/h).
+
+use std::fmt::Write;
+
+use serde::Deserialize;
+
+use crate::analysis::PantographResult;
+
+/// The data file, compiled in so the report does not depend on the working directory.
+pub const SEED_378_TOML: &str = include_str!("../../tests/reference/seed-378.toml");
+
+/// One entry of the data file: the value with its unit, status and sources.
+#[derive(Debug, Clone, Deserialize)]
+pub struct Entry<T> {
+    /// The value.
+    pub value: T,
+    /// Unit(s).
+    pub unit: String,
+    /// Status flag (shared/reference vocabulary).
+    pub status: String,
+    /// Keys into `[sources]`.
+    pub sources: Vec<String>,
+    /// Note.
+    #[serde(default)]
+    pub note: Option<String>,
+}
+
+/// A row of statistics as the seed's tables give them (N, mm); absent = not in that table.
+#[derive(Debug, Clone, Copy, Deserialize, Default)]
+#[serde(deny_unknown_fields)]
+#[allow(missing_docs)]
+pub struct Row {
+    #[serde(rename = "mean_N")]
+    pub mean: Option<f64>,
+    #[serde(rename = "std_N")]
+    pub std: Option<f64>,
+    #[serde(rename = "stat_max_N")]
+    pub stat_max: Option<f64>,
+    #[serde(rename = "stat_min_N")]
+    pub stat_min: Option<f64>,
+    #[serde(rename = "panhead_range_mm")]
+    pub panhead_range_mm: Option<f64>,
+    #[serde(rename = "support_uplift_mm")]
+    pub support_uplift_mm: Option<f64>,
+    #[serde(rename = "actual_max_N")]
+    pub actual_max: Option<f64>,
+    #[serde(rename = "actual_min_N")]
+    pub actual_min: Option<f64>,
+    /// Table 4 only: every indicator passes.
+    pub all_pass: Option<bool>,
+}
+
+/// Seed Table 3's "Threshold" column (EN 50318 line-test tolerances, simulation − measurement).
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[allow(missing_docs)]
+pub struct Tolerance {
+    #[serde(rename = "mean_N")]
+    pub mean: f64,
+    pub std_rel: f64,
+    pub panhead_range_mm: f64,
+    pub support_uplift_mm_below: f64,
+    pub support_uplift_mm_above: f64,
+}
+
+/// The acceptance column of seed Tables 4 and 5.
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[allow(missing_docs)]
+pub struct Acceptance {
+    #[serde(rename = "mean_lower_N")]
+    pub mean_lower: f64,
+    #[serde(rename = "mean_upper_N")]
+    pub mean_upper: f64,
+    #[serde(rename = "stat_max_below_N")]
+    pub stat_max_below: f64,
+    #[serde(rename = "stat_min_above_N")]
+    pub stat_min_above: f64,
+    pub support_uplift_below_mm: f64,
+    #[serde(rename = "actual_max_below_N")]
+    pub actual_max_below: f64,
+    #[serde(rename = "actual_min_above_N_table4")]
+    pub actual_min_above_table4: f64,
+    #[serde(rename = "actual_min_above_N_table5")]
+    pub actual_min_above_table5: f64,
+}
+
+/// Seed Table 3.
+#[derive(Debug, Clone, Deserialize)]
+#[allow(missing_docs)]
+pub struct Table3 {
+    pub measurement: Entry<Row>,
+    pub simulation: Entry<Row>,
+    pub tolerance: Entry<Tolerance>,
+}
+
+/// Seed Table 5.
+#[derive(Debug, Clone, Deserialize)]
+#[allow(missing_docs)]
+pub struct Table5 {
+    pub leading: Entry<Row>,
+    pub trailing: Entry<Row>,
+    pub interval: Entry<f64>,
+}
+
+/// The grid of the seed's sweep.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[allow(missing_docs)]
+pub struct Grid {
+    pub interval_m: Vec<f64>,
+    #[serde(rename = "messenger_tension_kN")]
+    pub messenger_tension_kn: Vec<f64>,
+}
+
+/// Which cases the seed finds acceptable for the trailing pantograph (seed 4.3).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+#[allow(missing_docs)]
+pub struct Acceptable {
+    #[serde(rename = "at_27kN_interval_m")]
+    pub at_27kn: Vec<f64>,
+    #[serde(rename = "at_29kN_interval_m")]
+    pub at_29kn: Vec<f64>,
+    #[serde(rename = "at_21kN_interval_m")]
+    pub at_21kn: Vec<f64>,
+}
+
+/// Seed section 4.3.
+#[derive(Debug, Clone, Deserialize)]
+#[allow(missing_docs)]
+pub struct Study {
+    pub grid: Entry<Grid>,
+    pub acceptable: Entry<Acceptable>,
+    pub other_tensions_acceptable_count: Entry<u32>,
+}
+
+/// The whole data file.
+#[derive(Debug, Clone, Deserialize)]
+#[allow(missing_docs)]
+pub struct Seed378 {
+    pub table3: Table3,
+    pub acceptance: Entry<Acceptance>,
+    pub table4: Entry<Row>,
+    pub table5: Table5,
+    pub study: Study,
+}
+
+impl Seed378 {
+    /// Parses the compiled-in data file.
+    ///
+    /// # Panics
+    /// Never for the shipped file (a test parses it).
+    pub fn load() -> Self {
+        toml::from_str(SEED_378_TOML).expect("tests/reference/seed-378.toml parses")
+    }
+
+    /// Whether the seed says the case (messenger tension in kN, interval in m) is acceptable
+    /// for the trailing pantograph; None where the seed does not say.
+    pub fn acceptable(&self, tension_kn: f64, interval_m: f64) -> Option<bool> {
+        let a = &self.study.acceptable.value;
+        let listed = |list: &[f64]| list.iter().any(|&x| (x - interval_m).abs() < 1e-6);
+        let grid = &self.study.grid.value;
+        let on_grid = grid
+            .interval_m
+            .iter()
+            .any(|&x| (x - interval_m).abs() < 1e-6);
+        let near = |t: f64| (tension_kn - t).abs() < 1e-6;
+        if near(27.0) && on_grid {
+            Some(listed(&a.at_27kn))
+        } else if near(29.0) && on_grid {
+            Some(listed(&a.at_29kn))
+        } else if listed(&a.at_21kn) && near(21.0) {
+            Some(true)
+        } else {
+            None
+        }
+    }
+}
+
+/// Our statistics as a seed-table row (N, mm).
+pub fn our_row(r: &PantographResult) -> Row {
+    let s = &r.stats;
+    Row {
+        mean: Some(s.mean),
+        std: Some(s.std),
+        stat_max: Some(s.stat_max),
+        stat_min: Some(s.stat_min),
+        panhead_range_mm: Some(r.panhead_range * 1e3),
+        support_uplift_mm: s.max_support_uplift.map(|u| u * 1e3),
+        actual_max: Some(s.max),
+        actual_min: Some(s.min),
+        all_pass: None,
+    }
+}
+
+/// Which acceptance table (they differ in the actual-minimum limit).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Table {
+    /// Single pantograph, actual minimum > 10 N.
+    Four,
+    /// Double pantograph, actual minimum > 0 N.
+    Five,
+}
+
+/// One acceptance check of seed Tables 4/5: (indicator, criterion, value, pass); value None =
+/// not available.
+pub type Check = (&'static str, String, Option<f64>, Option<bool>);
+
+/// The seed's acceptance checks applied to `row`.
+pub fn acceptance_checks(a: &Acceptance, row: &Row, table: Table) -> Vec<Check> {
+    let min_limit = match table {
+        Table::Four => a.actual_min_above_table4,
+        Table::Five => a.actual_min_above_table5,
+    };
+    let test = |v: Option<f64>, f: &dyn Fn(f64) -> bool| v.map(f);
+    vec![
+        (
+            "Mean (N)",
+            format!("> {:.2} N and < {:.2} N", a.mean_lower, a.mean_upper),
+            row.mean,
+            test(row.mean, &|m| m > a.mean_lower && m < a.mean_upper),
+        ),
+        (
+            "Statistical maximum (N)",
+            format!("< {} N", a.stat_max_below),
+            row.stat_max,
+            test(row.stat_max, &|m| m < a.stat_max_below),
+        ),
+        (
+            "Statistical minimum (N)",
+            format!("> {} N", a.stat_min_above),
+            row.stat_min,
+            test(row.stat_min, &|m| m > a.stat_min_above),
+        ),
+        (
+            "Support uplift (mm)",
+            format!("< {} mm", a.support_uplift_below_mm),
+            row.support_uplift_mm,
+            test(row.support_uplift_mm, &|u| u < a.support_uplift_below_mm),
+        ),
+        (
+            "Actual maximum (N)",
+            format!("< {} N", a.actual_max_below),
+            row.actual_max,
+            test(row.actual_max, &|m| m < a.actual_max_below),
+        ),
+        (
+            "Actual minimum (N)",
+            format!("> {min_limit} N"),
+            row.actual_min,
+            test(row.actual_min, &|m| m > min_limit),
+        ),
+    ]
+}
+
+/// Every check evaluated and passed.
+pub fn all_pass(checks: &[Check]) -> bool {
+    checks.iter().all(|c| c.3 == Some(true))
+}
+
+/// The seed's sweep criterion (4.3): statistical and actual minimum both positive.
+pub fn minima_positive(row: &Row) -> bool {
+    row.stat_min.is_some_and(|m| m > 0.0) && row.actual_min.is_some_and(|m| m > 0.0)
+}
+
+fn cell(v: Option<f64>, digits: usize) -> String {
+    v.map_or("—".into(), |v| format!("{v:.digits$}"))
+}
+
+fn verdict(pass: Option<bool>) -> &'static str {
+    match pass {
+        Some(true) => "pass",
+        Some(false) => "**FAIL**",
+        None => "n/a",
+    }
+}
+
+/// Seed Table 3 beside ours: value, difference to the measurement and the tolerance.
+pub fn table3_markdown(seed: &Seed378, ours: &Row) -> String {
+    let m = &seed.table3.measurement.value;
+    let s = &seed.table3.simulation.value;
+    let tol = &seed.table3.tolerance.value;
+    let mut md = String::new();
+    let _ = writeln!(
+        md,
+        "| indicator | measurement | seed simulation | contactline | contactline − measurement | EN 50318 tolerance (seed Table 3) | within |"
+    );
+    let _ = writeln!(md, "|---|---:|---:|---:|---:|---|---|");
+    type Diff = fn(f64, f64) -> String;
+    let absolute: Diff = |o, m| format!("{:+.2}", o - m);
+    let relative: Diff = |o, m| format!("{:+.2} %", 100.0 * (o - m) / m);
+    let rows: [(
+        &str,
+        Option<f64>,
+        Option<f64>,
+        Option<f64>,
+        Diff,
+        String,
+        Option<(f64, f64)>,
+        bool,
+    ); 8] = [
+        (
+            "Mean (N)",
+            m.mean,
+            s.mean,
+            ours.mean,
+            absolute,
+            format!("±{} N", tol.mean),
+            Some((-tol.mean, tol.mean)),
+            false,
+        ),
+        (
+            "Standard deviation (N)",
+            m.std,
+            s.std,
+            ours.std,
+            relative,
+            format!("±{} %", tol.std_rel * 100.0),
+            Some((-tol.std_rel, tol.std_rel)),
+            true,
+        ),
+        (
+            "Statistical maximum (N)",
+            m.stat_max,
+            s.stat_max,
+            ours.stat_max,
+            relative,
+            "—".into(),
+            None,
+            false,
+        ),
+        (
+            "Statistical minimum (N)",
+            m.stat_min,
+            s.stat_min,
+            ours.stat_min,
+            relative,
+            "—".into(),
+            None,
+            false,
+        ),
+        (
+            "Range of panhead vibration (mm)",
+            m.panhead_range_mm,
+            s.panhead_range_mm,
+            ours.panhead_range_mm,
+            absolute,
+            format!("±{} mm", tol.panhead_range_mm),
+            Some((-tol.panhead_range_mm, tol.panhead_range_mm)),
+            false,
+        ),
+        (
+            "Support uplift (mm)",
+            m.support_uplift_mm,
+            s.support_uplift_mm,
+            ours.support_uplift_mm,
+            absolute,
+            format!(
+                "{} mm; +{} mm",
+                tol.support_uplift_mm_below, tol.support_uplift_mm_above
+            ),
+            Some((tol.support_uplift_mm_below, tol.support_uplift_mm_above)),
+            false,
+        ),
+        (
+            "Actual maximum (N)",
+            m.actual_max,
+            s.actual_max,
+            ours.actual_max,
+            relative,
+            "—".into(),
+            None,
+            false,
+        ),
+        (
+            "Actual minimum (N)",
+            m.actual_min,
+            s.actual_min,
+            ours.actual_min,
+            relative,
+            "—".into(),
+            None,
+            false,
+        ),
+    ];
+    for (label, meas, sim, our, diff, tol_text, band, rel) in rows {
+        let (diff_text, within) = match (our, meas) {
+            (Some(o), Some(mv)) => {
+                let d = if rel { (o - mv) / mv } else { o - mv };
+                (
+                    diff(o, mv),
+                    band.map_or(
+                        "—",
+                        |(lo, hi)| if d >= lo && d <= hi { "yes" } else { "**no**" },
+                    ),
+                )
+            }
+            _ => ("—".into(), "—"),
+        };
+        let _ = writeln!(
+            md,
+            "| {label} | {} | {} | {} | {diff_text} | {tol_text} | {within} |",
+            cell(meas, 2),
+            cell(sim, 2),
+            cell(our, 2)
+        );
+    }
+    md
+}
+
+/// Seed Table 4 (single) or 5 (`pantographs` > 1) beside ours, with the verdicts.
+pub fn acceptance_markdown(seed: &Seed378, results: &[PantographResult]) -> String {
+    let a = &seed.acceptance.value;
+    let (table, seed_rows): (Table, Vec<(&str, Row)>) = if results.len() > 1 {
+        (
+            Table::Five,
+            vec![
+                ("leading", seed.table5.leading.value),
+                ("trailing", seed.table5.trailing.value),
+            ],
+        )
+    } else {
+        (Table::Four, vec![("single", seed.table4.value)])
+    };
+    let mut md = String::new();
+    let mut header = "| indicator | acceptance |".to_string();
+    let mut rule = "|---|---|".to_string();
+    for (k, r) in results.iter().enumerate() {
+        let seed_name = seed_rows.get(k).map_or("—", |s| s.0);
+        let _ = write!(header, " seed ({seed_name}) | contactline ({}) |", r.name);
+        rule.push_str("---:|---:|");
+    }
+    let _ = writeln!(md, "{header}\n{rule}");
+    let ours: Vec<Vec<Check>> = results
+        .iter()
+        .map(|r| acceptance_checks(a, &our_row(r), table))
+        .collect();
+    let theirs: Vec<Vec<Check>> = seed_rows
+        .iter()
+        .map(|(_, row)| acceptance_checks(a, row, table))
+        .collect();
+    for i in 0..ours.first().map_or(0, Vec::len) {
+        let mut line = format!("| {} | {} |", ours[0][i].0, ours[0][i].1);
+        for (k, checks) in ours.iter().enumerate() {
+            let seed_cell = theirs.get(k).map_or("—".to_string(), |t| {
+                format!("{} {}", cell(t[i].2, 2), verdict(t[i].3))
+            });
+            let _ = write!(
+                line,
+                " {seed_cell} | {} {} |",
+                cell(checks[i].2, 2),
+                verdict(checks[i].3)
+            );
+        }
+        let _ = writeln!(md, "{line}");
+    }
+    let mut line = "| **all criteria** | |".to_string();
+    for (k, checks) in ours.iter().enumerate() {
+        let seed_cell = theirs
+            .get(k)
+            .map_or("—", |t| if all_pass(t) { "pass" } else { "**FAIL**" });
+        let _ = write!(
+            line,
+            " {seed_cell} | {} |",
+            if all_pass(checks) { "pass" } else { "**FAIL**" }
+        );
+    }
+    let _ = writeln!(md, "{line}");
+    md
+}
+
+/// Which comparison a scenario asks for (`compare` in the scenario file).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Comparison {
+    /// Seed Tables 3 and 4 (one pantograph).
+    Seed378Single,
+    /// Seed Table 5 (two pantographs).
+    Seed378Double,
+}
+
+/// The comparison section for `report.md` and the terminal.
+pub fn comparison_markdown(kind: Comparison, results: &[PantographResult]) -> String {
+    let seed = Seed378::load();
+    let mut md = String::new();
+    match kind {
+        Comparison::Seed378Single => {
+            let _ = writeln!(
+                md,
+                "## Seed Table 3: measurement, seed simulation and contactline (378 km/h)\n"
+            );
+            if let Some(r) = results.first() {
+                md.push_str(&table3_markdown(&seed, &our_row(r)));
+            }
+            let _ = writeln!(
+                md,
+                "\n## Seed Table 4: EN 50367 as the seed applies it (single pantograph)\n"
+            );
+        }
+        Comparison::Seed378Double => {
+            let _ = writeln!(
+                md,
+                "## Seed Table 5: EN 50367 as the seed applies it (double pantograph, {} m)\n",
+                seed.table5.interval.value
+            );
+        }
+    }
+    md.push_str(&acceptance_markdown(&seed, results));
+    let _ = writeln!(
+        md,
+        "\nValues from tests/reference/seed-378.toml (seed Tables 3–5). The seed applies the \
+         350 N maximum above 350 km/h, where EN 50367 does not define it (our rule set reports \
+         it as not evaluated); support uplift is per pantograph (while it passes the supports)."
+    );
+    md
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn data_file_parses_and_reproduces_the_seed_verdicts() {
+        let seed = Seed378::load();
+        let a = &seed.acceptance.value;
+        assert_eq!(seed.table3.measurement.status, "seed");
+        // Seed Table 4: every single-pantograph indicator passes; Table 5: the leading
+        // pantograph passes, the trailing one fails exactly on both maxima and both minima.
+        assert!(all_pass(&acceptance_checks(
+            a,
+            &seed.table4.value,
+            Table::Four
+        )));
+        assert!(all_pass(&acceptance_checks(
+            a,
+            &seed.table5.leading.value,
+            Table::Five
+        )));
+        let trailing = acceptance_checks(a, &seed.table5.trailing.value, Table::Five);
+        let failed: Vec<&str> = trailing
+            .iter()
+            .filter(|c| c.3 == Some(false))
+            .map(|c| c.0)
+            .collect();
+        assert_eq!(
+            failed,
+            [
+                "Statistical maximum (N)",
+                "Statistical minimum (N)",
+                "Actual maximum (N)",
+                "Actual minimum (N)"
+            ]
+        );
+        // Mean band = 0.00047 v^2 + 60 and 0.00097 v^2 + 70 at 378 km/h.
+        let (lower, upper) = crate::stats::en50367::mean_force_band(378.0).unwrap();
+        assert!((lower - a.mean_lower).abs() < 0.01 && (upper - a.mean_upper).abs() < 0.01);
+    }
+
+    #[test]
+    fn seed_table3_simulation_is_within_its_own_tolerances() {
+        let seed = Seed378::load();
+        let md = table3_markdown(&seed, &seed.table3.simulation.value);
+        // The seed's Table 3: σ error 4.17 %, panhead 0.3 mm, uplift 0.82 mm, mean 0.72 N.
+        assert!(md.contains("| +4.17 % | ±20 % | yes |"), "{md}");
+        assert!(md.contains("| +0.30 | ±20 mm | yes |"), "{md}");
+        assert!(md.contains("| +0.82 | -10 mm; +20 mm | yes |"), "{md}");
+        assert!(md.contains("| +0.72 | ±2.5 N | yes |"), "{md}");
+        assert!(!md.contains("**no**"));
+    }
+
+    #[test]
+    fn seed_acceptable_cases_follow_section_4_3() {
+        let seed = Seed378::load();
+        assert_eq!(seed.acceptable(27.0, 215.0), Some(true));
+        assert_eq!(seed.acceptable(27.0, 220.0), Some(false));
+        assert_eq!(seed.acceptable(29.0, 205.0), Some(false));
+        assert_eq!(seed.acceptable(29.0, 225.0), Some(true));
+        assert_eq!(seed.acceptable(21.0, 205.0), Some(true));
+        assert_eq!(seed.acceptable(21.0, 210.0), None);
+        assert_eq!(seed.study.grid.value.interval_m.len() * 6, 54);
+    }
+}
