@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Catenary"
-  guid="{025ec582-4bd0-0a92-f7a4-60c95857abaf}"
+  guid="{3b152e86-8d22-7b14-1a24-0ac291a0ef7f}"
   description="Nonlinear ANCF catenary with moving penalty contact for up to 4 pantographs"
   generationTool="contactline fmi-export 0.1.0"
   variableNamingConvention="structured"
@@ -398,6 +398,326 @@
     <ScalarVariable name="support[24].uplift" valueReference="1047" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="support[25].x" valueReference="1048" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="support[25].uplift" valueReference="1049" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="support[26].x" valueReference="1050" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="support[26].uplift" valueReference="1051" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="support[27].x" valueReference="1052" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="support[27].uplift" valueReference="1053" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="support[28].x" valueReference="1054" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="support[28].uplift" valueReference="1055" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="support[29].x" valueReference="1056" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="support[29].uplift" valueReference="1057" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="support[30].x" valueReference="1058" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="support[30].uplift" valueReference="1059" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="support[31].x" valueReference="1060" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="support[31].uplift" valueReference="1061" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable name="support[32].x" valueReference="1062" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="support[32].uplift" valueReference="1063" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="support[33].x" valueReference="1064" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="support[33].uplift" valueReference="1065" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="support[34].x" valueReference="1066" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="support[34].uplift" valueReference="1067" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="support[35].x" valueReference="1068" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="support[35].uplift" valueReference="1069" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="support[36].x" valueReference="1070" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="support[36].uplift" valueReference="1071" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="support[37].x" valueReference="1072" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="support[37].uplift" valueReference="1073" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="support[38].x" valueReference="1074" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="support[38].uplift" valueReference="1075" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="support[39].x" valueReference="1076" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable name="support[39].uplift" valueReference="1077" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="support[40].x" valueReference="1078" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="support[40].uplift" valueReference="1079" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="support[41].x" valueReference="1080" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable name="support[41].uplift" valueReference="1081" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable name="support[42].x" valueReference="1082" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="support[42].uplift" valueReference="1083" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="support[43].x" valueReference="1084" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="support[43].uplift" valueReference="1085" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable name="support[44].x" valueReference="1086" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 127 -->
+    <ScalarVariable name="support[44].uplift" valueReference="1087" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 128 -->
+    <ScalarVariable name="support[45].x" valueReference="1088" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable name="support[45].uplift" valueReference="1089" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 130 -->
+    <ScalarVariable name="support[46].x" valueReference="1090" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 131 -->
+    <ScalarVariable name="support[46].uplift" valueReference="1091" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 132 -->
+    <ScalarVariable name="support[47].x" valueReference="1092" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 133 -->
+    <ScalarVariable name="support[47].uplift" valueReference="1093" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 134 -->
+    <ScalarVariable name="support[48].x" valueReference="1094" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 135 -->
+    <ScalarVariable name="support[48].uplift" valueReference="1095" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="support[49].x" valueReference="1096" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="support[49].uplift" valueReference="1097" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 138 -->
+    <ScalarVariable name="support[50].x" valueReference="1098" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 139 -->
+    <ScalarVariable name="support[50].uplift" valueReference="1099" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 140 -->
+    <ScalarVariable name="support[51].x" valueReference="1100" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 141 -->
+    <ScalarVariable name="support[51].uplift" valueReference="1101" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 142 -->
+    <ScalarVariable name="support[52].x" valueReference="1102" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 143 -->
+    <ScalarVariable name="support[52].uplift" valueReference="1103" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 144 -->
+    <ScalarVariable name="support[53].x" valueReference="1104" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 145 -->
+    <ScalarVariable name="support[53].uplift" valueReference="1105" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 146 -->
+    <ScalarVariable name="support[54].x" valueReference="1106" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 147 -->
+    <ScalarVariable name="support[54].uplift" valueReference="1107" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 148 -->
+    <ScalarVariable name="support[55].x" valueReference="1108" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 149 -->
+    <ScalarVariable name="support[55].uplift" valueReference="1109" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 150 -->
+    <ScalarVariable name="support[56].x" valueReference="1110" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 151 -->
+    <ScalarVariable name="support[56].uplift" valueReference="1111" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 152 -->
+    <ScalarVariable name="support[57].x" valueReference="1112" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 153 -->
+    <ScalarVariable name="support[57].uplift" valueReference="1113" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 154 -->
+    <ScalarVariable name="support[58].x" valueReference="1114" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 155 -->
+    <ScalarVariable name="support[58].uplift" valueReference="1115" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 156 -->
+    <ScalarVariable name="support[59].x" valueReference="1116" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 157 -->
+    <ScalarVariable name="support[59].uplift" valueReference="1117" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 158 -->
+    <ScalarVariable name="support[60].x" valueReference="1118" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 159 -->
+    <ScalarVariable name="support[60].uplift" valueReference="1119" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 160 -->
+    <ScalarVariable name="support[61].x" valueReference="1120" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 161 -->
+    <ScalarVariable name="support[61].uplift" valueReference="1121" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 162 -->
+    <ScalarVariable name="support[62].x" valueReference="1122" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 163 -->
+    <ScalarVariable name="support[62].uplift" valueReference="1123" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 164 -->
+    <ScalarVariable name="support[63].x" valueReference="1124" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 165 -->
+    <ScalarVariable name="support[63].uplift" valueReference="1125" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 166 -->
+    <ScalarVariable name="support[64].x" valueReference="1126" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <!-- index 167 -->
+    <ScalarVariable name="support[64].uplift" valueReference="1127" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -462,6 +782,86 @@
       <Unknown index="85" dependencies=""/>
       <Unknown index="86" dependencies=""/>
       <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
+      <Unknown index="94" dependencies=""/>
+      <Unknown index="95" dependencies=""/>
+      <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies=""/>
+      <Unknown index="101" dependencies=""/>
+      <Unknown index="102" dependencies=""/>
+      <Unknown index="103" dependencies=""/>
+      <Unknown index="104" dependencies=""/>
+      <Unknown index="105" dependencies=""/>
+      <Unknown index="106" dependencies=""/>
+      <Unknown index="107" dependencies=""/>
+      <Unknown index="108" dependencies=""/>
+      <Unknown index="109" dependencies=""/>
+      <Unknown index="110" dependencies=""/>
+      <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
+      <Unknown index="113" dependencies=""/>
+      <Unknown index="114" dependencies=""/>
+      <Unknown index="115" dependencies=""/>
+      <Unknown index="116" dependencies=""/>
+      <Unknown index="117" dependencies=""/>
+      <Unknown index="118" dependencies=""/>
+      <Unknown index="119" dependencies=""/>
+      <Unknown index="120" dependencies=""/>
+      <Unknown index="121" dependencies=""/>
+      <Unknown index="122" dependencies=""/>
+      <Unknown index="123" dependencies=""/>
+      <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
+      <Unknown index="127" dependencies=""/>
+      <Unknown index="128" dependencies=""/>
+      <Unknown index="129" dependencies=""/>
+      <Unknown index="130" dependencies=""/>
+      <Unknown index="131" dependencies=""/>
+      <Unknown index="132" dependencies=""/>
+      <Unknown index="133" dependencies=""/>
+      <Unknown index="134" dependencies=""/>
+      <Unknown index="135" dependencies=""/>
+      <Unknown index="136" dependencies=""/>
+      <Unknown index="137" dependencies=""/>
+      <Unknown index="138" dependencies=""/>
+      <Unknown index="139" dependencies=""/>
+      <Unknown index="140" dependencies=""/>
+      <Unknown index="141" dependencies=""/>
+      <Unknown index="142" dependencies=""/>
+      <Unknown index="143" dependencies=""/>
+      <Unknown index="144" dependencies=""/>
+      <Unknown index="145" dependencies=""/>
+      <Unknown index="146" dependencies=""/>
+      <Unknown index="147" dependencies=""/>
+      <Unknown index="148" dependencies=""/>
+      <Unknown index="149" dependencies=""/>
+      <Unknown index="150" dependencies=""/>
+      <Unknown index="151" dependencies=""/>
+      <Unknown index="152" dependencies=""/>
+      <Unknown index="153" dependencies=""/>
+      <Unknown index="154" dependencies=""/>
+      <Unknown index="155" dependencies=""/>
+      <Unknown index="156" dependencies=""/>
+      <Unknown index="157" dependencies=""/>
+      <Unknown index="158" dependencies=""/>
+      <Unknown index="159" dependencies=""/>
+      <Unknown index="160" dependencies=""/>
+      <Unknown index="161" dependencies=""/>
+      <Unknown index="162" dependencies=""/>
+      <Unknown index="163" dependencies=""/>
+      <Unknown index="164" dependencies=""/>
+      <Unknown index="165" dependencies=""/>
+      <Unknown index="166" dependencies=""/>
+      <Unknown index="167" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="11"/>
@@ -525,6 +925,86 @@
       <Unknown index="85"/>
       <Unknown index="86"/>
       <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
+      <Unknown index="154"/>
+      <Unknown index="155"/>
+      <Unknown index="156"/>
+      <Unknown index="157"/>
+      <Unknown index="158"/>
+      <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Catenary"
-  instantiationToken="{025ec582-4bd0-0a92-f7a4-60c95857abaf}"
+  instantiationToken="{3b152e86-8d22-7b14-1a24-0ac291a0ef7f}"
   description="Nonlinear ANCF catenary with moving penalty contact for up to 4 pantographs"
   generationTool="contactline fmi-export 0.1.0"
   variableNamingConvention="structured">
@@ -142,6 +142,86 @@
     <Float64 name="support[23].uplift" valueReference="1045" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="support[24].x" valueReference="1046" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
     <Float64 name="support[24].uplift" valueReference="1047" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[25].x" valueReference="1048" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[25].uplift" valueReference="1049" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[26].x" valueReference="1050" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[26].uplift" valueReference="1051" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[27].x" valueReference="1052" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[27].uplift" valueReference="1053" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[28].x" valueReference="1054" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[28].uplift" valueReference="1055" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[29].x" valueReference="1056" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[29].uplift" valueReference="1057" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[30].x" valueReference="1058" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[30].uplift" valueReference="1059" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[31].x" valueReference="1060" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[31].uplift" valueReference="1061" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[32].x" valueReference="1062" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[32].uplift" valueReference="1063" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[33].x" valueReference="1064" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[33].uplift" valueReference="1065" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[34].x" valueReference="1066" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[34].uplift" valueReference="1067" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[35].x" valueReference="1068" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[35].uplift" valueReference="1069" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[36].x" valueReference="1070" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[36].uplift" valueReference="1071" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[37].x" valueReference="1072" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[37].uplift" valueReference="1073" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[38].x" valueReference="1074" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[38].uplift" valueReference="1075" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[39].x" valueReference="1076" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[39].uplift" valueReference="1077" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[40].x" valueReference="1078" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[40].uplift" valueReference="1079" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[41].x" valueReference="1080" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[41].uplift" valueReference="1081" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[42].x" valueReference="1082" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[42].uplift" valueReference="1083" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[43].x" valueReference="1084" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[43].uplift" valueReference="1085" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[44].x" valueReference="1086" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[44].uplift" valueReference="1087" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[45].x" valueReference="1088" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[45].uplift" valueReference="1089" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[46].x" valueReference="1090" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[46].uplift" valueReference="1091" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[47].x" valueReference="1092" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[47].uplift" valueReference="1093" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[48].x" valueReference="1094" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[48].uplift" valueReference="1095" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[49].x" valueReference="1096" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[49].uplift" valueReference="1097" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[50].x" valueReference="1098" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[50].uplift" valueReference="1099" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[51].x" valueReference="1100" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[51].uplift" valueReference="1101" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[52].x" valueReference="1102" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[52].uplift" valueReference="1103" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[53].x" valueReference="1104" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[53].uplift" valueReference="1105" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[54].x" valueReference="1106" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[54].uplift" valueReference="1107" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[55].x" valueReference="1108" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[55].uplift" valueReference="1109" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[56].x" valueReference="1110" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[56].uplift" valueReference="1111" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[57].x" valueReference="1112" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[57].uplift" valueReference="1113" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[58].x" valueReference="1114" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[58].uplift" valueReference="1115" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[59].x" valueReference="1116" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[59].uplift" valueReference="1117" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[60].x" valueReference="1118" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[60].uplift" valueReference="1119" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[61].x" valueReference="1120" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[61].uplift" valueReference="1121" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[62].x" valueReference="1122" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[62].uplift" valueReference="1123" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[63].x" valueReference="1124" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[63].uplift" valueReference="1125" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[64].x" valueReference="1126" description="x of the support (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
+    <Float64 name="support[64].uplift" valueReference="1127" description="contact-wire uplift at the support from the static equilibrium, up positive (0 beyond support_count)" causality="output" variability="continuous" initial="calculated" unit="m"/>
   </ModelVariables>
   <ModelStructure>
     <Output valueReference="10" dependencies=""/>
@@ -205,6 +285,86 @@
     <Output valueReference="1045" dependencies=""/>
     <Output valueReference="1046" dependencies=""/>
     <Output valueReference="1047" dependencies=""/>
+    <Output valueReference="1048" dependencies=""/>
+    <Output valueReference="1049" dependencies=""/>
+    <Output valueReference="1050" dependencies=""/>
+    <Output valueReference="1051" dependencies=""/>
+    <Output valueReference="1052" dependencies=""/>
+    <Output valueReference="1053" dependencies=""/>
+    <Output valueReference="1054" dependencies=""/>
+    <Output valueReference="1055" dependencies=""/>
+    <Output valueReference="1056" dependencies=""/>
+    <Output valueReference="1057" dependencies=""/>
+    <Output valueReference="1058" dependencies=""/>
+    <Output valueReference="1059" dependencies=""/>
+    <Output valueReference="1060" dependencies=""/>
+    <Output valueReference="1061" dependencies=""/>
+    <Output valueReference="1062" dependencies=""/>
+    <Output valueReference="1063" dependencies=""/>
+    <Output valueReference="1064" dependencies=""/>
+    <Output valueReference="1065" dependencies=""/>
+    <Output valueReference="1066" dependencies=""/>
+    <Output valueReference="1067" dependencies=""/>
+    <Output valueReference="1068" dependencies=""/>
+    <Output valueReference="1069" dependencies=""/>
+    <Output valueReference="1070" dependencies=""/>
+    <Output valueReference="1071" dependencies=""/>
+    <Output valueReference="1072" dependencies=""/>
+    <Output valueReference="1073" dependencies=""/>
+    <Output valueReference="1074" dependencies=""/>
+    <Output valueReference="1075" dependencies=""/>
+    <Output valueReference="1076" dependencies=""/>
+    <Output valueReference="1077" dependencies=""/>
+    <Output valueReference="1078" dependencies=""/>
+    <Output valueReference="1079" dependencies=""/>
+    <Output valueReference="1080" dependencies=""/>
+    <Output valueReference="1081" dependencies=""/>
+    <Output valueReference="1082" dependencies=""/>
+    <Output valueReference="1083" dependencies=""/>
+    <Output valueReference="1084" dependencies=""/>
+    <Output valueReference="1085" dependencies=""/>
+    <Output valueReference="1086" dependencies=""/>
+    <Output valueReference="1087" dependencies=""/>
+    <Output valueReference="1088" dependencies=""/>
+    <Output valueReference="1089" dependencies=""/>
+    <Output valueReference="1090" dependencies=""/>
+    <Output valueReference="1091" dependencies=""/>
+    <Output valueReference="1092" dependencies=""/>
+    <Output valueReference="1093" dependencies=""/>
+    <Output valueReference="1094" dependencies=""/>
+    <Output valueReference="1095" dependencies=""/>
+    <Output valueReference="1096" dependencies=""/>
+    <Output valueReference="1097" dependencies=""/>
+    <Output valueReference="1098" dependencies=""/>
+    <Output valueReference="1099" dependencies=""/>
+    <Output valueReference="1100" dependencies=""/>
+    <Output valueReference="1101" dependencies=""/>
+    <Output valueReference="1102" dependencies=""/>
+    <Output valueReference="1103" dependencies=""/>
+    <Output valueReference="1104" dependencies=""/>
+    <Output valueReference="1105" dependencies=""/>
+    <Output valueReference="1106" dependencies=""/>
+    <Output valueReference="1107" dependencies=""/>
+    <Output valueReference="1108" dependencies=""/>
+    <Output valueReference="1109" dependencies=""/>
+    <Output valueReference="1110" dependencies=""/>
+    <Output valueReference="1111" dependencies=""/>
+    <Output valueReference="1112" dependencies=""/>
+    <Output valueReference="1113" dependencies=""/>
+    <Output valueReference="1114" dependencies=""/>
+    <Output valueReference="1115" dependencies=""/>
+    <Output valueReference="1116" dependencies=""/>
+    <Output valueReference="1117" dependencies=""/>
+    <Output valueReference="1118" dependencies=""/>
+    <Output valueReference="1119" dependencies=""/>
+    <Output valueReference="1120" dependencies=""/>
+    <Output valueReference="1121" dependencies=""/>
+    <Output valueReference="1122" dependencies=""/>
+    <Output valueReference="1123" dependencies=""/>
+    <Output valueReference="1124" dependencies=""/>
+    <Output valueReference="1125" dependencies=""/>
+    <Output valueReference="1126" dependencies=""/>
+    <Output valueReference="1127" dependencies=""/>
     <InitialUnknown valueReference="10"/>
     <InitialUnknown valueReference="104"/>
     <InitialUnknown valueReference="105"/>
@@ -266,5 +426,85 @@
     <InitialUnknown valueReference="1045"/>
     <InitialUnknown valueReference="1046"/>
     <InitialUnknown valueReference="1047"/>
+    <InitialUnknown valueReference="1048"/>
+    <InitialUnknown valueReference="1049"/>
+    <InitialUnknown valueReference="1050"/>
+    <InitialUnknown valueReference="1051"/>
+    <InitialUnknown valueReference="1052"/>
+    <InitialUnknown valueReference="1053"/>
+    <InitialUnknown valueReference="1054"/>
+    <InitialUnknown valueReference="1055"/>
+    <InitialUnknown valueReference="1056"/>
+    <InitialUnknown valueReference="1057"/>
+    <InitialUnknown valueReference="1058"/>
+    <InitialUnknown valueReference="1059"/>
+    <InitialUnknown valueReference="1060"/>
+    <InitialUnknown valueReference="1061"/>
+    <InitialUnknown valueReference="1062"/>
+    <InitialUnknown valueReference="1063"/>
+    <InitialUnknown valueReference="1064"/>
+    <InitialUnknown valueReference="1065"/>
+    <InitialUnknown valueReference="1066"/>
+    <InitialUnknown valueReference="1067"/>
+    <InitialUnknown valueReference="1068"/>
+    <InitialUnknown valueReference="1069"/>
+    <InitialUnknown valueReference="1070"/>
+    <InitialUnknown valueReference="1071"/>
+    <InitialUnknown valueReference="1072"/>
+    <InitialUnknown valueReference="1073"/>
+    <InitialUnknown valueReference="1074"/>
+    <InitialUnknown valueReference="1075"/>
+    <InitialUnknown valueReference="1076"/>
+    <InitialUnknown valueReference="1077"/>
+    <InitialUnknown valueReference="1078"/>
+    <InitialUnknown valueReference="1079"/>
+    <InitialUnknown valueReference="1080"/>
+    <InitialUnknown valueReference="1081"/>
+    <InitialUnknown valueReference="1082"/>
+    <InitialUnknown valueReference="1083"/>
+    <InitialUnknown valueReference="1084"/>
+    <InitialUnknown valueReference="1085"/>
+    <InitialUnknown valueReference="1086"/>
+    <InitialUnknown valueReference="1087"/>
+    <InitialUnknown valueReference="1088"/>
+    <InitialUnknown valueReference="1089"/>
+    <InitialUnknown valueReference="1090"/>
+    <InitialUnknown valueReference="1091"/>
+    <InitialUnknown valueReference="1092"/>
+    <InitialUnknown valueReference="1093"/>
+    <InitialUnknown valueReference="1094"/>
+    <InitialUnknown valueReference="1095"/>
+    <InitialUnknown valueReference="1096"/>
+    <InitialUnknown valueReference="1097"/>
+    <InitialUnknown valueReference="1098"/>
+    <InitialUnknown valueReference="1099"/>
+    <InitialUnknown valueReference="1100"/>
+    <InitialUnknown valueReference="1101"/>
+    <InitialUnknown valueReference="1102"/>
+    <InitialUnknown valueReference="1103"/>
+    <InitialUnknown valueReference="1104"/>
+    <InitialUnknown valueReference="1105"/>
+    <InitialUnknown valueReference="1106"/>
+    <InitialUnknown valueReference="1107"/>
+    <InitialUnknown valueReference="1108"/>
+    <InitialUnknown valueReference="1109"/>
+    <InitialUnknown valueReference="1110"/>
+    <InitialUnknown valueReference="1111"/>
+    <InitialUnknown valueReference="1112"/>
+    <InitialUnknown valueReference="1113"/>
+    <InitialUnknown valueReference="1114"/>
+    <InitialUnknown valueReference="1115"/>
+    <InitialUnknown valueReference="1116"/>
+    <InitialUnknown valueReference="1117"/>
+    <InitialUnknown valueReference="1118"/>
+    <InitialUnknown valueReference="1119"/>
+    <InitialUnknown valueReference="1120"/>
+    <InitialUnknown valueReference="1121"/>
+    <InitialUnknown valueReference="1122"/>
+    <InitialUnknown valueReference="1123"/>
+    <InitialUnknown valueReference="1124"/>
+    <InitialUnknown valueReference="1125"/>
+    <InitialUnknown valueReference="1126"/>
+    <InitialUnknown valueReference="1127"/>
   </ModelStructure>
 </fmiModelDescription>

@@ -31,7 +31,7 @@ use catenary::simulation::{
 /// Largest number of pantographs.
 pub const MAX_PANTOGRAPHS: usize = 4;
 /// Largest number of supports with outputs.
-pub const MAX_SUPPORTS: usize = 24;
+pub const MAX_SUPPORTS: usize = 64;
 /// Most internal steps one `do_step` runs (5 s of model time at the default 0.5 ms
 /// `time_step`; on the EN 50318 line about 30 s of wall time on one core). FMI gives a host no
 /// way to interrupt a `doStep`, so a longer communication step is refused with fmiError
@@ -220,7 +220,17 @@ const SUPPORT_VARIABLES: [Variable; 2 * MAX_SUPPORTS] = support_variables!(
     9 => vr::SUPPORT + 16, 10 => vr::SUPPORT + 18, 11 => vr::SUPPORT + 20, 12 => vr::SUPPORT + 22,
     13 => vr::SUPPORT + 24, 14 => vr::SUPPORT + 26, 15 => vr::SUPPORT + 28, 16 => vr::SUPPORT + 30,
     17 => vr::SUPPORT + 32, 18 => vr::SUPPORT + 34, 19 => vr::SUPPORT + 36, 20 => vr::SUPPORT + 38,
-    21 => vr::SUPPORT + 40, 22 => vr::SUPPORT + 42, 23 => vr::SUPPORT + 44, 24 => vr::SUPPORT + 46
+    21 => vr::SUPPORT + 40, 22 => vr::SUPPORT + 42, 23 => vr::SUPPORT + 44, 24 => vr::SUPPORT + 46,
+    25 => vr::SUPPORT + 48, 26 => vr::SUPPORT + 50, 27 => vr::SUPPORT + 52, 28 => vr::SUPPORT + 54,
+    29 => vr::SUPPORT + 56, 30 => vr::SUPPORT + 58, 31 => vr::SUPPORT + 60, 32 => vr::SUPPORT + 62,
+    33 => vr::SUPPORT + 64, 34 => vr::SUPPORT + 66, 35 => vr::SUPPORT + 68, 36 => vr::SUPPORT + 70,
+    37 => vr::SUPPORT + 72, 38 => vr::SUPPORT + 74, 39 => vr::SUPPORT + 76, 40 => vr::SUPPORT + 78,
+    41 => vr::SUPPORT + 80, 42 => vr::SUPPORT + 82, 43 => vr::SUPPORT + 84, 44 => vr::SUPPORT + 86,
+    45 => vr::SUPPORT + 88, 46 => vr::SUPPORT + 90, 47 => vr::SUPPORT + 92, 48 => vr::SUPPORT + 94,
+    49 => vr::SUPPORT + 96, 50 => vr::SUPPORT + 98, 51 => vr::SUPPORT + 100, 52 => vr::SUPPORT + 102,
+    53 => vr::SUPPORT + 104, 54 => vr::SUPPORT + 106, 55 => vr::SUPPORT + 108, 56 => vr::SUPPORT + 110,
+    57 => vr::SUPPORT + 112, 58 => vr::SUPPORT + 114, 59 => vr::SUPPORT + 116, 60 => vr::SUPPORT + 118,
+    61 => vr::SUPPORT + 120, 62 => vr::SUPPORT + 122, 63 => vr::SUPPORT + 124, 64 => vr::SUPPORT + 126
 );
 
 const fn all_variables() -> [Variable; 10 + 7 * MAX_PANTOGRAPHS + 2 * MAX_SUPPORTS] {
