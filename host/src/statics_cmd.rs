@@ -94,11 +94,101 @@ pub fn run(args: &StaticsArgs) -> anyhow::Result<()> {
                 }
             );
         }
+        print_span_kinds(&line, &analysis, span)?;
         println!(
             "plots: {}, {}",
             shape_path.display(),
             elasticity_path.display()
         );
+    }
+    Ok(())
+}
+
+/// Spans covered by more than one tension section (the overlaps), with those sections' names.
+pub fn overlap_spans(line: &catenary::line::Line) -> Vec<(usize, Vec<&str>)> {
+    (0..line.spans.len())
+        .filter_map(|span| {
+            let names: Vec<&str> = line
+                .sections
+                .iter()
+                .filter(|s| s.first_support <= span && span < s.last_support)
+                .map(|s| s.name.as_str())
+                .collect();
+            (names.len() > 1).then_some((span, names))
+        })
+        .collect()
+}
+
+/// One line per span kind besides the tabulated span: the other span geometries of the line
+/// (length and dropper layout) at their central span, then every overlap span, each with its
+/// pre-sag and elasticity table and the elasticity range along the running contact wire.
+fn print_span_kinds(
+    line: &catenary::line::Line,
+    analysis: &StaticAnalysis,
+    tabulated: usize,
+) -> anyhow::Result<()> {
+    let overlaps = overlap_spans(line);
+    let in_overlap = |span: usize| overlaps.iter().any(|(s, _)| *s == span);
+    let geometry = |span: usize| {
+        let s = &line.spans[span];
+        let droppers: Vec<(u64, u64)> = s
+            .droppers
+            .iter()
+            .map(|d| (d.x_in_span.to_bits(), d.pre_sag.to_bits()))
+            .collect();
+        (s.length.to_bits(), droppers)
+    };
+    let mut kinds: Vec<(usize, Vec<usize>)> = Vec::new();
+    for span in (0..line.spans.len()).filter(|&s| !in_overlap(s)) {
+        match kinds
+            .iter_mut()
+            .find(|(first, _)| geometry(*first) == geometry(span))
+        {
+            Some((_, members)) => members.push(span),
+            None => kinds.push((span, vec![span])),
+        }
+    }
+    let along_range = |span: usize| -> anyhow::Result<(f64, f64)> {
+        let x0 = line.supports[span].x;
+        let x1 = line.supports[span + 1].x;
+        let along = analysis.elasticity_along(x0, x1, 101)?;
+        Ok(along
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+                (lo.min(p.1), hi.max(p.1))
+            }))
+    };
+    for (_, members) in &kinds {
+        let central = members[members.len() / 2];
+        let (lo, hi) = along_range(central)?;
+        let s = &line.spans[central];
+        println!(
+            "span kind: {} m, {} droppers, {} spans outside overlaps; central span {central}: \
+             elasticity {:.4} .. {:.4} mm/N along the contact wire, uniformity {:.1} %",
+            s.length,
+            s.droppers.len(),
+            members.len(),
+            lo * 1e3,
+            hi * 1e3,
+            100.0 * (hi - lo) / (hi + lo)
+        );
+        if central != tabulated {
+            print!("{}", analysis.table(central, &[])?.render());
+        }
+    }
+    for (span, names) in &overlaps {
+        let (lo, hi) = along_range(*span)?;
+        println!(
+            "overlap span {span} ({:.1} .. {:.1} m, sections {}): running contact wire \
+             elasticity {:.4} .. {:.4} mm/N, uniformity {:.1} %",
+            line.supports[*span].x,
+            line.supports[*span + 1].x,
+            names.join(" + "),
+            lo * 1e3,
+            hi * 1e3,
+            100.0 * (hi - lo) / (hi + lo)
+        );
+        print!("{}", analysis.table(*span, &[])?.render());
     }
     Ok(())
 }
