@@ -18,6 +18,7 @@ pub mod report;
 pub mod scenario;
 pub mod seed378;
 pub mod study;
+pub mod sweep;
 
 /// Filters, EN 50318 statistics and EN 50367 verdicts (crate `contactline-stats`, shared with
 /// the catenary tests).

@@ -3,6 +3,7 @@
 
 mod interrupt;
 mod statics_cmd;
+mod sweep_cmd;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -43,6 +44,8 @@ enum Command {
     CosimStudy(StudyArgs),
     /// Form-finding and static analysis of a line.
     Statics(statics_cmd::StaticsArgs),
+    /// Parameter study: every case of a study file, in parallel and resumable.
+    Sweep(sweep_cmd::SweepArgs),
 }
 
 #[derive(Args)]
@@ -115,6 +118,7 @@ fn main() -> ExitCode {
         Command::Run(args) => run(args),
         Command::CosimStudy(args) => study(args).map(|()| ExitCode::SUCCESS),
         Command::Statics(args) => statics_cmd::run(args).map(|()| ExitCode::SUCCESS),
+        Command::Sweep(args) => sweep_cmd::run(args).map(|()| ExitCode::SUCCESS),
     };
     match result {
         Ok(code) => code,
@@ -342,6 +346,12 @@ fn run(args: &RunArgs) -> Result<ExitCode> {
     if !args.quiet {
         if !results.is_empty() {
             print_table(&results);
+            if let Some(kind) = scenario.compare {
+                print!(
+                    "\n{}",
+                    contactline::seed378::comparison_markdown(kind, &results)
+                );
+            }
         }
         let simulated = outcome.completed_steps as f64 * step_s;
         println!(

@@ -1,0 +1,108 @@
+//! One case of a sweep: where its files are, what state it is in, and running it in this
+//! process (what `contactline sweep STUDY --case K` does, for the parallel sweep and for one
+//! Dask task alike).
+//!
+//! A case folder `OUT/cases/<id>/` is *done* when it holds `stats.json` and no `INCOMPLETE`
+//! marker (the run's own record), *failed* when it holds `FAILED` (the error), otherwise
+//! *pending* (never started, or killed mid-run: it is run again).
+
+use std::path::{Path, PathBuf};
+
+use crate::analysis::analyse;
+use crate::cosim::{self, RunOptions};
+use crate::report::{RunInfo, write_results};
+use crate::scenario::Scenario;
+
+use super::study::{Case, Study};
+
+/// The failure marker of a case folder.
+pub const FAILED: &str = "FAILED";
+
+/// State of a case folder.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum CaseState {
+    /// Not run, or killed before it finished.
+    Pending,
+    /// Finished: `stats.json` is the record.
+    Done,
+    /// Failed, with the error.
+    Failed(String),
+}
+
+/// The folder of `case` under `out`.
+pub fn case_dir(out: &Path, case: &Case) -> PathBuf {
+    out.join("cases").join(&case.id)
+}
+
+/// The state of `case` in `out`.
+pub fn state(out: &Path, case: &Case) -> CaseState {
+    let dir = case_dir(out, case);
+    if let Ok(error) = std::fs::read_to_string(dir.join(FAILED)) {
+        return CaseState::Failed(error.trim().to_string());
+    }
+    if dir.join("stats.json").is_file() && !dir.join("INCOMPLETE").exists() {
+        CaseState::Done
+    } else {
+        CaseState::Pending
+    }
+}
+
+/// Runs one scenario to its result files (no terminal output); the error of a failed run.
+///
+/// # Errors
+/// Set-up, stepping, analysis or writing failures, as text.
+pub fn run_scenario(scenario: &Scenario) -> Result<(), String> {
+    let outcome = cosim::run(scenario, &RunOptions::default(), &mut |_, _, _| {})
+        .map_err(|e| format!("setting up the co-simulation: {e}"))?;
+    let (results, failure) = match analyse(scenario, &outcome) {
+        Ok(results) => (results, outcome.failure.clone()),
+        Err(error) => (
+            Vec::new(),
+            Some(match &outcome.failure {
+                Some(run) => format!("{run} (analysis: {error})"),
+                None => format!("analysis: {error}"),
+            }),
+        ),
+    };
+    let info = RunInfo {
+        scenario,
+        master: scenario.simulation.master.as_str(),
+        failure: failure.clone(),
+    };
+    write_results(&scenario.output.dir, &info, &outcome, &results)
+        .map_err(|e| format!("writing results: {e}"))?;
+    match failure {
+        Some(failure) => Err(format!(
+            "the run is incomplete ({} of {} steps): {failure}",
+            outcome.completed_steps, outcome.total_steps
+        )),
+        None => Ok(()),
+    }
+}
+
+/// Prepares and runs `case` into its folder under `out`, replacing what a killed or failed
+/// earlier attempt left; on failure the folder gets a `FAILED` file with the error.
+///
+/// # Errors
+/// The failure, as text (also written to `FAILED`).
+pub fn run_case(study: &Study, case: &Case, out: &Path) -> Result<(), String> {
+    let dir = case_dir(out, case);
+    if dir.exists() {
+        std::fs::remove_dir_all(&dir)
+            .map_err(|e| format!("cannot clear {}: {e}", dir.display()))?;
+    }
+    let result = study
+        .prepare(case, &dir, &dir)
+        .map_err(|e| e.to_string())
+        .and_then(|scenario| run_scenario(&scenario));
+    if let Err(error) = &result {
+        mark_failed(&dir, error);
+    }
+    result
+}
+
+/// Writes the `FAILED` marker (best effort: the caller reports the error anyway).
+pub fn mark_failed(dir: &Path, error: &str) {
+    let _ = std::fs::create_dir_all(dir);
+    let _ = std::fs::write(dir.join(FAILED), format!("{error}\n"));
+}

@@ -1,0 +1,596 @@
+//! Study files (`examples/studies/*.toml`): a base scenario and the parameters to vary, and
+//! their expansion into cases. Every case is a complete scenario (plus its own line file when
+//! a line value varies), checked before any case runs.
+//!
+//! A parameter is a dotted key path into the base scenario file (`train.pantograph_spacing_m`,
+//! `pantograph.1.parameters.static_force`, numbers index arrays of tables) or, with the prefix
+//! `line.`, into the line file the scenario's catenary `line` parameter names
+//! (`line.wires.messenger.tension`). The key must be set in that file, so a misspelt name is an
+//! error rather than a silently ignored value.
+
+use std::path::{Path, PathBuf};
+
+use serde::Deserialize;
+
+use crate::scenario::{LINE_PARAMETER, Scenario};
+
+/// Why a study cannot run (all found before any case runs).
+#[derive(Debug, thiserror::Error)]
+pub enum StudyError {
+    /// The study file cannot be read or parsed.
+    #[error("study {path}: {message}")]
+    File {
+        /// The study file.
+        path: PathBuf,
+        /// What is wrong.
+        message: String,
+    },
+    /// An axis names no value of the base scenario or line, or has no values.
+    #[error("study {path}: axis {axis} ({parameter}): {message}")]
+    Axis {
+        /// The study file.
+        path: PathBuf,
+        /// 1-based axis number.
+        axis: usize,
+        /// The parameter.
+        parameter: String,
+        /// What is wrong.
+        message: String,
+    },
+    /// A case is impossible (its scenario, line or track fails the checks).
+    #[error("study {path}: case {case} ({values}) is impossible: {message}")]
+    Case {
+        /// The study file.
+        path: PathBuf,
+        /// Case identifier.
+        case: String,
+        /// Its parameter values.
+        values: String,
+        /// The reason.
+        message: String,
+    },
+}
+
+/// What an axis is in the seed's study (for the comparison with its conclusions).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Role {
+    /// Distance between the pantographs, m.
+    Interval,
+    /// Messenger-wire tension, N.
+    MessengerTension,
+}
+
+/// One axis as written in the study file.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AxisSpec {
+    /// Dotted key path (see the module doc).
+    pub parameter: String,
+    /// Name in tables and plots (default: the parameter).
+    #[serde(default)]
+    pub label: Option<String>,
+    /// Unit of the values (SI as in the files).
+    #[serde(default)]
+    pub unit: Option<String>,
+    /// The values, or `from`, `to`, `step`.
+    #[serde(default)]
+    pub values: Option<Vec<f64>>,
+    /// First value of a range.
+    #[serde(default)]
+    pub from: Option<f64>,
+    /// Last value of a range (included when on the step grid).
+    #[serde(default)]
+    pub to: Option<f64>,
+    /// Step of a range (> 0).
+    #[serde(default)]
+    pub step: Option<f64>,
+    /// Unit shown in plots and tables, e.g. "kN".
+    #[serde(default)]
+    pub display_unit: Option<String>,
+    /// Factor from the value to the display unit, e.g. 0.001 for N → kN.
+    #[serde(default)]
+    pub display_factor: Option<f64>,
+    /// What the axis is in the seed's study.
+    #[serde(default)]
+    pub role: Option<Role>,
+}
+
+/// The study file.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+struct StudyFile {
+    title: String,
+    scenario: PathBuf,
+    #[serde(rename = "axis")]
+    axes: Vec<AxisSpec>,
+}
+
+/// An axis with its values expanded.
+#[derive(Debug, Clone)]
+pub struct Axis {
+    /// The specification.
+    pub spec: AxisSpec,
+    /// Path segments (without the `line.` prefix).
+    pub path: Vec<String>,
+    /// Whether the key is in the line file.
+    pub in_line: bool,
+    /// The values.
+    pub values: Vec<f64>,
+    /// The value the base files have (for line plots at the base value of the other axes).
+    pub base_value: f64,
+}
+
+impl Axis {
+    /// Name in tables and plots.
+    pub fn label(&self) -> &str {
+        self.spec.label.as_deref().unwrap_or(&self.spec.parameter)
+    }
+
+    /// A value in the display unit.
+    pub fn display(&self, value: f64) -> f64 {
+        value * self.spec.display_factor.unwrap_or(1.0)
+    }
+
+    /// The display unit.
+    pub fn display_unit(&self) -> &str {
+        self.spec
+            .display_unit
+            .as_deref()
+            .or(self.spec.unit.as_deref())
+            .unwrap_or("")
+    }
+
+    /// CSV column name.
+    pub fn column(&self) -> String {
+        self.spec.parameter.clone()
+    }
+}
+
+/// One case: its index, identifier and the value on every axis.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Case {
+    /// 0-based index (the first axis varies slowest).
+    pub index: usize,
+    /// Folder name under `cases/`.
+    pub id: String,
+    /// One value per axis.
+    pub values: Vec<f64>,
+}
+
+/// A parsed, expanded study.
+#[derive(Debug, Clone)]
+pub struct Study {
+    /// The study file.
+    pub path: PathBuf,
+    /// Title.
+    pub title: String,
+    /// The base scenario file.
+    pub scenario_path: PathBuf,
+    /// Its text.
+    pub scenario_text: String,
+    /// The base line file, if the scenario names one.
+    pub line_path: Option<PathBuf>,
+    /// Its text.
+    pub line_text: Option<String>,
+    /// Axes in order.
+    pub axes: Vec<Axis>,
+    /// Every case.
+    pub cases: Vec<Case>,
+    /// Pantograph names of the base scenario, leading first.
+    pub pantographs: Vec<String>,
+}
+
+fn expand(spec: &AxisSpec) -> Result<Vec<f64>, String> {
+    let values = match (&spec.values, spec.from, spec.to, spec.step) {
+        (Some(values), None, None, None) => values.clone(),
+        (None, Some(from), Some(to), Some(step)) => {
+            if !(step.is_finite() && step > 0.0 && from.is_finite() && to.is_finite()) {
+                return Err(format!(
+                    "from = {from}, to = {to}, step = {step}: step must be positive, bounds finite"
+                ));
+            }
+            let count = ((to - from) / step + 1e-9).floor();
+            if count < 0.0 {
+                return Err(format!("from = {from} is after to = {to}: no values"));
+            }
+            (0..=count as usize)
+                .map(|k| from + k as f64 * step)
+                .collect()
+        }
+        _ => {
+            return Err("give either `values` or all of `from`, `to`, `step`".into());
+        }
+    };
+    if values.is_empty() {
+        return Err("the axis has no values".into());
+    }
+    if let Some(v) = values.iter().find(|v| !v.is_finite()) {
+        return Err(format!("value {v} is not finite"));
+    }
+    for (i, v) in values.iter().enumerate() {
+        if values[..i].contains(v) {
+            return Err(format!("value {v} is given twice"));
+        }
+    }
+    Ok(values)
+}
+
+fn lookup<'a>(root: &'a toml::Value, path: &[String]) -> Option<&'a toml::Value> {
+    path.iter().try_fold(root, |node, key| match node {
+        toml::Value::Table(t) => t.get(key),
+        toml::Value::Array(a) => key.parse::<usize>().ok().and_then(|i| a.get(i)),
+        _ => None,
+    })
+}
+
+fn lookup_mut<'a>(root: &'a mut toml::Value, path: &[String]) -> Option<&'a mut toml::Value> {
+    path.iter().try_fold(root, |node, key| match node {
+        toml::Value::Table(t) => t.get_mut(key),
+        toml::Value::Array(a) => key.parse::<usize>().ok().and_then(|i| a.get_mut(i)),
+        _ => None,
+    })
+}
+
+/// Sets the number at `path`, keeping an integer an integer when the value is whole.
+fn set_number(root: &mut toml::Value, path: &[String], value: f64) -> Result<(), String> {
+    let slot = lookup_mut(root, path).ok_or_else(|| "no such key".to_string())?;
+    *slot = match slot {
+        toml::Value::Integer(_) if value.fract() == 0.0 => toml::Value::Integer(value as i64),
+        toml::Value::Integer(_) | toml::Value::Float(_) => toml::Value::Float(value),
+        other => {
+            return Err(format!(
+                "the key holds a {}, not a number",
+                other.type_str()
+            ));
+        }
+    };
+    Ok(())
+}
+
+fn parse_toml(path: &Path, text: &str) -> Result<toml::Value, String> {
+    toml::from_str::<toml::Table>(text)
+        .map(toml::Value::Table)
+        .map_err(|e| format!("{}: {e}", path.display()))
+}
+
+/// Formats a value as short as it is exact (for ids and tables).
+pub fn short(value: f64) -> String {
+    let text = format!("{value}");
+    text.strip_suffix(".0").map_or(text.clone(), str::to_string)
+}
+
+impl Study {
+    /// Reads and expands a study file; checks every axis against the base files.
+    ///
+    /// # Errors
+    /// [`StudyError`] naming the file, the axis and the problem.
+    pub fn from_file(path: &Path) -> Result<Self, StudyError> {
+        let file_error = |message: String| StudyError::File {
+            path: path.to_path_buf(),
+            message,
+        };
+        let text =
+            std::fs::read_to_string(path).map_err(|e| file_error(format!("cannot read: {e}")))?;
+        let file: StudyFile = toml::from_str(&text).map_err(|e| file_error(e.to_string()))?;
+        if file.axes.is_empty() {
+            return Err(file_error("at least one [[axis]] is needed".into()));
+        }
+        let dir = path.parent().unwrap_or(Path::new("."));
+        let scenario_path = dir.join(&file.scenario);
+        let scenario_text = std::fs::read_to_string(&scenario_path).map_err(|e| {
+            file_error(format!(
+                "base scenario {}: cannot read: {e}",
+                scenario_path.display()
+            ))
+        })?;
+        let scenario_raw = parse_toml(&scenario_path, &scenario_text).map_err(file_error)?;
+        let base = Scenario::from_file(&scenario_path).map_err(|e| file_error(e.to_string()))?;
+        let line_path = match base.catenary.parameters.get(LINE_PARAMETER) {
+            Some(crate::scenario::ParameterValue::Text(line)) if line.ends_with(".toml") => {
+                Some(PathBuf::from(line))
+            }
+            _ => None,
+        };
+        let line_text =
+            match &line_path {
+                Some(p) => Some(std::fs::read_to_string(p).map_err(|e| {
+                    file_error(format!("line file {}: cannot read: {e}", p.display()))
+                })?),
+                None => None,
+            };
+        let line_raw = match (&line_path, &line_text) {
+            (Some(p), Some(t)) => Some(parse_toml(p, t).map_err(file_error)?),
+            _ => None,
+        };
+        let mut axes = Vec::new();
+        for (k, spec) in file.axes.into_iter().enumerate() {
+            let axis_error = |message: String| StudyError::Axis {
+                path: path.to_path_buf(),
+                axis: k + 1,
+                parameter: spec.parameter.clone(),
+                message,
+            };
+            let values = expand(&spec).map_err(axis_error)?;
+            let (in_line, rest) = match spec.parameter.strip_prefix("line.") {
+                Some(rest) => (true, rest),
+                None => (false, spec.parameter.as_str()),
+            };
+            let segments: Vec<String> = rest.split('.').map(str::to_string).collect();
+            let root = if in_line {
+                line_raw.as_ref().ok_or_else(|| {
+                    axis_error(
+                        "a line. parameter needs the base scenario's catenary `line` to be a \
+                         line file (*.toml)"
+                            .into(),
+                    )
+                })?
+            } else {
+                &scenario_raw
+            };
+            let where_ = if in_line {
+                format!("line file {}", line_path.as_ref().unwrap().display())
+            } else {
+                format!("base scenario {}", scenario_path.display())
+            };
+            let base_value = match lookup(root, &segments) {
+                Some(toml::Value::Float(v)) => *v,
+                Some(toml::Value::Integer(v)) => *v as f64,
+                Some(other) => {
+                    return Err(axis_error(format!(
+                        "unknown parameter: the {where_} holds a {} there, not a number",
+                        other.type_str()
+                    )));
+                }
+                None => {
+                    return Err(axis_error(format!(
+                        "unknown parameter: the {where_} does not set `{rest}` (an axis can only \
+                         vary a value its base file sets)"
+                    )));
+                }
+            };
+            if axes
+                .iter()
+                .any(|a: &Axis| a.spec.parameter == spec.parameter)
+            {
+                return Err(axis_error("the parameter is varied by two axes".into()));
+            }
+            axes.push(Axis {
+                spec,
+                path: segments,
+                in_line,
+                values,
+                base_value,
+            });
+        }
+        let mut cases = Vec::new();
+        let total: usize = axes.iter().map(|a| a.values.len()).product();
+        for index in 0..total {
+            let mut rest = index;
+            let mut values = vec![0.0; axes.len()];
+            for (k, axis) in axes.iter().enumerate().rev() {
+                values[k] = axis.values[rest % axis.values.len()];
+                rest /= axis.values.len();
+            }
+            cases.push(Case {
+                index,
+                id: format!("case-{index:03}"),
+                values,
+            });
+        }
+        Ok(Self {
+            path: path.to_path_buf(),
+            title: file.title,
+            scenario_path,
+            scenario_text,
+            line_path,
+            line_text,
+            axes,
+            cases,
+            pantographs: base.pantographs.iter().map(|p| p.name.clone()).collect(),
+        })
+    }
+
+    /// "param = value, …" of a case.
+    pub fn describe(&self, case: &Case) -> String {
+        self.axes
+            .iter()
+            .zip(&case.values)
+            .map(|(a, v)| format!("{} = {}", a.spec.parameter, short(*v)))
+            .collect::<Vec<_>>()
+            .join(", ")
+    }
+
+    /// The case's input files (scenario, and line when the study varies it) as text, with
+    /// every path absolute and the output directory `out`. Deterministic: the fingerprint
+    /// of a sweep folder is computed from these.
+    ///
+    /// # Errors
+    /// A message when a value cannot be set.
+    pub fn case_inputs(
+        &self,
+        case: &Case,
+        line_file: &Path,
+        out: &Path,
+    ) -> Result<(String, Option<String>), String> {
+        let mut scenario = parse_toml(&self.scenario_path, &self.scenario_text)?;
+        let mut line = match (&self.line_path, &self.line_text) {
+            (Some(p), Some(t)) => Some(parse_toml(p, t)?),
+            _ => None,
+        };
+        let line_varies = self.axes.iter().any(|a| a.in_line);
+        for (axis, &value) in self.axes.iter().zip(&case.values) {
+            let root = if axis.in_line {
+                line.as_mut().expect("checked when the study was read")
+            } else {
+                &mut scenario
+            };
+            set_number(root, &axis.path, value)
+                .map_err(|e| format!("{}: {e}", axis.spec.parameter))?;
+        }
+        let dir = self
+            .scenario_path
+            .parent()
+            .unwrap_or(Path::new("."))
+            .to_path_buf();
+        let absolute = |p: &str| -> String {
+            let path = Path::new(p);
+            if path.is_relative() {
+                dir.join(path).display().to_string()
+            } else {
+                p.to_string()
+            }
+        };
+        let toml::Value::Table(table) = &mut scenario else {
+            unreachable!("parsed as a table")
+        };
+        let set_path = |value: Option<&mut toml::Value>| {
+            if let Some(toml::Value::String(p)) = value {
+                *p = absolute(p);
+            }
+        };
+        if let Some(toml::Value::Table(catenary)) = table.get_mut("catenary") {
+            set_path(catenary.get_mut("fmu"));
+            if let Some(toml::Value::Table(parameters)) = catenary.get_mut("parameters") {
+                if line_varies {
+                    parameters.insert(
+                        LINE_PARAMETER.into(),
+                        toml::Value::String(line_file.display().to_string()),
+                    );
+                } else if let Some(toml::Value::String(p)) = parameters.get_mut(LINE_PARAMETER)
+                    && p.ends_with(".toml")
+                {
+                    *p = absolute(p);
+                }
+            }
+        }
+        if let Some(toml::Value::Array(pantographs)) = table.get_mut("pantograph") {
+            for p in pantographs {
+                if let toml::Value::Table(p) = p {
+                    set_path(p.get_mut("fmu"));
+                    set_path(p.get_mut("parameter_file"));
+                }
+            }
+        }
+        let mut output = toml::Table::new();
+        output.insert("dir".into(), toml::Value::String(out.display().to_string()));
+        table.insert("output".into(), toml::Value::Table(output));
+        let scenario_text = toml::to_string(&scenario).map_err(|e| e.to_string())?;
+        let line_text = if line_varies {
+            Some(toml::to_string(line.as_ref().expect("line varies")).map_err(|e| e.to_string())?)
+        } else {
+            None
+        };
+        Ok((scenario_text, line_text))
+    }
+
+    /// Writes the case's inputs into `dir` (`scenario.toml`, `line.toml` when the line
+    /// varies), reads them back as a scenario with output directory `out`, and checks the
+    /// scenario, the line and the track.
+    ///
+    /// # Errors
+    /// [`StudyError::Case`] with the reason.
+    pub fn prepare(&self, case: &Case, dir: &Path, out: &Path) -> Result<Scenario, StudyError> {
+        let case_error = |message: String| StudyError::Case {
+            path: self.path.clone(),
+            case: case.id.clone(),
+            values: self.describe(case),
+            message,
+        };
+        std::fs::create_dir_all(dir)
+            .map_err(|e| case_error(format!("cannot create {}: {e}", dir.display())))?;
+        let line_file = dir.join("line.toml");
+        let (scenario_text, line_text) = self
+            .case_inputs(case, &line_file, out)
+            .map_err(case_error)?;
+        let scenario_file = dir.join("scenario.toml");
+        std::fs::write(&scenario_file, scenario_text)
+            .map_err(|e| case_error(format!("cannot write {}: {e}", scenario_file.display())))?;
+        if let Some(text) = line_text {
+            std::fs::write(&line_file, text)
+                .map_err(|e| case_error(format!("cannot write {}: {e}", line_file.display())))?;
+        }
+        let scenario =
+            Scenario::from_file(&scenario_file).map_err(|e| case_error(e.to_string()))?;
+        crate::scenario::track::check_section(&scenario).map_err(|e| case_error(e.to_string()))?;
+        if let Some(crate::scenario::ParameterValue::Text(line)) =
+            scenario.catenary.parameters.get(LINE_PARAMETER)
+        {
+            let line = catenary::line::resolve_line(line).map_err(|e| case_error(e.to_string()))?;
+            if let Some((first, last)) =
+                crate::scenario::track::line_extent(line.supports.iter().map(|s| s.x))
+            {
+                crate::scenario::track::check_line(&scenario, first, last)
+                    .map_err(|e| case_error(e.to_string()))?;
+            }
+        }
+        Ok(scenario)
+    }
+
+    /// Prepares every case in a temporary folder: the first impossible case is the error.
+    ///
+    /// # Errors
+    /// [`StudyError::Case`].
+    pub fn check_all(&self) -> Result<(), StudyError> {
+        let scratch = tempfile::tempdir().map_err(|e| StudyError::File {
+            path: self.path.clone(),
+            message: format!("cannot create a temporary folder: {e}"),
+        })?;
+        for case in &self.cases {
+            let dir = scratch.path().join(&case.id);
+            self.prepare(case, &dir, &dir)?;
+        }
+        Ok(())
+    }
+
+    /// Fingerprint of everything that defines the cases' results (their input files, with a
+    /// placeholder for the output folder so a moved folder is still recognised): a folder
+    /// started by one study is never continued by another.
+    pub fn fingerprint(&self) -> String {
+        let mut hash = Fnv1a::default();
+        for case in &self.cases {
+            let case_dir = Path::new("OUT").join("cases").join(&case.id);
+            let (scenario, line) = self
+                .case_inputs(case, &case_dir.join("line.toml"), &case_dir)
+                .unwrap_or_default();
+            hash.update(case.id.as_bytes());
+            hash.update(scenario.as_bytes());
+            hash.update(line.unwrap_or_default().as_bytes());
+        }
+        for p in self.parameter_files() {
+            hash.update(std::fs::read(p).unwrap_or_default());
+        }
+        format!("fnv1a64:{:016x}", hash.0)
+    }
+
+    fn parameter_files(&self) -> Vec<PathBuf> {
+        Scenario::from_file(&self.scenario_path)
+            .map(|s| {
+                s.pantographs
+                    .into_iter()
+                    .filter_map(|p| p.parameter_file)
+                    .collect()
+            })
+            .unwrap_or_default()
+    }
+}
+
+/// 64-bit FNV-1a: a stable content hash (std's `DefaultHasher` may change between Rust
+/// releases; this is an identity check of the inputs, not a security measure).
+struct Fnv1a(u64);
+
+impl Default for Fnv1a {
+    fn default() -> Self {
+        Self(0xcbf2_9ce4_8422_2325)
+    }
+}
+
+impl Fnv1a {
+    fn update(&mut self, bytes: impl AsRef<[u8]>) {
+        for &b in bytes.as_ref() {
+            self.0 = (self.0 ^ u64::from(b)).wrapping_mul(0x0100_0000_01b3);
+        }
+        // Separates consecutive inputs ("ab" + "c" differs from "a" + "bc").
+        self.0 = (self.0 ^ 0xff).wrapping_mul(0x0100_0000_01b3);
+    }
+}

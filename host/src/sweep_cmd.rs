@@ -1,0 +1,119 @@
+//! `contactline sweep STUDY --out DIR`: run a parameter study (see `contactline::sweep`).
+
+use std::path::PathBuf;
+
+use anyhow::{Context, Result, bail};
+
+use contactline::sweep::case::{CaseState, run_case, state};
+use contactline::sweep::run::{claim, run_pending};
+use contactline::sweep::{Study, write_outputs};
+
+/// Arguments of `contactline sweep`.
+#[derive(Debug, Clone, clap::Args)]
+pub struct SweepArgs {
+    /// Study file (TOML): a base scenario and the parameters to vary.
+    pub study: PathBuf,
+    /// Output folder (cases/, cases.csv, plots, report.md).
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// Cases at a time, each in its own process (each uses one core).
+    #[arg(long, default_value_t = 2)]
+    pub jobs: usize,
+    /// Continue a sweep in DIR: finished cases are kept, the others are run.
+    #[arg(long)]
+    pub resume: bool,
+    /// Run only case K (0-based) into DIR/cases/ (what each parallel job and each Dask task
+    /// runs); no collection.
+    #[arg(long, value_name = "K", conflicts_with_all = ["list", "collect"])]
+    pub case: Option<usize>,
+    /// Check the study, claim DIR and print the cases as JSON (one object per line: index,
+    /// id, values, state); runs nothing.
+    #[arg(long, conflicts_with = "collect")]
+    pub list: bool,
+    /// Only write cases.csv, the plots and report.md from the cases finished in DIR.
+    #[arg(long)]
+    pub collect: bool,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// Runs the command.
+///
+/// # Errors
+/// Bad study or output folder (before any case runs), failed cases (after all ran and the
+/// results are written).
+pub fn run(args: &SweepArgs) -> Result<()> {
+    let study = Study::from_file(&args.study)?;
+    if let Some(k) = args.case {
+        let Some(case) = study.cases.get(k) else {
+            bail!(
+                "study {} has {} cases (0 to {}), not case {k}",
+                args.study.display(),
+                study.cases.len(),
+                study.cases.len() - 1
+            );
+        };
+        claim(&study, &args.out, false, true)?;
+        run_case(&study, case, &args.out)
+            .map_err(|e| anyhow::anyhow!("case {} ({}): {e}", case.id, study.describe(case)))?;
+        return Ok(());
+    }
+    if args.collect {
+        claim(&study, &args.out, false, true)?;
+        let files = write_outputs(&study, &args.out).map_err(anyhow::Error::msg)?;
+        println!("{} files in {}", files.len(), args.out.display());
+        return Ok(());
+    }
+    // Every case is checked before the folder is touched or any case runs.
+    study.check_all()?;
+    claim(&study, &args.out, args.resume, args.list)?;
+    if args.list {
+        for case in &study.cases {
+            let state = match state(&args.out, case) {
+                CaseState::Done => "done",
+                CaseState::Failed(_) => "failed",
+                CaseState::Pending => "pending",
+            };
+            println!(
+                "{}",
+                serde_json::json!({"index": case.index, "id": case.id, "values": case.values, "state": state})
+            );
+        }
+        return Ok(());
+    }
+    if args.jobs == 0 {
+        bail!("--jobs must be at least 1");
+    }
+    let exe = std::env::current_exe().context("locating the contactline executable")?;
+    let started = std::time::Instant::now();
+    let summary = run_pending(&study, &args.out, args.jobs, &exe, args.quiet);
+    let files = write_outputs(&study, &args.out).map_err(anyhow::Error::msg)?;
+    if !args.quiet {
+        println!(
+            "{} cases: {} run now, {} kept from before, {} failed, in {:.1} s wall; {} files in {}",
+            study.cases.len(),
+            summary.ran,
+            summary.reused,
+            summary.failed.len(),
+            started.elapsed().as_secs_f64(),
+            files.len(),
+            args.out.display()
+        );
+    }
+    if !summary.failed.is_empty() {
+        let list: Vec<String> = summary
+            .failed
+            .iter()
+            .map(|(id, e)| format!("{id}: {e}"))
+            .collect();
+        bail!(
+            "{} of {} cases failed (the others are in {}; rerun them with --resume):\n{}",
+            summary.failed.len(),
+            study.cases.len(),
+            args.out.display(),
+            list.join("\n")
+        );
+    }
+    Ok(())
+}

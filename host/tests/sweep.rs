@@ -1,0 +1,362 @@
+//! `contactline sweep` on a 2 × 2 study of two pantographs on a short line (the EN 50318 data on
+//! 4 spans, pantographs 20 or 30 m apart, messenger tension 14 or 16 kN, 1.7 s at 320 km/h):
+//! the results, a resumed sweep, a failing case and the bad inputs refused before any case runs.
+//! The packaged FMUs of `cargo xtask fmus` are used.
+
+mod support;
+
+use std::path::{Path, PathBuf};
+
+use support::{contactline, packaged_fmu, write_short_line};
+
+/// Base scenario: two lumped pantographs `spacing` apart (the rear one starts at x = 0) over
+/// the 4-span line, section 60–150 m.
+fn base_scenario(dir: &Path, line: &Path) -> PathBuf {
+    let path = dir.join("base.toml");
+    std::fs::write(
+        &path,
+        format!(
+            r#"title = "sweep test: two pantographs on 4 spans"
+[simulation]
+speed_kmh = 320.0
+stop_time_s = 1.75
+step_s = 0.0005
+[catenary]
+fmu = "{catenary}"
+[catenary.parameters]
+line = "{line}"
+contact_stiffness = 50000.0
+[[pantograph]]
+name = "leading"
+fmu = "{pantograph}"
+[[pantograph]]
+name = "trailing"
+fmu = "{pantograph}"
+[train]
+pantograph_spacing_m = 20.0
+[analysis]
+start_m = 60.0
+end_m = 150.0
+[output]
+dir = "unused"
+"#,
+            catenary = packaged_fmu("fmi3", "Catenary").display(),
+            pantograph = packaged_fmu("fmi3", "PantographLumped").display(),
+            line = line.display(),
+        ),
+    )
+    .unwrap();
+    path
+}
+
+/// A study on the base scenario with the given axis tables.
+fn study(dir: &Path, name: &str, axes: &str) -> PathBuf {
+    let line = write_short_line(dir, 4);
+    base_scenario(dir, &line);
+    let path = dir.join(name);
+    std::fs::write(
+        &path,
+        format!("title = \"sweep test\"\nscenario = \"base.toml\"\n{axes}"),
+    )
+    .unwrap();
+    path
+}
+
+const GRID: &str = r#"
+[[axis]]
+parameter = "train.pantograph_spacing_m"
+label = "pantograph interval"
+unit = "m"
+values = [20.0, 30.0]
+role = "interval"
+
+[[axis]]
+parameter = "line.wires.messenger.tension"
+label = "messenger tension"
+unit = "N"
+display_unit = "kN"
+display_factor = 0.001
+from = 14000.0
+to = 16000.0
+step = 2000.0
+role = "messenger-tension"
+"#;
+
+fn sweep(cwd: &Path, args: &[&str]) -> (bool, String, String) {
+    let mut all = vec!["sweep"];
+    all.extend_from_slice(args);
+    contactline(cwd, &all)
+}
+
+fn csv_rows(out: &Path) -> Vec<Vec<String>> {
+    std::fs::read_to_string(out.join("cases.csv"))
+        .unwrap()
+        .lines()
+        .map(|l| l.split(',').map(str::to_string).collect())
+        .collect()
+}
+
+fn column(rows: &[Vec<String>], name: &str) -> usize {
+    rows[0]
+        .iter()
+        .position(|c| c == name)
+        .unwrap_or_else(|| panic!("no column {name} in {:?}", rows[0]))
+}
+
+fn stats(out: &Path, case: &str) -> serde_json::Value {
+    serde_json::from_str(
+        &std::fs::read_to_string(out.join("cases").join(case).join("stats.json")).unwrap(),
+    )
+    .unwrap()
+}
+
+#[test]
+fn two_by_two_sweep_runs_every_case_as_contactline_run_does() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = study(dir.path(), "study.toml", GRID);
+    let out = dir.path().join("out");
+    let (ok, stdout, stderr) = sweep(
+        dir.path(),
+        &[
+            file.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--jobs",
+            "2",
+        ],
+    );
+    assert!(ok, "{stdout}\n{stderr}");
+    let rows = csv_rows(&out);
+    assert_eq!(rows.len(), 5, "header + 4 cases");
+    let (spacing, tension) = (
+        column(&rows, "train.pantograph_spacing_m"),
+        column(&rows, "line.wires.messenger.tension"),
+    );
+    let grid: Vec<(&str, &str)> = rows[1..]
+        .iter()
+        .map(|r| (r[spacing].as_str(), r[tension].as_str()))
+        .collect();
+    assert_eq!(
+        grid,
+        [
+            ("20", "14000"),
+            ("20", "16000"),
+            ("30", "14000"),
+            ("30", "16000")
+        ]
+    );
+    assert!(rows[1..].iter().all(|r| r[1] == "done"), "{rows:?}");
+    // Each case re-form-found a line of its own tension, and the tension changes the result.
+    let line = std::fs::read_to_string(out.join("cases/case-001/line.toml")).unwrap();
+    let messenger = line.split("[wires.messenger]").nth(1).unwrap();
+    assert!(messenger.contains("tension = 16000"), "{messenger}");
+    let trailing_std = column(&rows, "trailing.std_N");
+    assert_ne!(rows[1][trailing_std], rows[2][trailing_std]);
+    assert_ne!(rows[1][trailing_std], rows[3][trailing_std]);
+    // The leading pantograph starts `interval` ahead of the trailing one.
+    let scenario = std::fs::read_to_string(out.join("cases/case-002/scenario.toml")).unwrap();
+    assert!(scenario.contains("pantograph_spacing_m = 30"), "{scenario}");
+    for file in [
+        "sweep.json",
+        "report.md",
+        "heatmap_actual_min.svg",
+        "heatmap_stat_min.svg",
+        "trailing_vs_pantograph_spacing_m.svg",
+        "leading_vs_tension.svg",
+    ] {
+        assert!(out.join(file).is_file(), "{file} missing");
+    }
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(report.contains("4 cases, 4 done, 0 failed"), "{report}");
+
+    // Case 3 through `contactline run` on its own scenario gives the same statistics.
+    let again = dir.path().join("again");
+    let (ok, _, stderr) = contactline(
+        dir.path(),
+        &[
+            "run",
+            out.join("cases/case-003/scenario.toml").to_str().unwrap(),
+            "--out",
+            again.to_str().unwrap(),
+            "--quiet",
+        ],
+    );
+    assert!(ok, "{stderr}");
+    let direct: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(again.join("stats.json")).unwrap()).unwrap();
+    assert_eq!(
+        direct["pantographs"],
+        stats(&out, "case-003")["pantographs"]
+    );
+}
+
+#[test]
+fn killed_sweep_resumes_without_rerunning_finished_cases_and_gives_the_same_csv() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = study(dir.path(), "study.toml", GRID);
+    let file = file.to_str().unwrap();
+    // The uninterrupted sweep.
+    let whole = dir.path().join("whole");
+    let (ok, _, stderr) = sweep(
+        dir.path(),
+        &[file, "--out", whole.to_str().unwrap(), "--quiet"],
+    );
+    assert!(ok, "{stderr}");
+    // A killed one: cases 0 and 2 finished, case 1 killed mid-run (its folder has inputs and
+    // an incomplete record but no stats.json), case 3 never started.
+    let killed = dir.path().join("killed");
+    for k in ["0", "2"] {
+        let (ok, _, stderr) = sweep(
+            dir.path(),
+            &[file, "--out", killed.to_str().unwrap(), "--case", k],
+        );
+        assert!(ok, "{stderr}");
+    }
+    let partial = killed.join("cases/case-001");
+    std::fs::create_dir_all(&partial).unwrap();
+    std::fs::write(partial.join("scenario.toml"), "half written").unwrap();
+    std::fs::write(partial.join("timeseries.csv"), "time_s\n0\n").unwrap();
+    let finished = std::fs::read(killed.join("cases/case-000/stats.json")).unwrap();
+
+    // Without --resume the folder is refused and left as it is.
+    let (ok, _, stderr) = sweep(dir.path(), &[file, "--out", killed.to_str().unwrap()]);
+    assert!(!ok);
+    assert!(
+        stderr.contains("already holds results of this study (2 of 4 cases finished)")
+            && stderr.contains("--resume"),
+        "{stderr}"
+    );
+    assert!(!killed.join("cases.csv").exists());
+
+    let (ok, stdout, stderr) = sweep(
+        dir.path(),
+        &[file, "--out", killed.to_str().unwrap(), "--resume"],
+    );
+    assert!(ok, "{stderr}");
+    assert!(
+        stdout.contains("4 cases: 2 run now, 2 kept from before, 0 failed"),
+        "{stdout}"
+    );
+    assert_eq!(
+        std::fs::read(killed.join("cases/case-000/stats.json")).unwrap(),
+        finished,
+        "a finished case was run again"
+    );
+    assert_eq!(
+        std::fs::read_to_string(killed.join("cases.csv")).unwrap(),
+        std::fs::read_to_string(whole.join("cases.csv")).unwrap()
+    );
+}
+
+#[test]
+fn a_failing_case_is_reported_and_the_others_finish() {
+    let dir = tempfile::tempdir().unwrap();
+    // The Catenary FMU refuses a contact stiffness below 1 N/m when it is set: case 1 passes
+    // the checks and fails inside its run.
+    let file = study(
+        dir.path(),
+        "study.toml",
+        "[[axis]]\nparameter = \"catenary.parameters.contact_stiffness\"\nvalues = [50000.0, 0.5]\n",
+    );
+    let out = dir.path().join("out");
+    let (ok, stdout, stderr) = sweep(
+        dir.path(),
+        &[file.to_str().unwrap(), "--out", out.to_str().unwrap()],
+    );
+    assert!(!ok, "{stdout}");
+    assert!(
+        stderr.contains("1 of 2 cases failed") && stderr.contains("case-001"),
+        "{stderr}"
+    );
+    assert!(stderr.contains("below min"), "{stderr}");
+    let rows = csv_rows(&out);
+    assert_eq!(rows[1][1], "done");
+    assert_eq!(rows[2][1], "failed");
+    assert!(
+        rows[2].last().unwrap().contains("below min"),
+        "{:?}",
+        rows[2]
+    );
+    assert!(out.join("cases/case-000/stats.json").is_file());
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(report.contains("## Failed cases"), "{report}");
+}
+
+#[test]
+fn bad_studies_are_refused_before_any_case_runs() {
+    let cases: [(&str, &str, &str); 5] = [
+        (
+            "unknown parameter",
+            "[[axis]]\nparameter = \"train.pantograph_spacing_mm\"\nvalues = [20.0]\n",
+            "unknown parameter: the base scenario",
+        ),
+        (
+            "unknown line parameter",
+            "[[axis]]\nparameter = \"line.wires.messenger.tensoin\"\nvalues = [1.0]\n",
+            "does not set `wires.messenger.tensoin`",
+        ),
+        (
+            "empty axis",
+            "[[axis]]\nparameter = \"train.pantograph_spacing_m\"\nvalues = []\n",
+            "the axis has no values",
+        ),
+        (
+            "impossible tension",
+            "[[axis]]\nparameter = \"line.wires.messenger.tension\"\nvalues = [16000.0, -1000.0]\n",
+            "case case-001 (line.wires.messenger.tension = -1000) is impossible",
+        ),
+        (
+            "impossible interval",
+            "[[axis]]\nparameter = \"train.pantograph_spacing_m\"\nvalues = [20.0, 150.0]\n",
+            "case case-001 (train.pantograph_spacing_m = 150) is impossible",
+        ),
+    ];
+    for (what, axes, expected) in cases {
+        let dir = tempfile::tempdir().unwrap();
+        let file = study(dir.path(), "study.toml", axes);
+        let out = dir.path().join("out");
+        let (ok, _, stderr) = sweep(
+            dir.path(),
+            &[file.to_str().unwrap(), "--out", out.to_str().unwrap()],
+        );
+        assert!(!ok, "{what} accepted");
+        assert!(stderr.contains(expected), "{what}: {stderr}");
+        assert!(!out.exists(), "{what}: the output folder was created");
+    }
+
+    // A folder holding another study's results is refused and left alone.
+    let dir = tempfile::tempdir().unwrap();
+    let first = study(
+        dir.path(),
+        "first.toml",
+        "[[axis]]\nparameter = \"train.pantograph_spacing_m\"\nvalues = [20.0]\n",
+    );
+    let second = study(
+        dir.path(),
+        "second.toml",
+        "[[axis]]\nparameter = \"train.pantograph_spacing_m\"\nvalues = [25.0]\n",
+    );
+    let out = dir.path().join("out");
+    let (ok, _, stderr) = sweep(
+        dir.path(),
+        &[
+            first.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--list",
+        ],
+    );
+    assert!(ok, "{stderr}");
+    let claim = std::fs::read(out.join("sweep.json")).unwrap();
+    for args in [vec![], vec!["--resume"]] {
+        let mut all = vec![second.to_str().unwrap(), "--out", out.to_str().unwrap()];
+        all.extend(args);
+        let (ok, _, stderr) = sweep(dir.path(), &all);
+        assert!(!ok);
+        assert!(
+            stderr.contains("it holds the results of another study"),
+            "{stderr}"
+        );
+    }
+    assert_eq!(std::fs::read(out.join("sweep.json")).unwrap(), claim);
+}
