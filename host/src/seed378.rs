@@ -476,11 +476,12 @@ pub fn acceptance_markdown(seed: &Seed378, results: &[PantographResult]) -> Stri
 
 /// Which comparison a scenario asks for (`compare` in the scenario file).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
 pub enum Comparison {
     /// Seed Tables 3 and 4 (one pantograph).
+    #[serde(rename = "seed-378-single")]
     Seed378Single,
     /// Seed Table 5 (two pantographs).
+    #[serde(rename = "seed-378-double")]
     Seed378Double,
 }
 

@@ -45,6 +45,13 @@ pub struct SweepArgs {
 /// results are written).
 pub fn run(args: &SweepArgs) -> Result<()> {
     let study = Study::from_file(&args.study)?;
+    // The case scenarios are read from their own folders: the output folder must be absolute.
+    let out = std::path::absolute(&args.out)
+        .with_context(|| format!("output folder {}", args.out.display()))?;
+    let args = &SweepArgs {
+        out,
+        ..args.clone()
+    };
     if let Some(k) = args.case {
         let Some(case) = study.cases.get(k) else {
             bail!(
@@ -67,7 +74,7 @@ pub fn run(args: &SweepArgs) -> Result<()> {
     }
     // Every case is checked before the folder is touched or any case runs.
     study.check_all()?;
-    claim(&study, &args.out, args.resume, args.list)?;
+    claim(&study, &args.out, args.resume, false)?;
     if args.list {
         for case in &study.cases {
             let state = match state(&args.out, case) {

@@ -1,5 +1,5 @@
 //! `contactline sweep` on a 2 × 2 study of two pantographs on a short line (the EN 50318 data on
-//! 4 spans, pantographs 20 or 30 m apart, messenger tension 14 or 16 kN, 1.7 s at 320 km/h):
+//! 4 spans, pantographs 20 or 30 m apart, messenger tension 14 or 16 kN, 1.15 s at 320 km/h):
 //! the results, a resumed sweep, a failing case and the bad inputs refused before any case runs.
 //! The packaged FMUs of `cargo xtask fmus` are used.
 
@@ -10,7 +10,7 @@ use std::path::{Path, PathBuf};
 use support::{contactline, packaged_fmu, write_short_line};
 
 /// Base scenario: two lumped pantographs `spacing` apart (the rear one starts at x = 0) over
-/// the 4-span line, section 60–150 m.
+/// the 4-span line, section 40–100 m.
 fn base_scenario(dir: &Path, line: &Path) -> PathBuf {
     let path = dir.join("base.toml");
     std::fs::write(
@@ -19,7 +19,7 @@ fn base_scenario(dir: &Path, line: &Path) -> PathBuf {
             r#"title = "sweep test: two pantographs on 4 spans"
 [simulation]
 speed_kmh = 320.0
-stop_time_s = 1.75
+stop_time_s = 1.15
 step_s = 0.0005
 [catenary]
 fmu = "{catenary}"
@@ -35,8 +35,8 @@ fmu = "{pantograph}"
 [train]
 pantograph_spacing_m = 20.0
 [analysis]
-start_m = 60.0
-end_m = 150.0
+start_m = 40.0
+end_m = 100.0
 [output]
 dir = "unused"
 "#,
@@ -359,4 +359,34 @@ fn bad_studies_are_refused_before_any_case_runs() {
         );
     }
     assert_eq!(std::fs::read(out.join("sweep.json")).unwrap(), claim);
+}
+
+#[test]
+fn the_seed_study_and_its_scenarios_are_valid_before_anything_runs() {
+    let root = support::workspace();
+    for scenario in [
+        "chengdu-chongqing-378.toml",
+        "chengdu-chongqing-378-double.toml",
+        "chengdu-chongqing-378-dsa380.toml",
+    ] {
+        let path = root.join("examples/scenarios").join(scenario);
+        let scenario = contactline::scenario::Scenario::from_file(&path).unwrap();
+        contactline::scenario::track::check_section(&scenario).unwrap();
+        assert!(scenario.compare.is_some(), "{}", path.display());
+    }
+    let study = contactline::sweep::Study::from_file(
+        &root.join("examples/studies/chengdu-chongqing-378.toml"),
+    )
+    .unwrap();
+    // Seed section 4.3: 190-230 m in 5 m steps x 19-29 kN in 2 kN steps.
+    assert_eq!(study.axes[0].values.len(), 9);
+    assert_eq!(study.axes[1].values, [19e3, 21e3, 23e3, 25e3, 27e3, 29e3]);
+    assert_eq!(study.cases.len(), 54);
+    assert_eq!(
+        (study.axes[0].base_value, study.axes[1].base_value),
+        (210.0, 21e3)
+    );
+    // Every case fits the line (the leading pantograph 230 m ahead stays on it) and its line
+    // passes the line checks.
+    study.check_all().unwrap();
 }

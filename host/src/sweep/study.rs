@@ -266,6 +266,9 @@ impl Study {
     /// # Errors
     /// [`StudyError`] naming the file, the axis and the problem.
     pub fn from_file(path: &Path) -> Result<Self, StudyError> {
+        // Case scenarios live in other folders: every path they get is made absolute.
+        let absolute = std::path::absolute(path);
+        let path = absolute.as_deref().unwrap_or(path);
         let file_error = |message: String| StudyError::File {
             path: path.to_path_buf(),
             message,
