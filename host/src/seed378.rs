@@ -280,134 +280,107 @@ fn verdict(pass: Option<bool>) -> &'static str {
     }
 }
 
+/// One row of the Table 3 comparison.
+struct Table3Row {
+    label: &'static str,
+    measurement: Option<f64>,
+    seed: Option<f64>,
+    ours: Option<f64>,
+    /// Difference relative to the measurement (else absolute).
+    relative: bool,
+    /// Tolerance band of the difference (a fraction when relative) and its text.
+    tolerance: Option<((f64, f64), String)>,
+}
+
 /// Seed Table 3 beside ours: value, difference to the measurement and the tolerance.
 pub fn table3_markdown(seed: &Seed378, ours: &Row) -> String {
     let m = &seed.table3.measurement.value;
     let s = &seed.table3.simulation.value;
     let tol = &seed.table3.tolerance.value;
+    let row = |label, pick: fn(&Row) -> Option<f64>, relative, tolerance| Table3Row {
+        label,
+        measurement: pick(m),
+        seed: pick(s),
+        ours: pick(ours),
+        relative,
+        tolerance,
+    };
+    let rows = [
+        row(
+            "Mean (N)",
+            |r| r.mean,
+            false,
+            Some(((-tol.mean, tol.mean), format!("±{} N", tol.mean))),
+        ),
+        row(
+            "Standard deviation (N)",
+            |r| r.std,
+            true,
+            Some((
+                (-tol.std_rel, tol.std_rel),
+                format!("±{} %", tol.std_rel * 100.0),
+            )),
+        ),
+        row("Statistical maximum (N)", |r| r.stat_max, true, None),
+        row("Statistical minimum (N)", |r| r.stat_min, true, None),
+        row(
+            "Range of panhead vibration (mm)",
+            |r| r.panhead_range_mm,
+            false,
+            Some((
+                (-tol.panhead_range_mm, tol.panhead_range_mm),
+                format!("±{} mm", tol.panhead_range_mm),
+            )),
+        ),
+        row(
+            "Support uplift (mm)",
+            |r| r.support_uplift_mm,
+            false,
+            Some((
+                (tol.support_uplift_mm_below, tol.support_uplift_mm_above),
+                format!(
+                    "{} mm; +{} mm",
+                    tol.support_uplift_mm_below, tol.support_uplift_mm_above
+                ),
+            )),
+        ),
+        row("Actual maximum (N)", |r| r.actual_max, true, None),
+        row("Actual minimum (N)", |r| r.actual_min, true, None),
+    ];
     let mut md = String::new();
     let _ = writeln!(
         md,
         "| indicator | measurement | seed simulation | contactline | contactline − measurement | EN 50318 tolerance (seed Table 3) | within |"
     );
     let _ = writeln!(md, "|---|---:|---:|---:|---:|---|---|");
-    type Diff = fn(f64, f64) -> String;
-    let absolute: Diff = |o, m| format!("{:+.2}", o - m);
-    let relative: Diff = |o, m| format!("{:+.2} %", 100.0 * (o - m) / m);
-    let rows: [(
-        &str,
-        Option<f64>,
-        Option<f64>,
-        Option<f64>,
-        Diff,
-        String,
-        Option<(f64, f64)>,
-        bool,
-    ); 8] = [
-        (
-            "Mean (N)",
-            m.mean,
-            s.mean,
-            ours.mean,
-            absolute,
-            format!("±{} N", tol.mean),
-            Some((-tol.mean, tol.mean)),
-            false,
-        ),
-        (
-            "Standard deviation (N)",
-            m.std,
-            s.std,
-            ours.std,
-            relative,
-            format!("±{} %", tol.std_rel * 100.0),
-            Some((-tol.std_rel, tol.std_rel)),
-            true,
-        ),
-        (
-            "Statistical maximum (N)",
-            m.stat_max,
-            s.stat_max,
-            ours.stat_max,
-            relative,
-            "—".into(),
-            None,
-            false,
-        ),
-        (
-            "Statistical minimum (N)",
-            m.stat_min,
-            s.stat_min,
-            ours.stat_min,
-            relative,
-            "—".into(),
-            None,
-            false,
-        ),
-        (
-            "Range of panhead vibration (mm)",
-            m.panhead_range_mm,
-            s.panhead_range_mm,
-            ours.panhead_range_mm,
-            absolute,
-            format!("±{} mm", tol.panhead_range_mm),
-            Some((-tol.panhead_range_mm, tol.panhead_range_mm)),
-            false,
-        ),
-        (
-            "Support uplift (mm)",
-            m.support_uplift_mm,
-            s.support_uplift_mm,
-            ours.support_uplift_mm,
-            absolute,
-            format!(
-                "{} mm; +{} mm",
-                tol.support_uplift_mm_below, tol.support_uplift_mm_above
-            ),
-            Some((tol.support_uplift_mm_below, tol.support_uplift_mm_above)),
-            false,
-        ),
-        (
-            "Actual maximum (N)",
-            m.actual_max,
-            s.actual_max,
-            ours.actual_max,
-            relative,
-            "—".into(),
-            None,
-            false,
-        ),
-        (
-            "Actual minimum (N)",
-            m.actual_min,
-            s.actual_min,
-            ours.actual_min,
-            relative,
-            "—".into(),
-            None,
-            false,
-        ),
-    ];
-    for (label, meas, sim, our, diff, tol_text, band, rel) in rows {
-        let (diff_text, within) = match (our, meas) {
+    for r in rows {
+        let (diff_text, within) = match (r.ours, r.measurement) {
             (Some(o), Some(mv)) => {
-                let d = if rel { (o - mv) / mv } else { o - mv };
-                (
-                    diff(o, mv),
-                    band.map_or(
-                        "—",
-                        |(lo, hi)| if d >= lo && d <= hi { "yes" } else { "**no**" },
-                    ),
-                )
+                let d = if r.relative { (o - mv) / mv } else { o - mv };
+                let text = if r.relative {
+                    format!("{:+.2} %", 100.0 * d)
+                } else {
+                    format!("{d:+.2}")
+                };
+                let within = r.tolerance.as_ref().map_or("—", |((lo, hi), _)| {
+                    if d >= *lo && d <= *hi {
+                        "yes"
+                    } else {
+                        "**no**"
+                    }
+                });
+                (text, within)
             }
             _ => ("—".into(), "—"),
         };
+        let tol_text = r.tolerance.as_ref().map_or("—", |(_, t)| t.as_str());
         let _ = writeln!(
             md,
-            "| {label} | {} | {} | {} | {diff_text} | {tol_text} | {within} |",
-            cell(meas, 2),
-            cell(sim, 2),
-            cell(our, 2)
+            "| {} | {} | {} | {} | {diff_text} | {tol_text} | {within} |",
+            r.label,
+            cell(r.measurement, 2),
+            cell(r.seed, 2),
+            cell(r.ours, 2)
         );
     }
     md
