@@ -4,8 +4,6 @@
 
 use std::fmt::Write;
 
-use crate::seed378::Seed378;
-
 use super::study::{Role, Study, short};
 use super::table::CaseRow;
 
@@ -119,7 +117,7 @@ fn seed_conclusions(md: &mut String, study: &Study, rows: &[CaseRow], last: usiz
     else {
         return;
     };
-    let seed = Seed378::load();
+    let seed = contactline_reference::seed_378();
     let _ = writeln!(
         md,
         "\n## Against the seed's conclusion (section 4.3)\n\nThe seed finds the trailing \

@@ -101,7 +101,7 @@ fn pantograph_row(p: &Value, seed: &Seed378, table: Table) -> PantographRow {
 
 /// Reads every case's state and, when done, its stats.json.
 pub fn collect(study: &Study, out: &Path) -> Vec<CaseRow> {
-    let seed = Seed378::load();
+    let seed = contactline_reference::seed_378();
     let table = if study.pantographs.len() > 1 {
         Table::Five
     } else {
@@ -124,7 +124,7 @@ pub fn collect(study: &Study, out: &Path) -> Vec<CaseRow> {
                             json["pantographs"]
                                 .as_array()
                                 .map(|ps| {
-                                    ps.iter().map(|p| pantograph_row(p, &seed, table)).collect()
+                                    ps.iter().map(|p| pantograph_row(p, seed, table)).collect()
                                 })
                                 .unwrap_or_default(),
                         ),

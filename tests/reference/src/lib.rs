@@ -1,11 +1,13 @@
 //! Reference numbers for validation, read from the TOML files beside this crate's manifest:
-//! `seed.toml` (seed Tables 1 and 2), `oracles.toml` (outside oracles for the wire element)
+//! `seed.toml` (seed Tables 1 and 2), `seed-378.toml` (seed Tables 3–5), `oracles.toml` (outside oracles for the wire element)
 //! and `tolerances.toml` (acceptance tolerances). Each file states its sources; this crate only
 //! parses them, so every reference number has exactly one home.
 
 use std::sync::OnceLock;
 
 use serde::Deserialize;
+
+pub mod seed_378;
 
 /// One point of seed Table 1.
 #[derive(Debug, Clone, Deserialize, PartialEq)]
@@ -189,6 +191,12 @@ fn parse<T: serde::de::DeserializeOwned>(name: &str, text: &str) -> T {
 pub fn seed() -> &'static Seed {
     static CELL: OnceLock<Seed> = OnceLock::new();
     CELL.get_or_init(|| parse("seed.toml", include_str!("../seed.toml")))
+}
+
+/// Seed Tables 3–5 and the 378 km/h study's conclusions (`seed-378.toml`).
+pub fn seed_378() -> &'static seed_378::Seed378 {
+    static CELL: OnceLock<seed_378::Seed378> = OnceLock::new();
+    CELL.get_or_init(|| parse("seed-378.toml", include_str!("../seed-378.toml")))
 }
 
 /// Outside oracles (`oracles.toml`).
