@@ -214,6 +214,8 @@ const PANTOGRAPH_VARIABLES: [Variable; 7 * MAX_PANTOGRAPHS] = pantograph_variabl
     1 => vr::PANTOGRAPH, 2 => vr::PANTOGRAPH + 10, 3 => vr::PANTOGRAPH + 20, 4 => vr::PANTOGRAPH + 30
 );
 
+// A const, not a static: the const fn `all_variables` reads it at compile time.
+#[allow(clippy::large_const_arrays)]
 const SUPPORT_VARIABLES: [Variable; 2 * MAX_SUPPORTS] = support_variables!(
     1 => vr::SUPPORT, 2 => vr::SUPPORT + 2, 3 => vr::SUPPORT + 4, 4 => vr::SUPPORT + 6,
     5 => vr::SUPPORT + 8, 6 => vr::SUPPORT + 10, 7 => vr::SUPPORT + 12, 8 => vr::SUPPORT + 14,
