@@ -251,7 +251,16 @@ impl CatenaryParameters {
 
     /// The value of the real parameter `name`.
     pub fn real(&self, name: &str) -> Option<f64> {
-        self.clone().real_mut(name).map(|(v, _)| *v)
+        Some(match name {
+            "speed" => self.speed,
+            "contact_stiffness" => self.contact_stiffness,
+            "contact_wire_tension" => self.contact_wire_tension,
+            "messenger_wire_tension" => self.messenger_wire_tension,
+            "rayleigh_alpha" => self.rayleigh_alpha,
+            "rayleigh_beta" => self.rayleigh_beta,
+            "time_step" => self.time_step,
+            _ => return None,
+        })
     }
 
     /// Sets the parameter `name` (`line` or one of [`REAL_PARAMETERS`]).
