@@ -1,4 +1,4 @@
-//! The linearised catenary model (default) against the full nonlinear model with a tight
+//! The linearised catenary model (an option; the nonlinear one is the default) against the full nonlinear model with a tight
 //! Newton tolerance, monolithic, on the default scenario (EN 50318, 10 spans, section
 //! 220–330 m): at 320 km/h, at 250 km/h and with two pantographs 100 m apart at 320 km/h
 //! (200 m would take the leading one past the 550 m line).

@@ -12,10 +12,13 @@ pub mod coupling;
 pub mod fmi;
 pub mod master;
 pub mod monolithic;
+pub mod output;
 pub mod record;
 pub mod report;
 pub mod scenario;
+pub mod seed378;
 pub mod study;
+pub mod sweep;
 
 /// Filters, EN 50318 statistics and EN 50367 verdicts (crate `contactline-stats`, shared with
 /// the catenary tests).

@@ -145,8 +145,9 @@ pub struct Simulation {
     pub iteration: Iteration,
 }
 
+/// The communication step defaults to the catenary's internal time step.
 fn default_step() -> f64 {
-    5e-4
+    catenary::parameters::TIME_STEP.default
 }
 
 /// A parameter value (number, integer, boolean or string such as the catenary `line`).
@@ -251,12 +252,26 @@ pub struct Pantograph {
     /// increasing down the list); default: its index times `[train] pantograph_spacing_m`.
     #[serde(default)]
     pub behind_m: Option<f64>,
+    /// A parameter set file (TOML, `[parameters]` name = value): its values are set before
+    /// those of `parameters`, which override them.
+    #[serde(default)]
+    pub parameter_file: Option<PathBuf>,
     /// Parameters set before initialisation.
     #[serde(default)]
     pub parameters: BTreeMap<String, ParameterValue>,
     /// Interface variable names.
     #[serde(default)]
     pub variables: PantographNames,
+}
+
+/// A pantograph parameter set file: what it is and the values.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ParameterFile {
+    /// What the set is and where its values come from.
+    pub description: String,
+    /// The FMU parameters (name → value).
+    pub parameters: BTreeMap<String, ParameterValue>,
 }
 
 /// Where the pantographs are on the train and where the train starts.
@@ -326,14 +341,27 @@ pub struct Scenario {
     pub analysis: Analysis,
     /// Output directory.
     pub output: Output,
+    /// Seed tables to print beside the statistics (`"seed-378-single"`, `"seed-378-double"`).
+    #[serde(default)]
+    pub compare: Option<crate::seed378::Comparison>,
 }
 
 /// The built-in default (EN 50318 reference case at 320 km/h), paths relative to the current
 /// directory.
 pub const BUILTIN_DEFAULT: &str = include_str!("scenario/default.toml");
 
+/// Largest scenario file read, bytes (1 MiB; ours are a few kB).
+pub const MAX_SCENARIO_BYTES: u64 = 1 << 20;
+
+/// Most communication steps a run may have: 2 000 000 (1000 s at the default 0.5 ms step,
+/// hours of wall time, and a record of the order of 10^8 values; the EN 50318 case has 8000).
+pub const MAX_STEPS: usize = 2_000_000;
+
+/// Catenary parameter naming the line (a built-in name or a path to a line TOML file).
+pub const LINE_PARAMETER: &str = "line";
+
 /// Default distance between consecutive pantographs, m (EN 50318 double-pantograph case;
-/// recalled-unverified value of reference/en50318.toml, an assumption).
+/// a recalled, unverified value: an assumption).
 pub const DEFAULT_PANTOGRAPH_SPACING_M: f64 = 200.0;
 
 impl Scenario {
@@ -342,17 +370,45 @@ impl Scenario {
     /// # Errors
     /// [`ScenarioError`] for unreadable, malformed or inconsistent files.
     pub fn from_file(path: &Path) -> Result<Self, ScenarioError> {
-        let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Read {
+        let read_error = |source| ScenarioError::Read {
             path: path.to_path_buf(),
             source,
-        })?;
+        };
+        // Regular files only, read with a cap: a FIFO or /dev/zero is refused, not waited on.
+        let meta = std::fs::metadata(path).map_err(read_error)?;
+        if !meta.is_file() {
+            return Err(read_error(std::io::Error::other("not a regular file")));
+        }
+        let mut text = String::new();
+        std::io::Read::read_to_string(
+            &mut std::io::Read::take(
+                std::fs::File::open(path).map_err(read_error)?,
+                MAX_SCENARIO_BYTES + 1,
+            ),
+            &mut text,
+        )
+        .map_err(read_error)?;
+        if text.len() as u64 > MAX_SCENARIO_BYTES {
+            return Err(read_error(std::io::Error::other(format!(
+                "larger than the limit of {MAX_SCENARIO_BYTES} bytes"
+            ))));
+        }
+        let base = path.parent().unwrap_or(Path::new("."));
+        Self::from_toml(&text, path, base)
+    }
+
+    /// Parses scenario text as if read from `path`; relative paths become relative to `base`.
+    ///
+    /// # Errors
+    /// [`ScenarioError`] for malformed or inconsistent text.
+    pub fn from_toml(text: &str, path: &Path, base: &Path) -> Result<Self, ScenarioError> {
         let mut scenario: Scenario =
-            toml::from_str(&text).map_err(|source| ScenarioError::Parse {
+            toml::from_str(text).map_err(|source| ScenarioError::Parse {
                 path: path.to_path_buf(),
                 source,
             })?;
-        let base = path.parent().unwrap_or(Path::new("."));
         scenario.rebase(base);
+        scenario.load_parameter_files()?;
         scenario.validate(&path.display().to_string())?;
         Ok(scenario)
     }
@@ -380,8 +436,41 @@ impl Scenario {
         join(&mut self.catenary.fmu);
         for pantograph in &mut self.pantographs {
             join(&mut pantograph.fmu);
+            if let Some(file) = &mut pantograph.parameter_file {
+                join(file);
+            }
         }
         join(&mut self.output.dir);
+        // A catenary `line` given as a relative path to a TOML file is relative to the
+        // scenario file too (a built-in line name is left alone).
+        if let Some(ParameterValue::Text(line)) = self.catenary.parameters.get_mut(LINE_PARAMETER)
+            && line.ends_with(".toml")
+            && Path::new(line.as_str()).is_relative()
+        {
+            *line = base.join(line.as_str()).display().to_string();
+        }
+    }
+
+    /// Merges every pantograph's `parameter_file` under its explicit `parameters`.
+    fn load_parameter_files(&mut self) -> Result<(), ScenarioError> {
+        for pantograph in &mut self.pantographs {
+            let Some(path) = pantograph.parameter_file.clone() else {
+                continue;
+            };
+            let text = std::fs::read_to_string(&path).map_err(|source| ScenarioError::Read {
+                path: path.clone(),
+                source,
+            })?;
+            let file: ParameterFile =
+                toml::from_str(&text).map_err(|source| ScenarioError::Parse {
+                    path: path.clone(),
+                    source,
+                })?;
+            for (name, value) in file.parameters {
+                pantograph.parameters.entry(name).or_insert(value);
+            }
+        }
+        Ok(())
     }
 
     /// Number of communication steps, checked to be a whole number.
@@ -455,6 +544,22 @@ impl Scenario {
             ));
         }
         let steps = (s.stop_time_s - s.start_time_s) / s.step_s;
+        if steps.is_nan() || steps > MAX_STEPS as f64 {
+            return invalid(format!(
+                "{} s to {} s at step_s = {} s is {steps:.3e} communication steps, more than \
+                 the maximum of {MAX_STEPS} (the run would not end in reasonable time and its \
+                 record would not fit in memory); use a larger step, a higher speed or a \
+                 shorter run",
+                s.start_time_s, s.stop_time_s, s.step_s
+            ));
+        }
+        if steps.round() < 1.0 {
+            return invalid(format!(
+                "stop_time_s - start_time_s = {} s is less than one step_s = {} s",
+                s.stop_time_s - s.start_time_s,
+                s.step_s
+            ));
+        }
         if (steps - steps.round()).abs() > 1e-6 * steps.max(1.0) {
             return invalid(format!(
                 "(stop_time_s - start_time_s) / step_s = {steps} is not a whole number of steps"

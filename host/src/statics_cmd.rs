@@ -2,7 +2,7 @@
 //! elasticity table of a central span beside seed Table 1, SVG plots, optional JSON.
 
 use anyhow::Context;
-use catenary::analysis::{EN50318_REFERENCE, StaticAnalysis, StaticTable};
+use catenary::analysis::{StaticAnalysis, StaticTable, en50318_reference};
 use catenary::line::resolve_line;
 use catenary::mesh::WireKind;
 use plotters::prelude::*;
@@ -41,7 +41,7 @@ pub fn run(args: &StaticsArgs) -> anyhow::Result<()> {
         "span {span} does not exist (the line has {} spans)",
         line.spans.len()
     );
-    let table = analysis.table(span, &EN50318_REFERENCE)?;
+    let table = analysis.table(span, en50318_reference())?;
     let x0 = line.supports[span].x;
     let x1 = line.supports[span + 1].x;
     let along = analysis.elasticity_along(x0, x1, 221)?;
@@ -94,11 +94,101 @@ pub fn run(args: &StaticsArgs) -> anyhow::Result<()> {
                 }
             );
         }
+        print_span_kinds(&line, &analysis, span)?;
         println!(
             "plots: {}, {}",
             shape_path.display(),
             elasticity_path.display()
         );
+    }
+    Ok(())
+}
+
+/// Spans covered by more than one tension section (the overlaps), with those sections' names.
+pub fn overlap_spans(line: &catenary::line::Line) -> Vec<(usize, Vec<&str>)> {
+    (0..line.spans.len())
+        .filter_map(|span| {
+            let names: Vec<&str> = line
+                .sections
+                .iter()
+                .filter(|s| s.first_support <= span && span < s.last_support)
+                .map(|s| s.name.as_str())
+                .collect();
+            (names.len() > 1).then_some((span, names))
+        })
+        .collect()
+}
+
+/// One line per span kind besides the tabulated span: the other span geometries of the line
+/// (length and dropper layout) at their central span, then every overlap span, each with its
+/// pre-sag and elasticity table and the elasticity range along the running contact wire.
+fn print_span_kinds(
+    line: &catenary::line::Line,
+    analysis: &StaticAnalysis,
+    tabulated: usize,
+) -> anyhow::Result<()> {
+    let overlaps = overlap_spans(line);
+    let in_overlap = |span: usize| overlaps.iter().any(|(s, _)| *s == span);
+    let geometry = |span: usize| {
+        let s = &line.spans[span];
+        let droppers: Vec<(u64, u64)> = s
+            .droppers
+            .iter()
+            .map(|d| (d.x_in_span.to_bits(), d.pre_sag.to_bits()))
+            .collect();
+        (s.length.to_bits(), droppers)
+    };
+    let mut kinds: Vec<(usize, Vec<usize>)> = Vec::new();
+    for span in (0..line.spans.len()).filter(|&s| !in_overlap(s)) {
+        match kinds
+            .iter_mut()
+            .find(|(first, _)| geometry(*first) == geometry(span))
+        {
+            Some((_, members)) => members.push(span),
+            None => kinds.push((span, vec![span])),
+        }
+    }
+    let along_range = |span: usize| -> anyhow::Result<(f64, f64)> {
+        let x0 = line.supports[span].x;
+        let x1 = line.supports[span + 1].x;
+        let along = analysis.elasticity_along(x0, x1, 101)?;
+        Ok(along
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+                (lo.min(p.1), hi.max(p.1))
+            }))
+    };
+    for (_, members) in &kinds {
+        let central = members[members.len() / 2];
+        let (lo, hi) = along_range(central)?;
+        let s = &line.spans[central];
+        println!(
+            "span kind: {} m, {} droppers, {} spans outside overlaps; central span {central}: \
+             elasticity {:.4} .. {:.4} mm/N along the contact wire, uniformity {:.1} %",
+            s.length,
+            s.droppers.len(),
+            members.len(),
+            lo * 1e3,
+            hi * 1e3,
+            100.0 * (hi - lo) / (hi + lo)
+        );
+        if central != tabulated {
+            print!("{}", analysis.table(central, &[])?.render());
+        }
+    }
+    for (span, names) in &overlaps {
+        let (lo, hi) = along_range(*span)?;
+        println!(
+            "overlap span {span} ({:.1} .. {:.1} m, sections {}): running contact wire \
+             elasticity {:.4} .. {:.4} mm/N, uniformity {:.1} %",
+            line.supports[*span].x,
+            line.supports[*span + 1].x,
+            names.join(" + "),
+            lo * 1e3,
+            hi * 1e3,
+            100.0 * (hi - lo) / (hi + lo)
+        );
+        print!("{}", analysis.table(*span, &[])?.render());
     }
     Ok(())
 }
@@ -165,7 +255,11 @@ fn plot_elasticity(along: &[(f64, f64)], table: &StaticTable, path: &Path) -> an
     let refs: Vec<(f64, f64)> = table
         .rows
         .iter()
-        .filter_map(|r| r.reference.map(|rf| (r.point.x, rf.elasticity * 1e3)))
+        .filter_map(|r| {
+            r.reference
+                .as_ref()
+                .map(|rf| (r.point.x, rf.elasticity * 1e3))
+        })
         .collect();
     let (x0, x1) = range(mm.iter().map(|v| v.0));
     let (_, e1) = range(mm.iter().map(|v| v.1).chain(refs.iter().map(|v| v.1)));
@@ -212,13 +306,13 @@ mod tests {
         assert!(dir.join("elasticity.svg").is_file());
         let analysis = StaticAnalysis::run(&resolve_line(line).unwrap()).unwrap();
         let table = analysis
-            .table(analysis.central_span, &EN50318_REFERENCE)
+            .table(analysis.central_span, en50318_reference())
             .unwrap();
         let doc = json(&table);
         let points = doc["points"].as_array().unwrap();
         assert_eq!(points.len(), 10);
         assert_eq!(points[0]["name"], "support");
-        for (p, r) in points.iter().zip(EN50318_REFERENCE) {
+        for (p, r) in points.iter().zip(en50318_reference()) {
             let e = p["elasticity_mm_per_N"].as_f64().unwrap();
             assert!((e / (r.elasticity * 1e3) - 1.0).abs() < 0.05, "{p}");
             assert!(

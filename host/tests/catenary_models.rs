@@ -1,9 +1,8 @@
-//! The linearised catenary model (the default) against the full nonlinear model with a tight
-//! Newton tolerance, monolithic, on a 6-span EN 50318 line at 320 km/h: the EN 50318
-//! statistics agree within the CI bounds of the "## Model accuracy tolerance" table of
-//! docs/performance.md (read from there, so the test and the document cannot disagree; the
-//! bound of Fmin is wider than its target, a stated miss). The full 10-span comparison is in
-//! the same document.
+//! The linearised catenary model (an option; the nonlinear one is the default) against the full
+//! nonlinear model with a tight Newton tolerance, monolithic, on a 6-span EN 50318 line at
+//! 320 km/h: the EN 50318 statistics agree within the CI bounds of
+//! tests/reference/tolerances.toml `[linearised_model]` (the bound of Fmin is wider than its
+//! target, a stated miss). The full 10-span comparison is in docs/performance.md.
 
 use contactline::analysis::analyse;
 use contactline::fmi::Value;
@@ -12,25 +11,7 @@ use contactline::scenario::Scenario;
 use contactline::stats::contact::ContactStatistics;
 
 mod support;
-use support::{workspace, write_short_line};
-
-/// (statistic, CI bound in %) rows of the "## Model accuracy tolerance" table.
-fn documented_tolerances() -> Vec<(String, f64)> {
-    let doc = std::fs::read_to_string(workspace().join("docs/performance.md")).unwrap();
-    let section = doc
-        .split("## Model accuracy tolerance")
-        .nth(1)
-        .expect("docs/performance.md has a '## Model accuracy tolerance' section");
-    section
-        .lines()
-        .take_while(|l| !l.starts_with("## "))
-        .filter_map(|l| {
-            let cells: Vec<&str> = l.split('|').map(str::trim).collect();
-            let tolerance = cells.get(3)?.strip_suffix('%')?.trim().parse().ok()?;
-            Some((cells[1].trim_matches('`').to_string(), tolerance))
-        })
-        .collect()
-}
+use support::write_short_line;
 
 fn statistics(scenario: &Scenario) -> ContactStatistics {
     let outcome = monolithic::run(scenario, &mut |_: usize, _: usize, _: f64| {}).unwrap();
@@ -40,13 +21,10 @@ fn statistics(scenario: &Scenario) -> ContactStatistics {
 
 #[test]
 fn linearised_model_reproduces_the_nonlinear_statistics_on_a_six_span_line() {
-    let tolerances = documented_tolerances();
-    let names: Vec<&str> = tolerances.iter().map(|(n, _)| n.as_str()).collect();
-    assert_eq!(
-        names,
-        ["Fm", "σ", "σ0-2", "σ0-5", "σ5-20", "max", "min"],
-        "{tolerances:?}"
-    );
+    let tolerances = contactline_reference::tolerances()
+        .linearised_model
+        .ci_bound
+        .entries();
     let dir = tempfile::tempdir().unwrap();
     let line = write_short_line(dir.path(), 6);
     let mut base = Scenario::builtin_default().unwrap();
@@ -86,11 +64,18 @@ fn linearised_model_reproduces_the_nonlinear_statistics_on_a_six_span_line() {
         (linear.min, reference.min),
     ];
     let mut failures = Vec::new();
-    for ((name, tolerance), (l, r)) in tolerances.iter().zip(pairs) {
-        let error = 100.0 * (l - r) / r;
-        eprintln!("{name}: linearised {l:.3} N, nonlinear {r:.3} N ({error:+.3} %)");
-        if error.abs() > *tolerance {
-            failures.push(format!("{name}: {error:+.3} % > {tolerance} %"));
+    for ((name, tolerance), (l, r)) in tolerances.into_iter().zip(pairs) {
+        let error = (l - r) / r;
+        eprintln!(
+            "{name}: linearised {l:.3} N, nonlinear {r:.3} N ({:+.3} %)",
+            100.0 * error
+        );
+        if error.abs() > tolerance {
+            failures.push(format!(
+                "{name}: {:+.3} % > {} %",
+                100.0 * error,
+                100.0 * tolerance
+            ));
         }
     }
     assert!(failures.is_empty(), "{failures:?}");

@@ -1,13 +1,13 @@
 //! The `Catenary` FMU: the variable table and the [`Model`] adapter over
 //! [`CatenarySimulation`]. A crate of its own, so that the catenary rlib exports no FMI
-//! symbols and links beside a pantograph crate in a monolithic run. Interface of the design (`shared/design.md`): per pantograph
+//! symbols and links beside a pantograph crate in a monolithic run. Interface: per pantograph
 //! (1-based, `pantograph[1]` leads, up to [`MAX_PANTOGRAPHS`]) inputs `head_position` and
 //! `head_velocity`, outputs `contact_force`, `wire_height` and `x`; per support (up to
 //! [`MAX_SUPPORTS`]) outputs `x` and `uplift`; parameters `line`, `speed`,
 //! `pantograph_count`, `pantograph[i].offset` (absolute track x of the contact point at the
 //! start time; pantograph[1] leads, so the offsets decrease), `pantograph[i].static_force`,
 //! `contact_stiffness`, tension overrides, Rayleigh damping, the internal `time_step`, the catenary
-//! `model` (`linearised`, default, or `nonlinear`) and the nonlinear model's
+//! `model` (`nonlinear`, the default, or `linearised`) and the nonlinear model's
 //! `newton_relative_tolerance`.
 //!
 //! `exit_initialization` builds the line and its static equilibrium under the static contact
@@ -23,8 +23,8 @@ use fmi_export::{
 };
 use serde::{Deserialize, Serialize};
 
-use catenary::dynamics::{DEFAULT_RELATIVE_TOLERANCE, Rayleigh};
 use catenary::line::resolve_line;
+use catenary::parameters::{self, CatenaryParameters};
 use catenary::simulation::{
     CatenaryModel, CatenarySimulation, HeadInput, PantographPlacement, SimulationConfig,
     SimulationError, SimulationState,
@@ -33,7 +33,12 @@ use catenary::simulation::{
 /// Largest number of pantographs.
 pub const MAX_PANTOGRAPHS: usize = 4;
 /// Largest number of supports with outputs.
-pub const MAX_SUPPORTS: usize = 24;
+pub const MAX_SUPPORTS: usize = 64;
+/// Most internal steps one `do_step` runs (5 s of model time at the default 0.5 ms
+/// `time_step`; on the EN 50318 line about 30 s of wall time on one core). FMI gives a host no
+/// way to interrupt a `doStep`, so a longer communication step is refused with fmiError
+/// instead of running for hours; split it.
+pub const MAX_INTERNAL_STEPS_PER_DO_STEP: u64 = 10_000;
 
 /// Value references (stable: the token and the XML depend on them).
 pub mod vr {
@@ -57,7 +62,7 @@ pub mod vr {
     pub const TIME_STEP: u32 = 9;
     /// Number of supports of the line (Int32 output).
     pub const SUPPORT_COUNT: u32 = 10;
-    /// Catenary model (String): `linearised` or `nonlinear`.
+    /// Catenary model (String): `nonlinear` or `linearised`.
     pub const MODEL: u32 = 11;
     /// Relative Newton tolerance of the nonlinear model (dimensionless).
     pub const NEWTON_RELATIVE_TOLERANCE: u32 = 12;
@@ -85,11 +90,12 @@ macro_rules! pantograph_variables {
     ($($i:literal => $b:expr),*) => {
         [$(
             Variable::float64($b + vr::OFFSET, concat!("pantograph[", $i, "].offset"),
-                "absolute track x of this pantograph's contact point at the start time, on the contact wire; pantograph[1] leads, so each next pantograph has a smaller x (200 m spacing: 200, 0)")
-                .parameter().start_f64(0.0).unit("m"),
+                parameters::OFFSET.description)
+                .parameter().start_f64(parameters::OFFSET.default).unit(parameters::OFFSET.unit),
             Variable::float64($b + vr::STATIC_FORCE, concat!("pantograph[", $i, "].static_force"),
-                "static contact force: the catenary starts in equilibrium under it (match the pantograph)")
-                .parameter().start_f64(169.0).unit("N").min(0.0),
+                parameters::STATIC_FORCE.description)
+                .parameter().start_f64(parameters::STATIC_FORCE.default).unit(parameters::STATIC_FORCE.unit)
+                .min(parameters::STATIC_FORCE.min),
             Variable::float64($b + vr::HEAD_POSITION, concat!("pantograph[", $i, "].head_position"),
                 "collector head displacement from its initial static position, up positive")
                 .input().start_f64(0.0).unit("m"),
@@ -124,14 +130,14 @@ macro_rules! support_variables {
 const GLOBAL_VARIABLES: [Variable; 12] = [
     Variable::float64(
         vr::SPEED,
-        "speed",
-        "train speed, below the contact-wire wave speed",
+        parameters::SPEED.name,
+        parameters::SPEED.description,
     )
     .parameter()
-    .start_f64(320.0 / 3.6)
-    .unit("m/s")
+    .start_f64(parameters::SPEED.default)
+    .unit(parameters::SPEED.unit)
     .display_unit("km/h")
-    .min(0.0),
+    .min(parameters::SPEED.min),
     Variable::int32(
         vr::PANTOGRAPH_COUNT,
         "pantograph_count",
@@ -143,65 +149,65 @@ const GLOBAL_VARIABLES: [Variable; 12] = [
     .max(MAX_PANTOGRAPHS as f64),
     Variable::float64(
         vr::CONTACT_STIFFNESS,
-        "contact_stiffness",
-        "penalty contact stiffness (50 kN/m recalled for the benchmark; the seed uses 200 kN/m)",
+        parameters::CONTACT_STIFFNESS.name,
+        parameters::CONTACT_STIFFNESS.description,
     )
     .parameter()
-    .start_f64(50e3)
-    .unit("N/m")
-    .min(1.0),
+    .start_f64(parameters::CONTACT_STIFFNESS.default)
+    .unit(parameters::CONTACT_STIFFNESS.unit)
+    .min(parameters::CONTACT_STIFFNESS.min),
     Variable::string(
         vr::LINE,
         "line",
         "line: a built-in name (en50318, single-wire) or a path to a line TOML file",
     )
     .parameter()
-    .start_str("en50318"),
+    .start_str(parameters::DEFAULT_LINE),
     Variable::float64(
         vr::CONTACT_WIRE_TENSION,
-        "contact_wire_tension",
-        "contact-wire tension override, 0 = the line file's value",
+        parameters::CONTACT_WIRE_TENSION.name,
+        parameters::CONTACT_WIRE_TENSION.description,
     )
     .parameter()
-    .start_f64(0.0)
-    .unit("N")
-    .min(0.0),
+    .start_f64(parameters::CONTACT_WIRE_TENSION.default)
+    .unit(parameters::CONTACT_WIRE_TENSION.unit)
+    .min(parameters::CONTACT_WIRE_TENSION.min),
     Variable::float64(
         vr::MESSENGER_WIRE_TENSION,
-        "messenger_wire_tension",
-        "messenger-wire tension override, 0 = the line file's value",
+        parameters::MESSENGER_WIRE_TENSION.name,
+        parameters::MESSENGER_WIRE_TENSION.description,
     )
     .parameter()
-    .start_f64(0.0)
-    .unit("N")
-    .min(0.0),
+    .start_f64(parameters::MESSENGER_WIRE_TENSION.default)
+    .unit(parameters::MESSENGER_WIRE_TENSION.unit)
+    .min(parameters::MESSENGER_WIRE_TENSION.min),
     Variable::float64(
         vr::RAYLEIGH_ALPHA,
-        "rayleigh_alpha",
-        "mass-proportional Rayleigh damping (0.0125 1/s: benchmark value as recalled, unverified)",
+        parameters::RAYLEIGH_ALPHA.name,
+        parameters::RAYLEIGH_ALPHA.description,
     )
     .parameter()
-    .start_f64(0.0125)
-    .unit("1/s")
-    .min(0.0),
+    .start_f64(parameters::RAYLEIGH_ALPHA.default)
+    .unit(parameters::RAYLEIGH_ALPHA.unit)
+    .min(parameters::RAYLEIGH_ALPHA.min),
     Variable::float64(
         vr::RAYLEIGH_BETA,
-        "rayleigh_beta",
-        "stiffness-proportional Rayleigh damping (1e-4 s: benchmark value as recalled, unverified)",
+        parameters::RAYLEIGH_BETA.name,
+        parameters::RAYLEIGH_BETA.description,
     )
     .parameter()
-    .start_f64(1e-4)
-    .unit("s")
-    .min(0.0),
+    .start_f64(parameters::RAYLEIGH_BETA.default)
+    .unit(parameters::RAYLEIGH_BETA.unit)
+    .min(parameters::RAYLEIGH_BETA.min),
     Variable::float64(
         vr::TIME_STEP,
-        "time_step",
-        "internal time step; the communication step must be a whole multiple of it",
+        parameters::TIME_STEP.name,
+        parameters::TIME_STEP.description,
     )
     .parameter()
-    .start_f64(5e-4)
-    .unit("s")
-    .min(1e-6),
+    .start_f64(parameters::TIME_STEP.default)
+    .unit(parameters::TIME_STEP.unit)
+    .min(parameters::TIME_STEP.min),
     Variable::int32(
         vr::SUPPORT_COUNT,
         "support_count",
@@ -210,33 +216,45 @@ const GLOBAL_VARIABLES: [Variable; 12] = [
     .output(),
     Variable::string(
         vr::MODEL,
-        "model",
-        "catenary model: linearised (default: constant matrices about the static equilibrium, contacts and slack droppers as local corrections; within 0.5 % of the nonlinear statistics on EN 50318) or nonlinear (full ANCF model, Newton every step: the reference)",
+        parameters::MODEL,
+        "catenary model: nonlinear (default: the full ANCF model, Newton every step, the reference) or linearised (constant matrices about the static equilibrium, contacts and slack droppers as local corrections; its accuracy against nonlinear is in the readme)",
     )
     .parameter()
-    .start_str(CatenaryModel::Linearised.name()),
+    .start_str(parameters::DEFAULT_MODEL.name()),
     Variable::float64(
         vr::NEWTON_RELATIVE_TOLERANCE,
-        "newton_relative_tolerance",
-        "relative residual tolerance of the nonlinear model's Newton iteration, times the largest inertia, damping or net force (1e-8 for a tight reference); unused by the linearised model",
+        parameters::NEWTON_RELATIVE_TOLERANCE.name,
+        parameters::NEWTON_RELATIVE_TOLERANCE.description,
     )
     .parameter()
-    .start_f64(DEFAULT_RELATIVE_TOLERANCE)
-    .min(0.0)
-    .max(1.0),
+    .start_f64(parameters::NEWTON_RELATIVE_TOLERANCE.default)
+    .min(parameters::NEWTON_RELATIVE_TOLERANCE.min)
+    .max(parameters::NEWTON_RELATIVE_TOLERANCE.max),
 ];
 
 const PANTOGRAPH_VARIABLES: [Variable; 7 * MAX_PANTOGRAPHS] = pantograph_variables!(
     1 => vr::PANTOGRAPH, 2 => vr::PANTOGRAPH + 10, 3 => vr::PANTOGRAPH + 20, 4 => vr::PANTOGRAPH + 30
 );
 
+// A const, not a static: the const fn `all_variables` reads it at compile time.
+#[allow(clippy::large_const_arrays)]
 const SUPPORT_VARIABLES: [Variable; 2 * MAX_SUPPORTS] = support_variables!(
     1 => vr::SUPPORT, 2 => vr::SUPPORT + 2, 3 => vr::SUPPORT + 4, 4 => vr::SUPPORT + 6,
     5 => vr::SUPPORT + 8, 6 => vr::SUPPORT + 10, 7 => vr::SUPPORT + 12, 8 => vr::SUPPORT + 14,
     9 => vr::SUPPORT + 16, 10 => vr::SUPPORT + 18, 11 => vr::SUPPORT + 20, 12 => vr::SUPPORT + 22,
     13 => vr::SUPPORT + 24, 14 => vr::SUPPORT + 26, 15 => vr::SUPPORT + 28, 16 => vr::SUPPORT + 30,
     17 => vr::SUPPORT + 32, 18 => vr::SUPPORT + 34, 19 => vr::SUPPORT + 36, 20 => vr::SUPPORT + 38,
-    21 => vr::SUPPORT + 40, 22 => vr::SUPPORT + 42, 23 => vr::SUPPORT + 44, 24 => vr::SUPPORT + 46
+    21 => vr::SUPPORT + 40, 22 => vr::SUPPORT + 42, 23 => vr::SUPPORT + 44, 24 => vr::SUPPORT + 46,
+    25 => vr::SUPPORT + 48, 26 => vr::SUPPORT + 50, 27 => vr::SUPPORT + 52, 28 => vr::SUPPORT + 54,
+    29 => vr::SUPPORT + 56, 30 => vr::SUPPORT + 58, 31 => vr::SUPPORT + 60, 32 => vr::SUPPORT + 62,
+    33 => vr::SUPPORT + 64, 34 => vr::SUPPORT + 66, 35 => vr::SUPPORT + 68, 36 => vr::SUPPORT + 70,
+    37 => vr::SUPPORT + 72, 38 => vr::SUPPORT + 74, 39 => vr::SUPPORT + 76, 40 => vr::SUPPORT + 78,
+    41 => vr::SUPPORT + 80, 42 => vr::SUPPORT + 82, 43 => vr::SUPPORT + 84, 44 => vr::SUPPORT + 86,
+    45 => vr::SUPPORT + 88, 46 => vr::SUPPORT + 90, 47 => vr::SUPPORT + 92, 48 => vr::SUPPORT + 94,
+    49 => vr::SUPPORT + 96, 50 => vr::SUPPORT + 98, 51 => vr::SUPPORT + 100, 52 => vr::SUPPORT + 102,
+    53 => vr::SUPPORT + 104, 54 => vr::SUPPORT + 106, 55 => vr::SUPPORT + 108, 56 => vr::SUPPORT + 110,
+    57 => vr::SUPPORT + 112, 58 => vr::SUPPORT + 114, 59 => vr::SUPPORT + 116, 60 => vr::SUPPORT + 118,
+    61 => vr::SUPPORT + 120, 62 => vr::SUPPORT + 122, 63 => vr::SUPPORT + 124, 64 => vr::SUPPORT + 126
 );
 
 const VARIABLE_COUNT: usize = GLOBAL_VARIABLES.len() + 7 * MAX_PANTOGRAPHS + 2 * MAX_SUPPORTS;
@@ -281,48 +299,21 @@ const UNITS: &[Unit] = &[
 /// Parameters and inputs: everything settable.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CatenarySettings {
-    speed: f64,
+    /// The catenary-wide parameters (`catenary::parameters`: defaults, units, ranges).
+    parameters: CatenaryParameters,
     pantograph_count: i32,
-    contact_stiffness: f64,
-    line: String,
-    contact_wire_tension: f64,
-    messenger_wire_tension: f64,
-    rayleigh_alpha: f64,
-    rayleigh_beta: f64,
-    time_step: f64,
-    #[serde(default = "default_model")]
-    model: String,
-    #[serde(default = "default_newton_relative_tolerance")]
-    newton_relative_tolerance: f64,
     offsets: [f64; MAX_PANTOGRAPHS],
     static_forces: [f64; MAX_PANTOGRAPHS],
     heads: [(f64, f64); MAX_PANTOGRAPHS],
 }
 
-fn default_model() -> String {
-    CatenaryModel::default().name().into()
-}
-
-fn default_newton_relative_tolerance() -> f64 {
-    DEFAULT_RELATIVE_TOLERANCE
-}
-
 impl Default for CatenarySettings {
     fn default() -> Self {
         Self {
-            speed: 320.0 / 3.6,
+            parameters: CatenaryParameters::default(),
             pantograph_count: 1,
-            contact_stiffness: 50e3,
-            line: "en50318".into(),
-            contact_wire_tension: 0.0,
-            messenger_wire_tension: 0.0,
-            rayleigh_alpha: 0.0125,
-            rayleigh_beta: 1e-4,
-            time_step: 5e-4,
-            model: default_model(),
-            newton_relative_tolerance: default_newton_relative_tolerance(),
-            offsets: [0.0; MAX_PANTOGRAPHS],
-            static_forces: [169.0; MAX_PANTOGRAPHS],
+            offsets: [parameters::OFFSET.default; MAX_PANTOGRAPHS],
+            static_forces: [parameters::STATIC_FORCE.default; MAX_PANTOGRAPHS],
             heads: [(0.0, 0.0); MAX_PANTOGRAPHS],
         }
     }
@@ -354,7 +345,10 @@ fn invalid(name: impl Into<String>, reason: impl Into<String>) -> ModelError {
 /// The variable a set-up error is about, for the FMU log.
 fn setup_error(error: SimulationError) -> ModelError {
     let name = match &error {
-        SimulationError::Line(_) => "line".to_string(),
+        SimulationError::Line(_)
+        | SimulationError::Analysis(catenary::analysis::AnalysisError::Mesh(_)) => {
+            "line".to_string()
+        }
         SimulationError::Supercritical { .. } => "speed".to_string(),
         SimulationError::Parameter { name, .. } => (*name).to_string(),
         SimulationError::Pantograph { index, .. } => format!("pantograph[{index}].offset"),
@@ -365,7 +359,8 @@ fn setup_error(error: SimulationError) -> ModelError {
 
 impl CatenarySettings {
     fn config(&self) -> Result<SimulationConfig, ModelError> {
-        let line = resolve_line(&self.line).map_err(|e| invalid("line", e.to_string()))?;
+        let line =
+            resolve_line(&self.parameters.line).map_err(|e| invalid("line", e.to_string()))?;
         let count = self.pantograph_count;
         if !(1..=MAX_PANTOGRAPHS as i32).contains(&count) {
             return Err(invalid(
@@ -393,29 +388,7 @@ impl CatenarySettings {
                 static_force: self.static_forces[i],
             })
             .collect();
-        let mut config = SimulationConfig::new(line, self.speed, placements);
-        if self.contact_wire_tension > 0.0 {
-            config.set_contact_wire_tension(self.contact_wire_tension);
-        }
-        if self.messenger_wire_tension > 0.0 {
-            config.set_messenger_wire_tension(self.messenger_wire_tension);
-        }
-        config.contact_stiffness = self.contact_stiffness;
-        config.dynamics.dt = self.time_step;
-        config.dynamics.rayleigh = Rayleigh {
-            alpha: self.rayleigh_alpha,
-            beta: self.rayleigh_beta,
-        };
-        config.model = CatenaryModel::from_name(&self.model).map_err(|e| invalid("model", e))?;
-        let tolerance = self.newton_relative_tolerance;
-        if !(tolerance.is_finite() && (0.0..=1.0).contains(&tolerance)) {
-            return Err(invalid(
-                "newton_relative_tolerance",
-                format!("{tolerance} is not in [0, 1]"),
-            ));
-        }
-        config.dynamics.relative_tolerance = tolerance;
-        Ok(config)
+        Ok(self.parameters.config(line, placements))
     }
 }
 
@@ -456,13 +429,13 @@ impl CatenaryFmu {
 
 impl Model for CatenaryFmu {
     const MODEL_IDENTIFIER: &'static str = "Catenary";
-    const DESCRIPTION: &'static str = "ANCF catenary (linearised about its static equilibrium, or fully nonlinear) with moving penalty contact for up to 4 pantographs";
+    const DESCRIPTION: &'static str = "ANCF catenary (fully nonlinear, or linearised about its static equilibrium) with moving penalty contact for up to 4 pantographs";
     const VARIABLES: &'static [Variable] = VARIABLES;
     const UNITS: &'static [Unit] = UNITS;
     const DEFAULT_EXPERIMENT: DefaultExperiment = DefaultExperiment {
         start_time: 0.0,
         stop_time: 0.1,
-        step_size: 5e-4,
+        step_size: parameters::TIME_STEP.default,
     };
     type State = CatenaryFmuState;
 
@@ -497,14 +470,14 @@ impl Model for CatenaryFmu {
             return Ok(self.support_output(k / 2, k % 2 == 1));
         }
         Ok(match vr {
-            vr::SPEED => s.speed,
-            vr::CONTACT_STIFFNESS => s.contact_stiffness,
-            vr::CONTACT_WIRE_TENSION => s.contact_wire_tension,
-            vr::MESSENGER_WIRE_TENSION => s.messenger_wire_tension,
-            vr::RAYLEIGH_ALPHA => s.rayleigh_alpha,
-            vr::RAYLEIGH_BETA => s.rayleigh_beta,
-            vr::TIME_STEP => s.time_step,
-            vr::NEWTON_RELATIVE_TOLERANCE => s.newton_relative_tolerance,
+            vr::SPEED => s.parameters.speed,
+            vr::CONTACT_STIFFNESS => s.parameters.contact_stiffness,
+            vr::CONTACT_WIRE_TENSION => s.parameters.contact_wire_tension,
+            vr::MESSENGER_WIRE_TENSION => s.parameters.messenger_wire_tension,
+            vr::RAYLEIGH_ALPHA => s.parameters.rayleigh_alpha,
+            vr::RAYLEIGH_BETA => s.parameters.rayleigh_beta,
+            vr::TIME_STEP => s.parameters.time_step,
+            vr::NEWTON_RELATIVE_TOLERANCE => s.parameters.newton_relative_tolerance,
             _ => return Err(ModelError::UnknownValueReference(vr)),
         })
     }
@@ -522,14 +495,14 @@ impl Model for CatenaryFmu {
             return Ok(());
         }
         let slot = match vr {
-            vr::SPEED => &mut s.speed,
-            vr::CONTACT_STIFFNESS => &mut s.contact_stiffness,
-            vr::CONTACT_WIRE_TENSION => &mut s.contact_wire_tension,
-            vr::MESSENGER_WIRE_TENSION => &mut s.messenger_wire_tension,
-            vr::RAYLEIGH_ALPHA => &mut s.rayleigh_alpha,
-            vr::RAYLEIGH_BETA => &mut s.rayleigh_beta,
-            vr::TIME_STEP => &mut s.time_step,
-            vr::NEWTON_RELATIVE_TOLERANCE => &mut s.newton_relative_tolerance,
+            vr::SPEED => &mut s.parameters.speed,
+            vr::CONTACT_STIFFNESS => &mut s.parameters.contact_stiffness,
+            vr::CONTACT_WIRE_TENSION => &mut s.parameters.contact_wire_tension,
+            vr::MESSENGER_WIRE_TENSION => &mut s.parameters.messenger_wire_tension,
+            vr::RAYLEIGH_ALPHA => &mut s.parameters.rayleigh_alpha,
+            vr::RAYLEIGH_BETA => &mut s.parameters.rayleigh_beta,
+            vr::TIME_STEP => &mut s.parameters.time_step,
+            vr::NEWTON_RELATIVE_TOLERANCE => &mut s.parameters.newton_relative_tolerance,
             _ => return Err(ModelError::UnknownValueReference(vr)),
         };
         *slot = value;
@@ -559,8 +532,8 @@ impl Model for CatenaryFmu {
 
     fn get_string(&self, vr: ValueReference) -> Result<String, ModelError> {
         match vr {
-            vr::LINE => Ok(self.settings.line.clone()),
-            vr::MODEL => Ok(self.settings.model.clone()),
+            vr::LINE => Ok(self.settings.parameters.line.clone()),
+            vr::MODEL => Ok(self.settings.parameters.model.name().to_string()),
             _ => Err(ModelError::UnknownValueReference(vr)),
         }
     }
@@ -568,11 +541,12 @@ impl Model for CatenaryFmu {
     fn set_string(&mut self, vr: ValueReference, value: &str) -> Result<(), ModelError> {
         match vr {
             vr::LINE => {
-                self.settings.line = value.to_string();
+                self.settings.parameters.line = value.to_string();
                 Ok(())
             }
             vr::MODEL => {
-                self.settings.model = value.to_string();
+                self.settings.parameters.model =
+                    CatenaryModel::from_name(value).map_err(|e| invalid(parameters::MODEL, e))?;
                 Ok(())
             }
             _ => Err(ModelError::UnknownValueReference(vr)),
@@ -589,13 +563,33 @@ impl Model for CatenaryFmu {
             return Err(ModelError::Failed("not initialised".into()));
         };
         let dt = sim.dt();
+        if !(step.is_finite() && step > 0.0) {
+            return Err(invalid(
+                "communication step",
+                format!("{step} s is not finite and positive"),
+            ));
+        }
         let steps = (step / dt).round();
+        if steps > MAX_INTERNAL_STEPS_PER_DO_STEP as f64 {
+            return Err(invalid(
+                "communication step",
+                format!(
+                    "{step} s needs {steps} internal steps of time_step = {dt} s, more than the \
+                     limit of {MAX_INTERNAL_STEPS_PER_DO_STEP} per doStep (a doStep cannot be \
+                     interrupted): use communication steps of at most {} s",
+                    MAX_INTERNAL_STEPS_PER_DO_STEP as f64 * dt
+                ),
+            ));
+        }
         if steps < 1.0 || (steps * dt - step).abs() > 1e-6 * dt {
             return Err(invalid(
                 "communication step",
                 format!("{step} s is not a whole multiple of time_step = {dt} s"),
             ));
         }
+        // Refused before any internal step, so the state stays at the start of the step.
+        sim.check_on_line(sim.time() + steps * dt)
+            .map_err(|e| invalid("communication step", e.to_string()))?;
         let count = sim.pantograph_count();
         let mut heads = [HeadInput::default(); MAX_PANTOGRAPHS];
         for (i, head) in heads.iter_mut().enumerate().take(count) {

@@ -7,7 +7,7 @@
 //! over both versions (get/set Float64, doStep, FMU state, terminate/free on drop).
 //!
 //! Why not the `fmi` crate: 0.8 cannot read FMI 3 `unit=` attributes and lacks FMI 3 state
-//! get/set (design.md, research/fmi.md §0).
+//! get/set.
 
 pub mod api2;
 pub mod api3;
@@ -18,6 +18,7 @@ mod loaded;
 mod log;
 pub mod model_description;
 pub mod platform;
+pub mod unpack_dir;
 mod value;
 
 pub use error::FmuError;
@@ -27,4 +28,4 @@ pub use log::LogSink;
 pub use value::Value;
 
 #[cfg(test)]
-mod tests;
+pub(crate) mod tests;

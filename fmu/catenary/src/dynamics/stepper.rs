@@ -148,7 +148,12 @@ impl Stepper {
             tangent,
             llt,
             factor_is_current: false,
-            factor_origin: None,
+            // Allocated here so that a step that factorises does not allocate.
+            factor_origin: Some(FactorizationOrigin {
+                t: f64::NAN,
+                q: vec![0.0; n],
+                v: vec![0.0; n],
+            }),
             q_predicted: vec![0.0; n],
             v_predicted: vec![0.0; n],
             a: vec![0.0; n],
@@ -216,8 +221,8 @@ impl Stepper {
 
     /// Forces a refactorisation at the next step (e.g. after the caller changed the system).
     pub fn invalidate_factorization(&mut self) {
+        // The origin's buffers stay for the next factorisation.
         self.factor_is_current = false;
-        self.factor_origin = None;
     }
 
     /// Where the factorisation the next step would reuse was taken (`None`: the next step
@@ -268,7 +273,14 @@ impl Stepper {
         self.llt
             .factorize(self.pattern.as_ref(), &self.jacobian, "iteration", origin.t)?;
         self.factor_is_current = true;
-        self.factor_origin = Some(origin.clone());
+        match &mut self.factor_origin {
+            Some(kept) => {
+                kept.t = origin.t;
+                kept.q.clone_from(&origin.q);
+                kept.v.clone_from(&origin.v);
+            }
+            None => self.factor_origin = Some(origin.clone()),
+        }
         Ok(())
     }
 

@@ -4,6 +4,7 @@ use crate::analysis::AnalysisError;
 use crate::dynamics::{DynamicsParams, Rayleigh, StepError};
 use crate::line::{Line, LineError};
 use crate::mesh::MeshError;
+use crate::parameters::{self, CatenaryParameters};
 use crate::statics::StaticsError;
 
 /// One pantograph on the line.
@@ -16,18 +17,24 @@ pub struct PantographPlacement {
 }
 
 /// Which catenary model a [`super::CatenarySimulation`] integrates.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, serde::Serialize, serde::Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
 pub enum CatenaryModel {
     /// Linearised about the form-found static equilibrium, one factorisation for the run,
     /// moving contacts and slack droppers as local low-rank corrections
     /// ([`crate::linearised::LinearisedStepper`]): about one mass product and one solve per
-    /// step (default; within 0.5 % of the nonlinear model on the EN 50318 statistics,
-    /// docs/performance.md).
-    #[default]
+    /// step (accuracy against the nonlinear model in docs/performance.md).
     Linearised,
     /// The full nonlinear ANCF model, (modified) Newton every step
-    /// ([`crate::dynamics::Stepper`], tolerance `dynamics.relative_tolerance`): the reference.
+    /// ([`crate::dynamics::Stepper`], tolerance `dynamics.relative_tolerance`): the reference
+    /// and the default ([`crate::parameters::DEFAULT_MODEL`]).
     Nonlinear,
+}
+
+impl Default for CatenaryModel {
+    fn default() -> Self {
+        crate::parameters::DEFAULT_MODEL
+    }
 }
 
 impl CatenaryModel {
@@ -71,28 +78,19 @@ pub struct SimulationConfig {
     pub speed: f64,
     /// Pantographs, leading first.
     pub pantographs: Vec<PantographPlacement>,
-    /// Penalty contact stiffness $k_c$ (N/m, > 0, default 50 kN/m: the literature value
-    /// recalled for the benchmark; the seed uses 200 kN/m).
+    /// Penalty contact stiffness $k_c$ (N/m; default and range:
+    /// [`parameters::CONTACT_STIFFNESS`]).
     pub contact_stiffness: f64,
-    /// Integrator parameters (default: Newmark average acceleration, 0.5 ms, Rayleigh
-    /// α = 0.0125 1/s, β = 1e-4 s — the benchmark values as recalled, unverified).
+    /// Integrator parameters (default: Newmark average acceleration with the time step and
+    /// Rayleigh damping of [`crate::parameters`]).
     pub dynamics: DynamicsParams,
     /// Evaluate the wire and dropper elements of force-only calls in parallel on the rayon
     /// pool (default false; bit-identical results, pays on two or more free cores; the pool
     /// has one thread per core the process may run on, `RAYON_NUM_THREADS` overrides).
     pub parallel_elements: bool,
-    /// Catenary model (default [`CatenaryModel::Linearised`]).
+    /// Catenary model ([`crate::parameters::DEFAULT_MODEL`]).
     pub model: CatenaryModel,
 }
-
-/// Default penalty contact stiffness (N/m).
-pub const DEFAULT_CONTACT_STIFFNESS: f64 = 50e3;
-
-/// Default Rayleigh damping of the catenary (α in 1/s, β in s).
-pub const DEFAULT_RAYLEIGH: Rayleigh = Rayleigh {
-    alpha: 0.0125,
-    beta: 1e-4,
-};
 
 impl SimulationConfig {
     /// A configuration with the default contact stiffness and dynamics for `line`.
@@ -101,9 +99,13 @@ impl SimulationConfig {
             line,
             speed,
             pantographs,
-            contact_stiffness: DEFAULT_CONTACT_STIFFNESS,
+            contact_stiffness: parameters::CONTACT_STIFFNESS.default,
             dynamics: DynamicsParams {
-                rayleigh: DEFAULT_RAYLEIGH,
+                dt: parameters::TIME_STEP.default,
+                rayleigh: Rayleigh {
+                    alpha: parameters::RAYLEIGH_ALPHA.default,
+                    beta: parameters::RAYLEIGH_BETA.default,
+                },
                 ..DynamicsParams::default()
             },
             parallel_elements: false,
@@ -184,7 +186,42 @@ impl SimulationConfig {
             }
         }
         self.dynamics.validate()?;
+        let max_time_step = parameters::TIME_STEP.max;
+        if self.dynamics.dt > max_time_step {
+            return Err(SimulationError::Parameter {
+                name: "time_step",
+                value: self.dynamics.dt,
+                expected: format!(
+                    "at most {max_time_step} s: longer internal steps make the iteration matrix \
+                     lose positive definiteness mid-run (slack droppers, moving contact); use a \
+                     communication step that is a whole multiple of a time_step <= {max_time_step} s"
+                ),
+            });
+        }
         Ok(())
+    }
+}
+
+impl CatenaryParameters {
+    /// The simulation configuration for `line` (already resolved from [`Self::line`]) and the
+    /// pantographs: tension overrides applied, contact stiffness, time step and damping set.
+    pub fn config(&self, line: Line, pantographs: Vec<PantographPlacement>) -> SimulationConfig {
+        let mut config = SimulationConfig::new(line, self.speed, pantographs);
+        if self.contact_wire_tension > 0.0 {
+            config.set_contact_wire_tension(self.contact_wire_tension);
+        }
+        if self.messenger_wire_tension > 0.0 {
+            config.set_messenger_wire_tension(self.messenger_wire_tension);
+        }
+        config.contact_stiffness = self.contact_stiffness;
+        config.dynamics.dt = self.time_step;
+        config.dynamics.rayleigh = Rayleigh {
+            alpha: self.rayleigh_alpha,
+            beta: self.rayleigh_beta,
+        };
+        config.model = self.model;
+        config.dynamics.relative_tolerance = self.newton_relative_tolerance;
+        config
     }
 }
 
@@ -231,6 +268,22 @@ pub enum SimulationError {
         /// Value.
         value: f64,
     },
+    /// A pantograph would leave the contact wire (1-based index).
+    #[error(
+        "pantograph[{index}] would leave the line: at t = {t:.6} s its contact point is at x = {x:.3} m, outside the contact wire ({first} m to {last} m)"
+    )]
+    LeavesLine {
+        /// 1-based pantograph index.
+        index: usize,
+        /// Time at which it is off the line (s).
+        t: f64,
+        /// Its design x then (m).
+        x: f64,
+        /// First x of the contact wire (m).
+        first: f64,
+        /// Last x of the contact wire (m).
+        last: f64,
+    },
     /// Wrong number of head inputs or pantographs.
     #[error("{given} pantograph inputs for {expected} pantographs")]
     Count {
@@ -254,6 +307,14 @@ pub enum SimulationError {
     /// Time integration.
     #[error(transparent)]
     Step(#[from] StepError),
+    /// An internal step failed (the state is the one before it).
+    #[error("{source} (internal time step {dt} s)")]
+    StepFailed {
+        /// Why.
+        source: StepError,
+        /// The internal time step (s).
+        dt: f64,
+    },
     /// A monolithic pantograph failed.
     #[error("pantograph[{index}] model: {message}")]
     PantographModel {

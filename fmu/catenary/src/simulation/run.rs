@@ -57,6 +57,8 @@ pub struct CatenarySimulation {
     factor_laws: Vec<CollectorLaw>,
     support_x: Vec<f64>,
     support_static_height: Vec<f64>,
+    /// First and last design x of the contact wires (m).
+    contact_wire_extent: (f64, f64),
     dt: f64,
 }
 
@@ -72,10 +74,11 @@ impl CatenarySimulation {
             assembly, mut q, ..
         } = analysis;
         let mesh = &assembly.mesh;
+        let extent = contact_wire_extent(&assembly);
         let mut extra = vec![0.0; assembly.dof_count()];
         for (i, p) in config.pantographs.iter().enumerate() {
             let Some(point) = mesh.contact_wire_at(p.x0, &q) else {
-                let (first, last) = contact_wire_extent(&assembly);
+                let (first, last) = extent;
                 return Err(SimulationError::Pantograph {
                     index: i + 1,
                     message: format!(
@@ -87,12 +90,22 @@ impl CatenarySimulation {
             let load = assembly.point_load(point, Vector3::new(0.0, 0.0, p.static_force));
             extra.iter_mut().zip(&load).for_each(|(e, l)| *e += l);
         }
+        // A static force next to a dropper can leave that dropper at its slack/taut switch,
+        // where Newton stalls at a few 1e-2 N (NewtonOptions::stalled_residual_tolerance).
+        // Accept what the first dynamic step accepts anyway: its absolute tolerance plus its
+        // relative one times the static forces.
+        let total_static_force: f64 = config.pantographs.iter().map(|p| p.static_force).sum();
+        let options = NewtonOptions {
+            stalled_residual_tolerance: config.dynamics.residual_tolerance
+                + config.dynamics.relative_tolerance * total_static_force,
+            ..NewtonOptions::default()
+        };
         solve_equilibrium(
             &assembly,
             &mut q,
             LoadCase::default(),
             Some(&extra),
-            NewtonOptions::default(),
+            options,
         )?;
         let support_x: Vec<f64> = config.line.supports.iter().map(|s| s.x).collect();
         let support_static_height = support_x
@@ -140,6 +153,7 @@ impl CatenarySimulation {
             factor_laws: Vec::new(),
             support_x,
             support_static_height,
+            contact_wire_extent: extent,
             dt: config.dynamics.dt,
         })
     }
@@ -218,6 +232,22 @@ impl CatenarySimulation {
             .collect()
     }
 
+    /// The contact wire at design position `x` in the current configuration: its position
+    /// (m; the `x` component minus the design x is the longitudinal displacement of the
+    /// material point a collector at `x` touches) and its axial strain $|\mathbf r'| - 1$
+    /// there (the axial force is EA times it); None off the contact wire. A probe of the wave
+    /// field: longitudinal waves run far ahead of the transverse ones.
+    pub fn contact_wire_probe(&mut self, x: f64) -> Option<(Vector3<f64>, f64)> {
+        let structure = self.system.structure_mut();
+        let configuration = structure.configuration_of(&self.state.q).to_vec();
+        let point = structure.contact_wire_point(x)?;
+        let mesh = &structure.assembly().mesh;
+        let e = mesh.beam_coordinates(point.element, &configuration);
+        let l0 = mesh.beams[point.element.0].l0;
+        let strain = crate::element::shape::slope(&e, point.xi, l0).norm() - 1.0;
+        Some((structure.position(point), strain))
+    }
+
     /// One step of `dt` with each head extrapolated linearly from its position and velocity
     /// at the start of the step.
     ///
@@ -267,15 +297,48 @@ impl CatenarySimulation {
         Ok(())
     }
 
+    /// First and last design x of the contact wires (m): where a pantograph may be.
+    pub fn contact_wire_extent(&self) -> (f64, f64) {
+        self.contact_wire_extent
+    }
+
+    /// Checks that every pantograph is still on the contact wire at time `t`.
+    ///
+    /// # Errors
+    /// [`SimulationError::LeavesLine`] for the first one that is not.
+    pub fn check_on_line(&self, t: f64) -> Result<(), SimulationError> {
+        let (first, last) = self.contact_wire_extent;
+        for (i, c) in self.system.collectors().iter().enumerate() {
+            let x = c.x(t);
+            if !(x >= first - EXTENT_TOLERANCE && x <= last + EXTENT_TOLERANCE) {
+                return Err(SimulationError::LeavesLine {
+                    index: i + 1,
+                    t,
+                    x,
+                    first,
+                    last,
+                });
+            }
+        }
+        Ok(())
+    }
+
     /// One internal step with the collector laws as they are.
     ///
     /// # Errors
-    /// [`SimulationError::Step`]; the state is unchanged then.
+    /// [`SimulationError::LeavesLine`] if a pantograph would end the step off the contact
+    /// wire (a contact force of 0 there would be a silent wrong result);
+    /// [`SimulationError::StepFailed`]. The state is unchanged then.
     pub fn step_once(&mut self) -> Result<StepReport, SimulationError> {
-        let report = match &mut self.integrator {
-            Integrator::Nonlinear(s) => s.step(&mut self.system, &mut self.state)?,
-            Integrator::Linearised(s) => s.step(&mut self.system, &mut self.state)?,
+        self.check_on_line(self.state.t + self.dt)?;
+        let step = match &mut self.integrator {
+            Integrator::Nonlinear(s) => s.step(&mut self.system, &mut self.state),
+            Integrator::Linearised(s) => s.step(&mut self.system, &mut self.state),
         };
+        let report = step.map_err(|source| SimulationError::StepFailed {
+            source,
+            dt: self.dt,
+        })?;
         if report.factorizations > 0 {
             self.factor_laws.clear();
             self.factor_laws
@@ -399,6 +462,12 @@ impl CatenarySimulation {
         Ok(())
     }
 }
+
+/// How far past the ends of the contact wire a pantograph may be (m): time accumulated
+/// over many steps lands a pantograph driven exactly to the last support a few ulps beyond it.
+/// [`crate::mesh::Mesh::contact_wire_points_at`] and the contact search of the dynamics accept
+/// the same margin.
+const EXTENT_TOLERANCE: f64 = crate::mesh::CONTACT_WIRE_END_TOLERANCE;
 
 fn contact_wire_extent(assembly: &Assembly) -> (f64, f64) {
     let mesh = &assembly.mesh;
