@@ -6,7 +6,7 @@
 //! eigenvalues) → [`mesh`] (nodes, unknowns) → [`assembly`] (global residual, tangent, mass)
 //! → [`statics`] / [`formfind`] → [`analysis`] (static analysis of a line: pre-sag,
 //! elasticity, dropper forces) → [`dynamics`] → [`coupling`] (the monolithic pantograph
-//! trait) → [`contact`] → [`simulation`].
+//! trait) → [`contact`] → [`linearised`] (the linearised model's stepper) → [`simulation`].
 #![warn(missing_docs)]
 
 pub mod analysis;

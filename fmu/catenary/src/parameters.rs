@@ -8,8 +8,6 @@
 
 use serde::{Deserialize, Serialize};
 
-use crate::simulation::CatenaryModel;
-
 /// A real parameter: its name (as in the FMU), unit, default and valid range (inclusive).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RealParameter {
@@ -166,6 +164,59 @@ pub const MODEL: &str = "model";
 /// Default catenary model: the nonlinear model, the one validated against seed Table 2 (the
 /// linearised model misses the 0.5 % accuracy target on Fmin, docs/performance.md).
 pub const DEFAULT_MODEL: CatenaryModel = CatenaryModel::Nonlinear;
+
+/// Which catenary model a [`crate::simulation::CatenarySimulation`] integrates.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum CatenaryModel {
+    /// Linearised about the form-found static equilibrium, one factorisation for the run,
+    /// moving contacts and slack droppers as local low-rank corrections
+    /// ([`crate::linearised::LinearisedStepper`]): about one mass product and one solve per
+    /// step (accuracy against the nonlinear model in docs/performance.md).
+    Linearised,
+    /// The full nonlinear ANCF model, (modified) Newton every step
+    /// ([`crate::dynamics::Stepper`], tolerance `dynamics.relative_tolerance`): the reference
+    /// and the default ([`DEFAULT_MODEL`]).
+    Nonlinear,
+}
+
+impl Default for CatenaryModel {
+    fn default() -> Self {
+        DEFAULT_MODEL
+    }
+}
+
+impl CatenaryModel {
+    /// Every model, in the order of [`Self::name`]'s list.
+    pub const ALL: [Self; 2] = [Self::Linearised, Self::Nonlinear];
+
+    /// The name used by the FMU parameter `model` and `contactline run --catenary-model`.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Linearised => "linearised",
+            Self::Nonlinear => "nonlinear",
+        }
+    }
+
+    /// The model of a name of [`Self::name`].
+    ///
+    /// # Errors
+    /// A message listing the names.
+    pub fn from_name(name: &str) -> Result<Self, String> {
+        Self::ALL
+            .into_iter()
+            .find(|m| m.name() == name)
+            .ok_or_else(|| {
+                format!("unknown catenary model '{name}': expected linearised or nonlinear")
+            })
+    }
+}
+
+impl std::fmt::Display for CatenaryModel {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
 
 /// The real parameters that [`CatenaryParameters::set`] accepts by name.
 pub const REAL_PARAMETERS: [RealParameter; 8] = [

@@ -4,6 +4,7 @@ use crate::analysis::AnalysisError;
 use crate::dynamics::{DynamicsParams, Rayleigh, StepError};
 use crate::line::{Line, LineError};
 use crate::mesh::MeshError;
+pub use crate::parameters::CatenaryModel;
 use crate::parameters::{self, CatenaryParameters};
 use crate::statics::StaticsError;
 
@@ -14,59 +15,6 @@ pub struct PantographPlacement {
     pub x0: f64,
     /// Static contact force (N, ≥ 0): the catenary starts in equilibrium under it.
     pub static_force: f64,
-}
-
-/// Which catenary model a [`super::CatenarySimulation`] integrates.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum CatenaryModel {
-    /// Linearised about the form-found static equilibrium, one factorisation for the run,
-    /// moving contacts and slack droppers as local low-rank corrections
-    /// ([`crate::linearised::LinearisedStepper`]): about one mass product and one solve per
-    /// step (accuracy against the nonlinear model in docs/performance.md).
-    Linearised,
-    /// The full nonlinear ANCF model, (modified) Newton every step
-    /// ([`crate::dynamics::Stepper`], tolerance `dynamics.relative_tolerance`): the reference
-    /// and the default ([`crate::parameters::DEFAULT_MODEL`]).
-    Nonlinear,
-}
-
-impl Default for CatenaryModel {
-    fn default() -> Self {
-        crate::parameters::DEFAULT_MODEL
-    }
-}
-
-impl CatenaryModel {
-    /// Every model, in the order of [`Self::name`]'s list.
-    pub const ALL: [Self; 2] = [Self::Linearised, Self::Nonlinear];
-
-    /// The name used by the FMU parameter `model` and `contactline run --catenary-model`.
-    pub const fn name(self) -> &'static str {
-        match self {
-            Self::Linearised => "linearised",
-            Self::Nonlinear => "nonlinear",
-        }
-    }
-
-    /// The model of a name of [`Self::name`].
-    ///
-    /// # Errors
-    /// A message listing the names.
-    pub fn from_name(name: &str) -> Result<Self, String> {
-        Self::ALL
-            .into_iter()
-            .find(|m| m.name() == name)
-            .ok_or_else(|| {
-                format!("unknown catenary model '{name}': expected linearised or nonlinear")
-            })
-    }
-}
-
-impl std::fmt::Display for CatenaryModel {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str(self.name())
-    }
 }
 
 /// Everything a [`super::CatenarySimulation`] is built from.
