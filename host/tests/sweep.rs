@@ -284,7 +284,17 @@ fn a_failing_case_is_reported_and_the_others_finish() {
 
 #[test]
 fn bad_studies_are_refused_before_any_case_runs() {
-    let cases: [(&str, &str, &str); 5] = [
+    let cases: [(&str, &str, &str); 7] = [
+        (
+            "a [set] key that is also an axis",
+            "[set]\n\"train.pantograph_spacing_m\" = 25.0\n[[axis]]\nparameter = \"train.pantograph_spacing_m\"\nvalues = [20.0]\n",
+            "the parameter is also fixed in [set]",
+        ),
+        (
+            "a [set] key of the line file",
+            "[set]\n\"line.wires.messenger.tension\" = 15000.0\n[[axis]]\nparameter = \"train.pantograph_spacing_m\"\nvalues = [20.0]\n",
+            "only keys of the base scenario can be set",
+        ),
         (
             "unknown parameter",
             "[[axis]]\nparameter = \"train.pantograph_spacing_mm\"\nvalues = [20.0]\n",
@@ -362,6 +372,41 @@ fn bad_studies_are_refused_before_any_case_runs() {
 }
 
 #[test]
+fn set_values_reach_every_case_scenario_and_the_fingerprint() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = study(
+        dir.path(),
+        "study.toml",
+        "[set]\n\"catenary.parameters.model\" = \"linearised\"\n\"simulation.master\" = \"jacobi\"\n[[axis]]\nparameter = \"train.pantograph_spacing_m\"\nvalues = [20.0, 30.0]\n",
+    );
+    let fixed = contactline::sweep::Study::from_file(&file).unwrap();
+    assert_eq!(fixed.fixed.len(), 2);
+    let out = dir.path().join("out");
+    for case in &fixed.cases {
+        let scenario = fixed
+            .prepare(case, &out.join(&case.id), &out.join(&case.id))
+            .unwrap();
+        assert_eq!(
+            scenario.catenary.parameters.get("model"),
+            Some(&contactline::scenario::ParameterValue::Text(
+                "linearised".into()
+            )),
+            "{}",
+            case.id
+        );
+        assert_eq!(scenario.simulation.master.as_str(), "jacobi");
+    }
+    // The fixed values are part of the study's identity: without them it is another study.
+    let plain = study(
+        dir.path(),
+        "plain.toml",
+        "[[axis]]\nparameter = \"train.pantograph_spacing_m\"\nvalues = [20.0, 30.0]\n",
+    );
+    let plain = contactline::sweep::Study::from_file(&plain).unwrap();
+    assert_ne!(plain.fingerprint(), fixed.fingerprint());
+}
+
+#[test]
 fn the_seed_study_and_its_scenarios_are_valid_before_anything_runs() {
     let root = support::workspace();
     for scenario in [
@@ -389,4 +434,13 @@ fn the_seed_study_and_its_scenarios_are_valid_before_anything_runs() {
     // Every case fits the line (the leading pantograph 230 m ahead stays on it) and its line
     // passes the line checks.
     study.check_all().unwrap();
+    // The coarse 3 x 3 grid of the same study on the linearised catenary model.
+    let coarse = contactline::sweep::Study::from_file(
+        &root.join("examples/studies/chengdu-chongqing-378-coarse.toml"),
+    )
+    .unwrap();
+    assert_eq!(coarse.axes[0].values, [190.0, 205.0, 230.0]);
+    assert_eq!(coarse.axes[1].values, [21e3, 27e3, 29e3]);
+    assert_eq!(coarse.fixed[0].key, "catenary.parameters.model");
+    coarse.check_all().unwrap();
 }

@@ -27,6 +27,14 @@ pub fn report(study: &Study, rows: &[CaseRow], plots: &[String]) -> String {
         rows.len(),
         failed.len()
     );
+    if !study.fixed.is_empty() {
+        let fixed: Vec<String> = study
+            .fixed
+            .iter()
+            .map(|f| format!("`{} = {}`", f.key, f.value))
+            .collect();
+        let _ = writeln!(md, "Every case sets {} (`[set]`).\n", fixed.join(", "));
+    }
     let _ = writeln!(md, "| axis | parameter | values |\n|---|---|---|");
     for a in &study.axes {
         let values: Vec<String> = a.values.iter().map(|v| short(a.display(*v))).collect();

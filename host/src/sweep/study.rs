@@ -102,8 +102,46 @@ pub struct AxisSpec {
 struct StudyFile {
     title: String,
     scenario: PathBuf,
+    /// Values every case gets (dotted keys of the base scenario, e.g.
+    /// `"catenary.parameters.model" = "linearised"`), applied before the axes.
+    #[serde(default)]
+    set: toml::Table,
     #[serde(rename = "axis")]
     axes: Vec<AxisSpec>,
+}
+
+/// A value every case of a study gets.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FixedValue {
+    /// The dotted key as written.
+    pub key: String,
+    /// Its path segments.
+    pub path: Vec<String>,
+    /// The value.
+    pub value: toml::Value,
+}
+
+/// Sets `value` at `path`, creating tables on the way; refuses to replace a table or to go
+/// through a value that is not a table.
+fn set_value(root: &mut toml::Value, path: &[String], value: toml::Value) -> Result<(), String> {
+    let (last, parents) = path.split_last().ok_or("an empty key")?;
+    let mut node = root;
+    for key in parents {
+        let toml::Value::Table(table) = node else {
+            return Err(format!("`{key}` is inside a value that is not a table"));
+        };
+        node = table
+            .entry(key.clone())
+            .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+    }
+    let toml::Value::Table(table) = node else {
+        return Err(format!("`{last}` is inside a value that is not a table"));
+    };
+    if matches!(table.get(last), Some(toml::Value::Table(_))) {
+        return Err(format!("`{last}` is a table, not a value"));
+    }
+    table.insert(last.clone(), value);
+    Ok(())
 }
 
 /// An axis with its values expanded.
@@ -173,6 +211,8 @@ pub struct Study {
     pub line_path: Option<PathBuf>,
     /// Its text.
     pub line_text: Option<String>,
+    /// Values every case gets (`[set]`), applied before the axes.
+    pub fixed: Vec<FixedValue>,
     /// Axes in order.
     pub axes: Vec<Axis>,
     /// Every case.
@@ -306,6 +346,26 @@ impl Study {
             (Some(p), Some(t)) => Some(parse_toml(p, t).map_err(file_error)?),
             _ => None,
         };
+        let mut fixed = Vec::new();
+        for (key, value) in file.set {
+            let path: Vec<String> = key.split('.').map(str::to_string).collect();
+            if key.starts_with("line.") || key == "output.dir" || path.iter().any(String::is_empty)
+            {
+                return Err(file_error(format!(
+                    "[set] `{key}`: only keys of the base scenario can be set (not line. keys, \
+                     not output.dir; the sweep chooses each case's folder)"
+                )));
+            }
+            if matches!(value, toml::Value::Table(_)) {
+                return Err(file_error(format!(
+                    "[set] `{key}`: give a value, not a table (dotted keys in quotes, e.g. \
+                     \"catenary.parameters.model\" = \"linearised\")"
+                )));
+            }
+            set_value(&mut scenario_raw.clone(), &path, value.clone())
+                .map_err(|e| file_error(format!("[set] `{key}`: {e}")))?;
+            fixed.push(FixedValue { key, path, value });
+        }
         let mut axes = Vec::new();
         for (k, spec) in file.axes.into_iter().enumerate() {
             let axis_error = |message: String| StudyError::Axis {
@@ -358,6 +418,11 @@ impl Study {
             {
                 return Err(axis_error("the parameter is varied by two axes".into()));
             }
+            if fixed.iter().any(|f| f.key == spec.parameter) {
+                return Err(axis_error(
+                    "the parameter is also fixed in [set]; vary it or fix it".into(),
+                ));
+            }
             axes.push(Axis {
                 spec,
                 path: segments,
@@ -388,6 +453,7 @@ impl Study {
             scenario_text,
             line_path,
             line_text,
+            fixed,
             axes,
             cases,
             pantographs: base.pantographs.iter().map(|p| p.name.clone()).collect(),
@@ -422,6 +488,10 @@ impl Study {
             _ => None,
         };
         let line_varies = self.axes.iter().any(|a| a.in_line);
+        for f in &self.fixed {
+            set_value(&mut scenario, &f.path, f.value.clone())
+                .map_err(|e| format!("[set] {}: {e}", f.key))?;
+        }
         for (axis, &value) in self.axes.iter().zip(&case.values) {
             let root = if axis.in_line {
                 line.as_mut().expect("checked when the study was read")
