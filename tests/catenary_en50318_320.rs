@@ -2,7 +2,7 @@
 //! three-mass pantograph in one Newton iteration), statistics over the central analysis
 //! section (220–330 m) against seed Table 2. Heavy: ~8 000 steps on 20 582 unknowns
 //! (minutes in release). The published table is docs/validation.md, produced by
-//! `cargo run --release -p contactline --example validate_en50318`; this test uses the same
+//! `contactline validate` (host/src/validate_cmd); this test uses the same
 //! statistics code (crate `contactline-stats`; zero-phase 4th-order Butterworth, odd-extension edges, band f1–f2 =
 //! high-pass then low-pass). With `CATENARY_EN50318_RECORD` naming a saved record it checks
 //! that record instead of simulating.

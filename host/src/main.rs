@@ -1,9 +1,11 @@
 //! `contactline`: co-simulate a catenary FMU with pantograph FMUs and report EN 50318 / EN 50367
-//! results (`contactline run`), or analyse a line statically (`contactline statics`).
+//! results (`contactline run`), or analyse a line statically (`contactline statics`), or
+//! validate the catenary against EN 50318 (`contactline validate`).
 
 mod interrupt;
 mod statics_cmd;
 mod sweep_cmd;
+mod validate_cmd;
 
 use std::path::PathBuf;
 use std::process::ExitCode;
@@ -46,6 +48,9 @@ enum Command {
     Statics(statics_cmd::StaticsArgs),
     /// Parameter study: every case of a study file, in parallel and resumable.
     Sweep(sweep_cmd::SweepArgs),
+    /// EN 50318 validation, monolithic, beside seed Table 2: one variant, a saved record, or
+    /// the whole suite of docs/validation.md.
+    Validate(Box<validate_cmd::ValidateArgs>),
 }
 
 #[derive(Args)]
@@ -128,6 +133,7 @@ fn main() -> ExitCode {
         Command::CosimStudy(args) => study(args).map(|()| ExitCode::SUCCESS),
         Command::Statics(args) => statics_cmd::run(args).map(|()| ExitCode::SUCCESS),
         Command::Sweep(args) => sweep_cmd::run(args).map(|()| ExitCode::SUCCESS),
+        Command::Validate(args) => validate_cmd::run(args).map(|()| ExitCode::SUCCESS),
     };
     match result {
         Ok(code) => code,

@@ -2,9 +2,12 @@
 //! three-mass pantograph model (`pantograph-lumped`) solved together in one process, without
 //! FMI — the yardstick for the co-simulation error (docs/cosimulation.md).
 //!
-//! The entry point is [`run`]. It accepts the Catenary FMU's parameter names
-//! (`catenary::parameters`: `line`, `contact_stiffness`, tensions, Rayleigh damping,
-//! `time_step`, `model`, `newton_relative_tolerance`, with the same checks), and for each pantograph the
+//! The entry point is [`run`]; [`run_with`] is the same run with a [`Customise`] that may change
+//! the catenary's set-up beyond what the scenario names (`contactline validate`: mesh, steady
+//! arms) and sees the simulation once it is set up. It accepts the Catenary FMU's parameter
+//! names (`catenary::parameters`: `line`, `contact_stiffness`, tensions, Rayleigh damping,
+//! `time_step`, `model`, `newton_relative_tolerance`, with the same checks), and for each
+//! pantograph the
 //! PantographLumped parameter names (`m1`…`m3`, `k1`…`k3`, `c1`…`c3`, `static_force`,
 //! `aero_coefficient`); anything else is an error, since the FMUs behind the scenario cannot be
 //! replaced in-process. The record has the same columns as a co-simulation; the head velocity
@@ -13,7 +16,7 @@
 use catenary::coupling::MonolithicPantograph;
 use catenary::line::resolve_line;
 use catenary::parameters::{CatenaryParameters, ParameterValue};
-use catenary::simulation::{CatenarySimulation, PantographPlacement};
+use catenary::simulation::{CatenarySimulation, PantographPlacement, SimulationConfig};
 use pantograph_lumped::PantographParameters;
 use pantograph_lumped_coupling::LumpedPantograph;
 
@@ -92,6 +95,27 @@ fn pantograph(scenario: &Scenario, index: usize) -> Result<LumpedPantograph, Mon
         .map_err(|e| MonolithicError::Setup(format!("pantograph '{}': {e}", p.name)))
 }
 
+/// What a caller of [`run_with`] changes or sees beyond the scenario; both do nothing by
+/// default.
+pub trait Customise {
+    /// Changes the catenary's configuration after the scenario's parameters are applied and
+    /// before the simulation is set up.
+    ///
+    /// # Errors
+    /// A message saying why the change cannot be made (a set-up error).
+    fn configure(&mut self, _config: &mut SimulationConfig) -> Result<(), String> {
+        Ok(())
+    }
+
+    /// Sees the simulation once it is set up (form-found, static start), before the first step.
+    fn set_up(&mut self, _simulation: &CatenarySimulation) {}
+}
+
+/// The scenario as it is.
+struct AsIs;
+
+impl Customise for AsIs {}
+
 /// Runs `scenario` monolithically; a failing step ends the run early (see
 /// [`RunOutcome::failure`]).
 ///
@@ -99,6 +123,18 @@ fn pantograph(scenario: &Scenario, index: usize) -> Result<LumpedPantograph, Mon
 /// [`MonolithicError`] for parameters without an in-process equivalent or a failed set-up.
 pub fn run(
     scenario: &Scenario,
+    progress: &mut dyn Progress,
+) -> Result<RunOutcome, MonolithicError> {
+    run_with(scenario, &mut AsIs, progress)
+}
+
+/// [`run`], with `customise` changing the set-up and seeing the simulation.
+///
+/// # Errors
+/// As [`run`]; also what [`Customise::configure`] refuses.
+pub fn run_with(
+    scenario: &Scenario,
+    customise: &mut dyn Customise,
     progress: &mut dyn Progress,
 ) -> Result<RunOutcome, MonolithicError> {
     let mut pantographs = (0..scenario.pantographs.len())
@@ -144,13 +180,17 @@ pub fn run(
             static_force: model.static_contact_force(),
         })
         .collect();
-    let config = parameters.config(line, placements);
+    let mut config = parameters.config(line, placements);
+    customise
+        .configure(&mut config)
+        .map_err(MonolithicError::Setup)?;
     let catenary_model = crate::cosim::describe_catenary_model(
         Some(config.model.name()),
         Some(&config.dynamics.relative_tolerance.to_string()),
     );
     let mut sim =
         CatenarySimulation::try_new(&config).map_err(|e| MonolithicError::Setup(e.to_string()))?;
+    customise.set_up(&sim);
     let support_x: Vec<f64> = sim.support_positions().to_vec();
 
     let mut names = vec!["time_s".to_string()];

@@ -1,13 +1,16 @@
-//! REGRESSION GUARD, not a validation: the statistics of a short monolithic run
-//! (`contactline::monolithic::run`, the path of `contactline run --monolithic`) pinned bit for
-//! bit to the values this code printed before the monolithic runner was shared with
-//! `contactline validate`. It proves a restructuring behaviour-neutral; it says nothing about
-//! whether the numbers are right (docs/validation.md and tests/catenary_en50318_320.rs check
-//! them against seed Table 2). When a deliberate change of the physics or the numerics moves
-//! them, print the new values with `--nocapture` and replace them, saying why in the commit.
+//! REGRESSION GUARDS, not validations: the statistics of two short monolithic runs pinned bit
+//! for bit to the values printed before the monolithic runner was shared — one through
+//! `contactline::monolithic::run` (the path of `contactline run --monolithic`), one through
+//! `contactline validate` (the values of the `validate_en50318` example it replaced, same
+//! case). They prove a restructuring behaviour-neutral; they say nothing about whether the
+//! numbers are right (docs/validation.md and tests/catenary_en50318_320.rs check them against
+//! seed Table 2). When a deliberate change of the physics or the numerics moves them, print
+//! the new values with `--nocapture` and replace them, saying why in the commit.
 //!
-//! The case: the built-in EN 50318 scenario (10-span line, 320 km/h, 0.5 ms), stopped after
-//! 0.9 s (1 800 steps, ~80 m), analysed over 15–62 m (the support at 55 m inside).
+//! The cases: the built-in EN 50318 scenario (10-span line, 320 km/h, 0.5 ms), stopped after
+//! 0.9 s (1 800 steps, ~80 m), analysed over 15–62 m (the support at 55 m inside); and
+//! `contactline validate --section-start 40 --section-end 70` (from x = 0 to 25 m past the
+//! section: 2 138 steps), both filters.
 
 use contactline::analysis::analyse;
 use contactline::monolithic;
@@ -83,3 +86,68 @@ const GOLDEN: [(&str, u64); 10] = [
 
 /// FNV-1a of every recorded value's bits, before the refactoring.
 const GOLDEN_RECORD_HASH: u64 = 0x353574bfc901163b;
+
+#[test]
+fn short_validate_run_statistics_are_unchanged_bit_for_bit() {
+    let dir = tempfile::tempdir().unwrap();
+    let json = dir.path().join("result.json");
+    let output = std::process::Command::new(env!("CARGO_BIN_EXE_contactline"))
+        .args(["validate", "--section-start", "40", "--section-end", "70"])
+        .arg("--result-json")
+        .arg(&json)
+        .output()
+        .unwrap();
+    assert!(
+        output.status.success(),
+        "{}",
+        String::from_utf8_lossy(&output.stderr)
+    );
+    let result: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
+    let number = |value: &serde_json::Value| value.as_f64().unwrap();
+    for (filter, expected) in [
+        ("butterworth", VALIDATE_BUTTERWORTH),
+        ("brick_wall", VALIDATE_BRICK_WALL),
+    ] {
+        for (name, bits) in expected {
+            let value = number(&result[filter][name]);
+            assert_eq!(
+                value.to_bits(),
+                bits,
+                "{filter} {name} = {value:?}, was {:?}",
+                f64::from_bits(bits)
+            );
+        }
+    }
+    assert_eq!(
+        number(&result["max_support_uplift"]).to_bits(),
+        0x3fb2a8c8694920c0 // 0.07288792200518213
+    );
+    assert_eq!(result["section_samples"], 676);
+    assert_eq!(result["unknowns"], 14222);
+    assert_eq!(result["steps"], 2138);
+}
+
+/// `validate_en50318 --section-start 40 --section-end 70 --result-json`, Butterworth (bits).
+const VALIDATE_BUTTERWORTH: [(&str, u64); 8] = [
+    ("mean", 0x4068a068574984a2),            // 197.0127369342709
+    ("std", 0x40511638247edb4d),             // 68.3471766699633
+    ("std_0_2", 0x4036fa8832444dfb),         // 22.978640691448145
+    ("std_0_5", 0x404bd46492c4aeaa),         // 55.6593192539561
+    ("std_5_20", 0x404121216bf93cce),        // 34.25883245153237
+    ("max", 0x4075e7b3f022ab57),             // 350.48143018286413
+    ("min", 0x40521a02e06d8d41),             // 72.40642557810226
+    ("loss_of_contact", 0x0000000000000000), // 0.0
+];
+
+/// The same run, brick-wall (bits).
+const VALIDATE_BRICK_WALL: [(&str, u64); 8] = [
+    ("mean", 0x40689ff87cb915a7),            // 196.9990829100545
+    ("std", 0x4051aa8bbb185f7c),             // 70.66477849369215
+    ("std_0_2", 0x40405e9505c1ee0e),         // 32.73892280549272
+    ("std_0_5", 0x404c9e02d71e3492),         // 57.23446167921897
+    ("std_5_20", 0x40435ccea2d62a26),        // 38.72505603272684
+    ("max", 0x40768e5daf44d995),             // 360.89787222761635
+    ("min", 0x4051dc7472b27838),             // 71.44460742405579
+    ("loss_of_contact", 0x0000000000000000), // 0.0
+];

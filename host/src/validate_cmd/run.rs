@@ -1,20 +1,20 @@
-//! One monolithic EN 50318 run: set-up from [`RunOptions`], time loop, statistics with both
-//! filters.
+//! One monolithic EN 50318 run: the case of [`RunOptions`] as a scenario, run by the host's
+//! monolithic runner (`contactline::monolithic::run_with`), statistics with both filters.
 
 use std::io::Write;
 use std::time::Instant;
 
-use anyhow::{Context, Result, anyhow};
-use catenary::coupling::MonolithicPantograph;
+use anyhow::{Context, Result, anyhow, bail};
 use catenary::line::{Line, resolve_line};
-use catenary::simulation::{CatenarySimulation, PantographPlacement, SimulationConfig};
+use catenary::simulation::{CatenarySimulation, SimulationConfig};
+use contactline::fmi::Value;
+use contactline::monolithic::{self, Customise};
+use contactline::scenario::Scenario;
 use contactline::stats::band::FilterKind;
 use contactline::stats::contact::{ContactStatistics, window_from_positions};
-use pantograph_lumped::PantographParameters;
 use serde::{Deserialize, Serialize};
 
-use crate::lumped_adapter::LumpedPantograph;
-use crate::options::RunOptions;
+use super::options::RunOptions;
 
 /// The statistics the tables show (N; loss of contact as a fraction).
 #[derive(Debug, Clone, Copy, Serialize, Deserialize)]
@@ -103,12 +103,11 @@ impl RunResult {
     }
 }
 
-/// The line of `o` with its replacements applied.
+/// Replaces the line's steady-arm and element lengths where `o` asks for it.
 ///
 /// # Errors
-/// When the line cannot be loaded or has no steady arm / messenger to replace.
-pub fn line(o: &RunOptions) -> Result<Line> {
-    let mut line = resolve_line(&o.line).with_context(|| format!("line `{}`", o.line))?;
+/// When the line has no steady arm / messenger to replace.
+fn adjust_line(o: &RunOptions, line: &mut Line) -> Result<()> {
     if let Some(length) = o.steady_arm_length {
         let mut replaced = 0;
         for arm in line
@@ -136,6 +135,16 @@ pub fn line(o: &RunOptions) -> Result<Line> {
                 .element_length = h;
         }
     }
+    Ok(())
+}
+
+/// The line of `o` with its replacements applied.
+///
+/// # Errors
+/// When the line cannot be loaded or has no steady arm / messenger to replace.
+pub fn line(o: &RunOptions) -> Result<Line> {
+    let mut line = resolve_line(&o.line).with_context(|| format!("line `{}`", o.line))?;
+    adjust_line(o, &mut line)?;
     Ok(line)
 }
 
@@ -147,7 +156,8 @@ fn statistics(
     dt: f64,
     uplift: Option<f64>,
 ) -> Result<(Stats, Stats, usize)> {
-    let window = window_from_positions(positions, o.section.0, o.section.1);
+    let (start, end) = o.section();
+    let window = window_from_positions(positions, start, end);
     let compute = |kind| {
         ContactStatistics::compute(force, 1.0 / dt, window.clone(), kind, uplift)
             .map(|s| Stats::from_contact(&s))
@@ -160,69 +170,115 @@ fn statistics(
     ))
 }
 
-/// Runs the case of `o` until the pantograph is 25 m past the section (filter edge effects
-/// stay outside it).
+/// What the scenario cannot say: the line's mesh and steady arms, the Newton tolerance; and
+/// what the run reports of its set-up.
+struct Validation<'a> {
+    options: &'a RunOptions,
+    unknowns: usize,
+    set_up_at: Option<Instant>,
+}
+
+impl Customise for Validation<'_> {
+    fn configure(&mut self, config: &mut SimulationConfig) -> Result<(), String> {
+        adjust_line(self.options, &mut config.line).map_err(|e| format!("{e:#}"))?;
+        if let Some(tolerance) = self.options.newton_relative_tolerance {
+            config.dynamics.relative_tolerance = tolerance;
+        }
+        Ok(())
+    }
+
+    fn set_up(&mut self, simulation: &CatenarySimulation) {
+        self.unknowns = simulation.dof_count();
+        self.set_up_at = Some(Instant::now());
+    }
+}
+
+/// The built-in EN 50318 scenario with the case of `o`: one pantograph from x = 0, until it is
+/// 25 m past the section (filter edge effects stay outside it).
+///
+/// # Errors
+/// When the built-in scenario cannot be read.
+fn scenario(o: &RunOptions) -> Result<Scenario> {
+    let mut scenario = Scenario::builtin_default()?;
+    scenario.title = format!("EN 50318 validation, {} km/h", o.speed_kmh);
+    scenario.simulation.speed_kmh = o.speed_kmh;
+    if let Some(step) = o.step {
+        scenario.simulation.step_s = step;
+    }
+    let (start, end) = o.section();
+    scenario.analysis.start_m = start;
+    scenario.analysis.end_m = end;
+    scenario.pantographs.truncate(1);
+    scenario.train.leading_start_m = Some(0.0);
+    let dt = scenario.simulation.step_s;
+    let steps = ((end + 25.0) / scenario.speed_m_s() / dt).ceil() as usize;
+    scenario.simulation.stop_time_s = scenario.simulation.start_time_s + steps as f64 * dt;
+    let catenary = &mut scenario.catenary.parameters;
+    catenary.insert("line".into(), Value::Text(o.line.clone()));
+    for (name, value) in [
+        ("contact_stiffness", o.contact_stiffness),
+        ("rayleigh_alpha", o.alpha),
+        ("rayleigh_beta", o.beta),
+    ] {
+        catenary.insert(name.into(), Value::Real(value));
+    }
+    let pantograph = &mut scenario.pantographs[0].parameters;
+    for (name, value) in [
+        ("c1", o.c1),
+        ("c2", o.c2),
+        ("c3", o.c3),
+        ("static_force", o.static_force),
+    ] {
+        pantograph.insert(name.into(), Value::Real(value));
+    }
+    Ok(scenario)
+}
+
+/// Runs the case of `o` (see [`scenario`]).
 ///
 /// # Errors
 /// Set-up, step or statistics failures.
 pub fn simulate(o: &RunOptions) -> Result<RunResult> {
-    let speed = o.speed_kmh / 3.6;
-    let parameters = PantographParameters {
-        dampings: o.dampings,
-        static_force: o.static_force,
-        speed,
-        ..PantographParameters::default()
+    let scenario = scenario(o)?;
+    let mut validation = Validation {
+        options: o,
+        unknowns: 0,
+        set_up_at: None,
     };
-    let mut pantograph = LumpedPantograph::new(parameters);
-    let mut config = SimulationConfig::new(
-        line(o)?,
-        speed,
-        vec![PantographPlacement {
-            x0: 0.0,
-            static_force: pantograph.static_contact_force(),
-        }],
+    let started = Instant::now();
+    let outcome = monolithic::run_with(
+        &scenario,
+        &mut validation,
+        &mut |_: usize, _: usize, _: f64| {},
+    )?;
+    if let Some(failure) = &outcome.failure {
+        bail!("{failure}");
+    }
+    let setup_s = validation
+        .set_up_at
+        .map_or(0.0, |at| at.duration_since(started).as_secs_f64());
+    let p = &outcome.pantographs[0];
+    // Row 0 is the static start; the statistics are of the states after each step.
+    let column = |index: usize| &outcome.series.columns[index][1..];
+    let (t, force, x) = (column(0), column(p.contact_force), column(p.position));
+    let head = column(p.head_position);
+    let wire = column(
+        p.wire_height
+            .context("the monolithic run records the wire height")?,
     );
-    config.contact_stiffness = o.contact_stiffness;
-    config.dynamics.rayleigh.alpha = o.alpha;
-    config.dynamics.rayleigh.beta = o.beta;
-    if let Some(dt) = o.step {
-        config.dynamics.dt = dt;
-    }
-    if let Some(tolerance) = o.newton_relative_tolerance {
-        config.dynamics.relative_tolerance = tolerance;
-    }
-    let setup = Instant::now();
-    let mut sim = CatenarySimulation::try_new(&config).context("set-up")?;
-    let setup_s = setup.elapsed().as_secs_f64();
-    let stop = (o.section.1 + 25.0) / speed;
-    let steps = (stop / sim.dt()).ceil() as usize;
-    let (mut t, mut x, mut force, mut wire, mut head) = (vec![], vec![], vec![], vec![], vec![]);
+    let (start, end) = o.section();
     let mut max_uplift: f64 = 0.0;
-    let supports_in_section: Vec<usize> = sim
-        .support_positions()
-        .iter()
-        .enumerate()
-        .filter(|(_, s)| **s >= o.section.0 && **s <= o.section.1)
-        .map(|(j, _)| j)
-        .collect();
-    let start = Instant::now();
-    for _ in 0..steps {
-        sim.step_monolithic(&mut [&mut pantograph])
-            .with_context(|| format!("step at t = {} s", sim.time()))?;
-        let c = sim.contacts()[0];
-        t.push(sim.time());
-        x.push(c.x);
-        force.push(c.force);
-        wire.push(c.wire_height);
-        head.push(c.head_position);
-        if c.x >= o.section.0 && c.x <= o.section.1 {
-            let uplifts = sim.support_uplifts();
-            for &j in &supports_in_section {
-                max_uplift = max_uplift.max(uplifts[j]);
+    for &(index, support_x) in &outcome.supports {
+        let Some(support_x) = support_x else { continue };
+        if support_x < start || support_x > end {
+            continue;
+        }
+        for (uplift, x) in column(index).iter().zip(x) {
+            if *x >= start && *x <= end {
+                max_uplift = max_uplift.max(*uplift);
             }
         }
     }
-    let wall_s = start.elapsed().as_secs_f64();
     if let Some(path) = &o.csv {
         let file = std::fs::File::create(path).with_context(|| format!("creating {path}"))?;
         let mut f = std::io::BufWriter::new(file);
@@ -231,20 +287,20 @@ pub fn simulate(o: &RunOptions) -> Result<RunResult> {
             writeln!(f, "{},{},{},{},{}", t[k], x[k], force[k], wire[k], head[k])?;
         }
     }
-    let (butterworth, brick_wall, section_samples) =
-        statistics(o, &x, &force, sim.dt(), Some(max_uplift))?;
+    let dt = scenario.simulation.step_s;
+    let (butterworth, brick_wall, section_samples) = statistics(o, x, force, dt, Some(max_uplift))?;
     Ok(RunResult {
         butterworth,
         brick_wall,
         max_support_uplift: max_uplift,
-        section: o.section,
+        section: o.section(),
         section_samples,
-        unknowns: sim.dof_count(),
-        steps,
-        dt: sim.dt(),
-        simulated_s: steps as f64 * sim.dt(),
+        unknowns: validation.unknowns,
+        steps: outcome.completed_steps,
+        dt,
+        simulated_s: outcome.completed_steps as f64 * dt,
         setup_s,
-        wall_s,
+        wall_s: outcome.wall_time_s,
     })
 }
 

@@ -2,7 +2,7 @@
 
 use std::fmt::Write;
 
-use crate::run::Stats;
+use super::run::Stats;
 
 /// Seed Table 2, "Benchmark" column (tests/reference/seed.toml): (label, value N), in the
 /// order of [`Stats::table2`].

@@ -1,6 +1,6 @@
-//! The suite: every variant of docs/validation.md as `nice -n 10` child processes (this
-//! example with `--result-json`, and `contactline run` for the run through both FMUs), a few at
-//! a time; the calibration steps are queued when the run they start from is done.
+//! The suite: every variant of docs/validation.md as `nice -n 10` child processes of this
+//! binary (`contactline validate … --result-json`, and `contactline run` for the run through
+//! both FMUs), a few at a time; the calibration steps are queued when the run they start from is done.
 
 use std::collections::{BTreeMap, VecDeque};
 use std::path::{Path, PathBuf};
@@ -11,13 +11,13 @@ use anyhow::{Context, Result, bail};
 use contactline::stats::en50367::mean_force_band;
 use serde::Deserialize;
 
-use crate::options::SuiteOptions;
-use crate::report::{self, FmuResult, SuiteResults};
-use crate::run::{RunResult, Stats};
-use crate::table::{error, target_mean};
+use super::options::SuiteOptions;
+use super::report::{self, FmuResult, SuiteResults};
+use super::run::{RunResult, Stats};
+use super::table::{error, target_mean};
 
-/// Baseline static uplift F0 (N), the default of a run.
-pub const BASELINE_F0: f64 = 169.0;
+/// Baseline static uplift F0 (N), the default of a run: the reference pantograph's.
+pub const BASELINE_F0: f64 = pantograph_lumped::PantographParameters::REFERENCE.static_force;
 /// Fm tolerance the calibration iterates to (fraction; issue 4 allows 1 %).
 const CALIBRATION_TOLERANCE: f64 = 0.001;
 /// Calibration steps at most (each a full run).
@@ -210,19 +210,20 @@ fn workspace_root() -> PathBuf {
 }
 
 fn spawn(job: &Job, work: &Path, o: &SuiteOptions) -> Result<Child> {
-    let host_bin = o.host_bin.as_deref();
     let log = std::fs::File::create(work.join(format!("{}.log", job.key)))?;
     let mut command = Command::new("nice");
-    command.arg("-n").arg("10");
+    command
+        .arg("-n")
+        .arg("10")
+        .arg(std::env::current_exe().context("the path of this binary")?);
     if job.group == Group::Fmu {
         command
-            .arg(host_bin.context("FMU job without a host binary")?)
             .args(["run", "--quiet", "--out"])
             .arg(work.join("fmu"))
             .current_dir(workspace_root());
     } else {
         command
-            .arg(std::env::current_exe()?)
+            .arg("validate")
             .args(&o.base_args)
             .args(&job.args)
             .arg("--result-json")
@@ -457,15 +458,11 @@ fn log(start: Instant, message: &str) {
 /// Runs the suite and writes the generated block of `o.out`.
 ///
 /// # Errors
-/// Missing FMUs / host binary, a child that cannot start, the output file; a failed run is
+/// Missing FMUs, a child that cannot start, the output file; a failed run is
 /// reported in the file and makes the suite fail after writing it.
 pub fn run(o: &SuiteOptions) -> Result<()> {
     let start = Instant::now();
-    if let Some(bin) = &o.host_bin {
-        anyhow::ensure!(
-            Path::new(bin).is_file(),
-            "host binary {bin} not found: `cargo build --release -p contactline` (or `cargo xtask validate`), or pass --skip-fmu"
-        );
+    if o.with_fmu {
         for model in ["Catenary", "PantographLumped"] {
             let fmu = workspace_root().join(format!("target/fmu/fmi3/{model}.fmu"));
             anyhow::ensure!(
@@ -481,7 +478,7 @@ pub fn run(o: &SuiteOptions) -> Result<()> {
             PathBuf::from(dir)
         }
         None => tempfile::Builder::new()
-            .prefix("validate_en50318-")
+            .prefix("contactline-validate-")
             .tempdir()?
             .keep(),
     };
@@ -489,7 +486,7 @@ pub fn run(o: &SuiteOptions) -> Result<()> {
         start,
         &format!("suite: logs and results in {}", work.display()),
     );
-    let mut queue: VecDeque<Job> = fixed_jobs(o.host_bin.is_some()).into();
+    let mut queue: VecDeque<Job> = fixed_jobs(o.with_fmu).into();
     if let Some(limit) = o.limit {
         queue.truncate(limit);
     }
