@@ -1,100 +1,17 @@
-//! FMI 2.0 co-simulation entry points of a loaded FMU, and an instance wrapper for tests.
+//! FMI 2.0 co-simulation entry points of a loaded FMU (the shared table of crate `fmi-api`),
+//! and an instance wrapper for tests.
 
-use std::ffi::{CString, c_char, c_int, c_void};
+use std::ffi::{CString, c_int, c_void};
 use std::sync::Arc;
 
 use crate::{LoadedFmu, LogSink, fmi2_logger};
 
-type Component = *mut c_void;
-type Logger = unsafe extern "C" fn(*mut c_void, *const c_char, c_int, *const c_char, *const c_char);
+pub use fmi_api::fmi2::{CallbackFunctions, Component, FullApi as Api};
 
-/// `fmi2CallbackFunctions`.
-#[repr(C)]
-pub struct CallbackFunctions {
-    /// logger
-    pub logger: Option<Logger>,
-    /// allocateMemory
-    pub allocate_memory: *const c_void,
-    /// freeMemory
-    pub free_memory: *const c_void,
-    /// stepFinished
-    pub step_finished: *const c_void,
-    /// componentEnvironment
-    pub component_environment: *mut c_void,
-}
-
-/// The FMI 2 functions the tests call (signatures from `fmi2FunctionTypes.h`).
-#[derive(Clone, Copy)]
-#[allow(missing_docs)]
-pub struct Api {
-    pub instantiate: unsafe extern "C" fn(
-        *const c_char,
-        c_int,
-        *const c_char,
-        *const c_char,
-        *const CallbackFunctions,
-        c_int,
-        c_int,
-    ) -> Component,
-    pub free_instance: unsafe extern "C" fn(Component),
-    pub set_debug_logging:
-        unsafe extern "C" fn(Component, c_int, usize, *const *const c_char) -> c_int,
-    pub setup_experiment: unsafe extern "C" fn(Component, c_int, f64, f64, c_int, f64) -> c_int,
-    pub enter_initialization_mode: unsafe extern "C" fn(Component) -> c_int,
-    pub exit_initialization_mode: unsafe extern "C" fn(Component) -> c_int,
-    pub terminate: unsafe extern "C" fn(Component) -> c_int,
-    pub reset: unsafe extern "C" fn(Component) -> c_int,
-    pub get_real: unsafe extern "C" fn(Component, *const u32, usize, *mut f64) -> c_int,
-    pub set_real: unsafe extern "C" fn(Component, *const u32, usize, *const f64) -> c_int,
-    pub get_integer: unsafe extern "C" fn(Component, *const u32, usize, *mut c_int) -> c_int,
-    pub do_step: unsafe extern "C" fn(Component, f64, f64, c_int) -> c_int,
-    pub get_fmu_state: unsafe extern "C" fn(Component, *mut *mut c_void) -> c_int,
-    pub set_fmu_state: unsafe extern "C" fn(Component, *mut c_void) -> c_int,
-    pub free_fmu_state: unsafe extern "C" fn(Component, *mut *mut c_void) -> c_int,
-    pub serialized_fmu_state_size:
-        unsafe extern "C" fn(Component, *mut c_void, *mut usize) -> c_int,
-    pub serialize_fmu_state:
-        unsafe extern "C" fn(Component, *mut c_void, *mut c_char, usize) -> c_int,
-    pub deserialize_fmu_state:
-        unsafe extern "C" fn(Component, *const c_char, usize, *mut *mut c_void) -> c_int,
-    pub get_directional_derivative: unsafe extern "C" fn(
-        Component,
-        *const u32,
-        usize,
-        *const u32,
-        usize,
-        *const f64,
-        *mut f64,
-    ) -> c_int,
-    pub get_real_status: unsafe extern "C" fn(Component, c_int, *mut f64) -> c_int,
-}
-
-impl Api {
-    /// Look up every function in `fmu`.
-    pub fn load(fmu: &LoadedFmu) -> Self {
-        Api {
-            instantiate: fmu.symbol("fmi2Instantiate"),
-            free_instance: fmu.symbol("fmi2FreeInstance"),
-            set_debug_logging: fmu.symbol("fmi2SetDebugLogging"),
-            setup_experiment: fmu.symbol("fmi2SetupExperiment"),
-            enter_initialization_mode: fmu.symbol("fmi2EnterInitializationMode"),
-            exit_initialization_mode: fmu.symbol("fmi2ExitInitializationMode"),
-            terminate: fmu.symbol("fmi2Terminate"),
-            reset: fmu.symbol("fmi2Reset"),
-            get_real: fmu.symbol("fmi2GetReal"),
-            set_real: fmu.symbol("fmi2SetReal"),
-            get_integer: fmu.symbol("fmi2GetInteger"),
-            do_step: fmu.symbol("fmi2DoStep"),
-            get_fmu_state: fmu.symbol("fmi2GetFMUstate"),
-            set_fmu_state: fmu.symbol("fmi2SetFMUstate"),
-            free_fmu_state: fmu.symbol("fmi2FreeFMUstate"),
-            serialized_fmu_state_size: fmu.symbol("fmi2SerializedFMUstateSize"),
-            serialize_fmu_state: fmu.symbol("fmi2SerializeFMUstate"),
-            deserialize_fmu_state: fmu.symbol("fmi2DeSerializeFMUstate"),
-            get_directional_derivative: fmu.symbol("fmi2GetDirectionalDerivative"),
-            get_real_status: fmu.symbol("fmi2GetRealStatus"),
-        }
-    }
+/// Every function of the FMI 2 table (crate `fmi-api`, the host's too) in `fmu`.
+pub fn api(fmu: &LoadedFmu) -> Api {
+    // SAFETY: our own FMU binary, which exports every FMI 2 function with its signature.
+    unsafe { Api::resolve(&fmu.library) }.unwrap_or_else(|name| panic!("{name} is missing"))
 }
 
 /// One FMI 2 instance with its own log sink.
@@ -116,9 +33,9 @@ impl Instance {
     pub fn try_new(api: Api, name: &str, token: &str, log: Arc<LogSink>) -> Option<Self> {
         let callbacks = Box::new(CallbackFunctions {
             logger: Some(fmi2_logger),
-            allocate_memory: std::ptr::null(),
-            free_memory: std::ptr::null(),
-            step_finished: std::ptr::null(),
+            allocate_memory: None,
+            free_memory: None,
+            step_finished: None,
             component_environment: Arc::as_ptr(&log) as *mut c_void,
         });
         let name = CString::new(name).unwrap();

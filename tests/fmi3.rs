@@ -1,87 +1,17 @@
-//! FMI 3.0 co-simulation entry points of a loaded FMU, and an instance wrapper for tests.
+//! FMI 3.0 co-simulation entry points of a loaded FMU (the shared table of crate `fmi-api`),
+//! and an instance wrapper for tests.
 
-use std::ffi::{CString, c_char, c_int, c_void};
+use std::ffi::{CString, c_void};
 use std::sync::Arc;
 
 use crate::{LoadedFmu, LogSink, fmi3_logger};
 
-type Instance3 = *mut c_void;
-type Logger = unsafe extern "C" fn(*mut c_void, c_int, *const c_char, *const c_char);
+pub use fmi_api::fmi3::{FullApi as Api, Instance as Instance3};
 
-/// The FMI 3 functions the tests call (signatures from `fmi3FunctionTypes.h`).
-#[derive(Clone, Copy)]
-#[allow(missing_docs)]
-pub struct Api {
-    pub instantiate_co_simulation: unsafe extern "C" fn(
-        *const c_char,
-        *const c_char,
-        *const c_char,
-        bool,
-        bool,
-        bool,
-        bool,
-        *const u32,
-        usize,
-        *mut c_void,
-        Option<Logger>,
-        *const c_void,
-    ) -> Instance3,
-    pub free_instance: unsafe extern "C" fn(Instance3),
-    pub set_debug_logging:
-        unsafe extern "C" fn(Instance3, bool, usize, *const *const c_char) -> c_int,
-    pub enter_initialization_mode:
-        unsafe extern "C" fn(Instance3, bool, f64, f64, bool, f64) -> c_int,
-    pub exit_initialization_mode: unsafe extern "C" fn(Instance3) -> c_int,
-    pub terminate: unsafe extern "C" fn(Instance3) -> c_int,
-    pub reset: unsafe extern "C" fn(Instance3) -> c_int,
-    pub get_float64: unsafe extern "C" fn(Instance3, *const u32, usize, *mut f64, usize) -> c_int,
-    pub set_float64: unsafe extern "C" fn(Instance3, *const u32, usize, *const f64, usize) -> c_int,
-    pub get_int8: unsafe extern "C" fn(Instance3, *const u32, usize, *mut i8, usize) -> c_int,
-    pub do_step: unsafe extern "C" fn(
-        Instance3,
-        f64,
-        f64,
-        bool,
-        *mut bool,
-        *mut bool,
-        *mut bool,
-        *mut f64,
-    ) -> c_int,
-    pub get_fmu_state: unsafe extern "C" fn(Instance3, *mut *mut c_void) -> c_int,
-    pub set_fmu_state: unsafe extern "C" fn(Instance3, *mut c_void) -> c_int,
-    pub free_fmu_state: unsafe extern "C" fn(Instance3, *mut *mut c_void) -> c_int,
-    pub serialized_fmu_state_size:
-        unsafe extern "C" fn(Instance3, *mut c_void, *mut usize) -> c_int,
-    pub serialize_fmu_state: unsafe extern "C" fn(Instance3, *mut c_void, *mut u8, usize) -> c_int,
-    pub deserialize_fmu_state:
-        unsafe extern "C" fn(Instance3, *const u8, usize, *mut *mut c_void) -> c_int,
-    pub enter_event_mode: unsafe extern "C" fn(Instance3) -> c_int,
-}
-
-impl Api {
-    /// Look up every function in `fmu`.
-    pub fn load(fmu: &LoadedFmu) -> Self {
-        Api {
-            instantiate_co_simulation: fmu.symbol("fmi3InstantiateCoSimulation"),
-            free_instance: fmu.symbol("fmi3FreeInstance"),
-            set_debug_logging: fmu.symbol("fmi3SetDebugLogging"),
-            enter_initialization_mode: fmu.symbol("fmi3EnterInitializationMode"),
-            exit_initialization_mode: fmu.symbol("fmi3ExitInitializationMode"),
-            terminate: fmu.symbol("fmi3Terminate"),
-            reset: fmu.symbol("fmi3Reset"),
-            get_float64: fmu.symbol("fmi3GetFloat64"),
-            set_float64: fmu.symbol("fmi3SetFloat64"),
-            get_int8: fmu.symbol("fmi3GetInt8"),
-            do_step: fmu.symbol("fmi3DoStep"),
-            get_fmu_state: fmu.symbol("fmi3GetFMUState"),
-            set_fmu_state: fmu.symbol("fmi3SetFMUState"),
-            free_fmu_state: fmu.symbol("fmi3FreeFMUState"),
-            serialized_fmu_state_size: fmu.symbol("fmi3SerializedFMUStateSize"),
-            serialize_fmu_state: fmu.symbol("fmi3SerializeFMUState"),
-            deserialize_fmu_state: fmu.symbol("fmi3DeserializeFMUState"),
-            enter_event_mode: fmu.symbol("fmi3EnterEventMode"),
-        }
-    }
+/// Every function of the FMI 3 table (crate `fmi-api`, the host's too) in `fmu`.
+pub fn api(fmu: &LoadedFmu) -> Api {
+    // SAFETY: our own FMU binary, which exports every FMI 3 function with its signature.
+    unsafe { Api::resolve(&fmu.library) }.unwrap_or_else(|name| panic!("{name} is missing"))
 }
 
 /// One FMI 3 instance with its own log sink.

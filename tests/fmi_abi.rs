@@ -10,7 +10,7 @@ const MODEL: &str = "PantographLumped";
 
 fn fmi2_instance(fmu: &LoadedFmu) -> fmi2::Instance {
     fmi2::Instance::try_new(
-        fmi2::Api::load(fmu),
+        fmi2::api(fmu),
         "abi",
         &fmu.token(),
         Arc::new(LogSink::default()),
@@ -20,7 +20,7 @@ fn fmi2_instance(fmu: &LoadedFmu) -> fmi2::Instance {
 
 fn fmi3_instance(fmu: &LoadedFmu, logging_on: bool) -> fmi3::Instance {
     fmi3::Instance::try_new(
-        fmi3::Api::load(fmu),
+        fmi3::api(fmu),
         "abi",
         &fmu.token(),
         None,
@@ -130,7 +130,7 @@ fn fmi2_unknown_value_reference_nan_and_wrong_type() {
 #[test]
 fn fmi2_null_pointers_are_errors_not_crashes() {
     let fmu = load(MODEL, 2);
-    let api = fmi2::Api::load(&fmu);
+    let api = fmi2::api(&fmu);
     let instance = fmi2_instance(&fmu);
     instance.initialize(None);
     // SAFETY: deliberately NULL arguments; the FMU must check them.
@@ -178,7 +178,7 @@ fn fmi2_null_pointers_are_errors_not_crashes() {
 #[test]
 fn fmi2_wrong_token_and_wrong_type_give_null_and_a_message() {
     let fmu = load(MODEL, 2);
-    let api = fmi2::Api::load(&fmu);
+    let api = fmi2::api(&fmu);
     let log = Arc::new(LogSink::default());
     assert!(
         fmi2::Instance::try_new(
@@ -200,13 +200,13 @@ fn fmi2_wrong_token_and_wrong_type_give_null_and_a_message() {
 #[test]
 fn model_exchange_is_refused_with_a_message() {
     let fmu = load(MODEL, 2);
-    let api = fmi2::Api::load(&fmu);
+    let api = fmi2::api(&fmu);
     let log = Arc::new(LogSink::default());
     let callbacks = fmi2::CallbackFunctions {
         logger: Some(integration_tests::fmi2_logger),
-        allocate_memory: std::ptr::null(),
-        free_memory: std::ptr::null(),
-        step_finished: std::ptr::null(),
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
         component_environment: Arc::as_ptr(&log) as *mut _,
     };
     let name = CString::new("me").unwrap();
@@ -234,16 +234,7 @@ fn model_exchange_is_refused_with_a_message() {
     );
 
     let fmu3 = load(MODEL, 3);
-    type InstantiateMe = unsafe extern "C" fn(
-        *const c_char,
-        *const c_char,
-        *const c_char,
-        bool,
-        bool,
-        *mut std::ffi::c_void,
-        Option<unsafe extern "C" fn(*mut std::ffi::c_void, i32, *const c_char, *const c_char)>,
-    ) -> *mut std::ffi::c_void;
-    let instantiate_me: InstantiateMe = fmu3.symbol("fmi3InstantiateModelExchange");
+    let instantiate_me = fmi3::api(&fmu3).instantiate_model_exchange;
     let log3 = Arc::new(LogSink::default());
     let token3 = CString::new(fmu3.token()).unwrap();
     // SAFETY: valid arguments.
@@ -272,13 +263,13 @@ fn model_exchange_is_refused_with_a_message() {
 #[test]
 fn fmi2_percent_in_messages_is_escaped_for_printf() {
     let fmu = load(MODEL, 2);
-    let api = fmi2::Api::load(&fmu);
+    let api = fmi2::api(&fmu);
     let log = Arc::new(LogSink::default());
     let callbacks = fmi2::CallbackFunctions {
         logger: Some(integration_tests::fmi2_logger),
-        allocate_memory: std::ptr::null(),
-        free_memory: std::ptr::null(),
-        step_finished: std::ptr::null(),
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
         component_environment: Arc::as_ptr(&log) as *mut _,
     };
     let name = CString::new("percent").unwrap();
@@ -451,7 +442,7 @@ fn fmi3_wrong_token_gives_null_and_a_message() {
     let fmu = load(MODEL, 3);
     let log = Arc::new(LogSink::default());
     let bad = fmi3::Instance::try_new(
-        fmi3::Api::load(&fmu),
+        fmi3::api(&fmu),
         "bad",
         "{not-the-token}",
         Some("/tmp/"),
@@ -525,7 +516,7 @@ fn fmi3_reset_returns_to_start_values() {
 #[test]
 fn fmi3_null_log_callback_is_allowed() {
     let fmu = load(MODEL, 3);
-    let api = fmi3::Api::load(&fmu);
+    let api = fmi3::api(&fmu);
     let name = CString::new("silent").unwrap();
     let token = CString::new(fmu.token()).unwrap();
     // SAFETY: valid strings; logMessage and instanceEnvironment NULL as FMI 3 allows.

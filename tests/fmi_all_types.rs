@@ -7,24 +7,10 @@ use std::sync::Arc;
 
 use integration_tests::{LogSink, fmi2, fmi3, load_path, selftest_path, status};
 
-type Fmi2GetInteger = unsafe extern "C" fn(*mut c_void, *const u32, usize, *mut c_int) -> c_int;
-type Fmi2SetInteger = unsafe extern "C" fn(*mut c_void, *const u32, usize, *const c_int) -> c_int;
-type Fmi2GetString =
-    unsafe extern "C" fn(*mut c_void, *const u32, usize, *mut *const c_char) -> c_int;
-type Fmi2SetString =
-    unsafe extern "C" fn(*mut c_void, *const u32, usize, *const *const c_char) -> c_int;
-type Fmi2GetBooleanStatus = unsafe extern "C" fn(*mut c_void, c_int, *mut c_int) -> c_int;
-type Fmi3GetInt32 = unsafe extern "C" fn(*mut c_void, *const u32, usize, *mut i32, usize) -> c_int;
-type Fmi3SetInt32 =
-    unsafe extern "C" fn(*mut c_void, *const u32, usize, *const i32, usize) -> c_int;
+/// `fmi3SetBoolean` taking bytes: the test passes 2, which a C caller can, to see that any
+/// non-zero byte reads as true (the shared table types it `*const bool`, where 2 is invalid).
 type Fmi3SetBooleanBytes =
     unsafe extern "C" fn(*mut c_void, *const u32, usize, *const u8, usize) -> c_int;
-type Fmi3GetBoolean =
-    unsafe extern "C" fn(*mut c_void, *const u32, usize, *mut bool, usize) -> c_int;
-type Fmi3GetString =
-    unsafe extern "C" fn(*mut c_void, *const u32, usize, *mut *const c_char, usize) -> c_int;
-type Fmi3SetString =
-    unsafe extern "C" fn(*mut c_void, *const u32, usize, *const *const c_char, usize) -> c_int;
 
 fn text(p: *const c_char) -> String {
     assert!(!p.is_null());
@@ -35,20 +21,20 @@ fn text(p: *const c_char) -> String {
 #[test]
 fn fmi2_integer_boolean_string_and_termination() {
     let fmu = load_path(&selftest_path(2), "AllTypes", 2);
-    let api = fmi2::Api::load(&fmu);
-    let get_integer: Fmi2GetInteger = fmu.symbol("fmi2GetInteger");
-    let set_integer: Fmi2SetInteger = fmu.symbol("fmi2SetInteger");
-    let get_string: Fmi2GetString = fmu.symbol("fmi2GetString");
-    let set_string: Fmi2SetString = fmu.symbol("fmi2SetString");
-    let get_boolean_status: Fmi2GetBooleanStatus = fmu.symbol("fmi2GetBooleanStatus");
+    let api = fmi2::api(&fmu);
+    let get_integer = api.get_integer;
+    let set_integer = api.set_integer;
+    let get_string = api.get_string;
+    let set_string = api.set_string;
+    let get_boolean_status = api.get_boolean_status;
     let vr = |name: &str| fmu.value_reference(name);
     let log = Arc::new(LogSink::default());
     // Instantiate with a percent-encoded file URI: the model sees the decoded directory.
     let callbacks = fmi2::CallbackFunctions {
         logger: Some(integration_tests::fmi2_logger),
-        allocate_memory: std::ptr::null(),
-        free_memory: std::ptr::null(),
-        step_finished: std::ptr::null(),
+        allocate_memory: None,
+        free_memory: None,
+        step_finished: None,
         component_environment: Arc::as_ptr(&log) as *mut c_void,
     };
     let name = CString::new("types").unwrap();
@@ -150,13 +136,13 @@ fn fmi2_integer_boolean_string_and_termination() {
 #[test]
 fn fmi3_int32_boolean_string_resources_and_termination() {
     let fmu = load_path(&selftest_path(3), "AllTypes", 3);
-    let api = fmi3::Api::load(&fmu);
-    let get_int32: Fmi3GetInt32 = fmu.symbol("fmi3GetInt32");
-    let set_int32: Fmi3SetInt32 = fmu.symbol("fmi3SetInt32");
+    let api = fmi3::api(&fmu);
+    let get_int32 = api.get_int32;
+    let set_int32 = api.set_int32;
     let set_boolean: Fmi3SetBooleanBytes = fmu.symbol("fmi3SetBoolean");
-    let get_boolean: Fmi3GetBoolean = fmu.symbol("fmi3GetBoolean");
-    let get_string: Fmi3GetString = fmu.symbol("fmi3GetString");
-    let set_string: Fmi3SetString = fmu.symbol("fmi3SetString");
+    let get_boolean = api.get_boolean;
+    let get_string = api.get_string;
+    let set_string = api.set_string;
     let vr = |name: &str| fmu.value_reference(name);
     let resource = |path: Option<&str>| -> String {
         let instance = fmi3::Instance::try_new(
@@ -274,9 +260,9 @@ fn a_panicking_model_gives_fatal_and_the_process_survives() {
             );
         };
         if version == 2 {
-            let set_string: Fmi2SetString = fmu.symbol("fmi2SetString");
+            let set_string = fmi2::api(&fmu).set_string;
             let instance = fmi2::Instance::try_new(
-                fmi2::Api::load(&fmu),
+                fmi2::api(&fmu),
                 "p",
                 &fmu.token(),
                 Arc::new(LogSink::default()),
@@ -294,9 +280,9 @@ fn a_panicking_model_gives_fatal_and_the_process_survives() {
                 "a Fatal instance accepts nothing"
             );
         } else {
-            let set_string: Fmi3SetString = fmu.symbol("fmi3SetString");
+            let set_string = fmi3::api(&fmu).set_string;
             let instance = fmi3::Instance::try_new(
-                fmi3::Api::load(&fmu),
+                fmi3::api(&fmu),
                 "p",
                 &fmu.token(),
                 None,

@@ -33,7 +33,7 @@ impl Fmi3Run {
     fn new() -> Self {
         let fmu = load(MODEL, 3);
         let instance = fmi3::Instance::try_new(
-            fmi3::Api::load(&fmu),
+            fmi3::api(&fmu),
             "state",
             &fmu.token(),
             None,
@@ -154,7 +154,7 @@ fn fmi3_get_set_and_serialized_state_reproduce_the_trajectory_bit_for_bit() {
 #[test]
 fn fmi2_get_set_and_serialized_state_reproduce_the_trajectory_bit_for_bit() {
     let fmu = load(MODEL, 2);
-    let api = fmi2::Api::load(&fmu);
+    let api = fmi2::api(&fmu);
     let new_instance = || {
         let instance =
             fmi2::Instance::try_new(api, "state2", &fmu.token(), Arc::new(LogSink::default()))

@@ -51,7 +51,7 @@ fn eight_instances_in_four_threads_match_one_instance() {
         };
         if k.is_multiple_of(2) {
             let i = fmi2::Instance::try_new(
-                fmi2::Api::load(&fmu2),
+                fmi2::api(&fmu2),
                 &format!("p{k}"),
                 &fmu2.token(),
                 Arc::new(LogSink::default()),
@@ -61,7 +61,7 @@ fn eight_instances_in_four_threads_match_one_instance() {
             Any::V2(i, vrs(&fmu2))
         } else {
             let i = fmi3::Instance::try_new(
-                fmi3::Api::load(&fmu3),
+                fmi3::api(&fmu3),
                 &format!("p{k}"),
                 &fmu3.token(),
                 None,
