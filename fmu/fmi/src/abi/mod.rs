@@ -12,11 +12,11 @@ use std::ffi::{CStr, c_char, c_int, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use crate::instance::{INSTANCE_MAGIC, Instance, check_f64, check_i32};
-use crate::model::Model;
+use crate::model::{Model, ModelError};
 use crate::snapshot::{SNAPSHOT_MAGIC, SnapshotHandle};
 use crate::state_machine::{Call, FmiState};
 use crate::status::Status;
-use crate::variable::{ValueReference, VariableType};
+use crate::variable::{ValueReference, Variable, VariableType};
 
 /// The instance behind a component pointer, if the pointer is non-NULL and carries the tag.
 ///
@@ -127,10 +127,66 @@ fn null_argument(this: &Instance<impl Model>, function: &str, what: &str) -> Sta
     this.fail(Status::Error, function, format!("{what} is NULL"))
 }
 
-/// Body of `GetReal` / `GetFloat64`.
+/// Body of every typed Get (`GetReal`/`GetFloat64`, `GetInteger`/`GetInt32`, `GetBoolean`):
+/// the arrays checked, then each variable of type `ty` read with `read` (already in the C type
+/// `C`); `time_value` answers value reference 0 (time) for the types that have it.
 ///
 /// # Safety
 /// C-array contract of [`slice`] for `vrs` and `values` (length `n`).
+#[allow(clippy::too_many_arguments)]
+pub(crate) unsafe fn get_values<M: Model, C>(
+    c: *mut c_void,
+    function: &'static str,
+    vrs: *const ValueReference,
+    n: usize,
+    values: *mut C,
+    ty: VariableType,
+    time_value: impl Fn(f64) -> Option<C>,
+    read: impl Fn(&M, ValueReference) -> Result<C, ModelError>,
+) -> c_int {
+    // SAFETY: forwarded.
+    unsafe {
+        entry::<M>(c, function, Some(Call::GetValues), |this| {
+            let (Some(vrs), Some(values)) = (slice(vrs, n), slice_mut(values, n)) else {
+                return null_argument(this, function, "valueReferences or values");
+            };
+            this.get_values(function, ty, vrs, values, time_value, read)
+        })
+    }
+}
+
+/// Body of every typed Set (`SetReal`/`SetFloat64`, `SetInteger`/`SetInt32`, `SetBoolean`):
+/// the arrays checked, then each value (C type `C`) checked with `check_value` and written
+/// with `write`.
+///
+/// # Safety
+/// As [`get_values`].
+#[allow(clippy::too_many_arguments)]
+pub(crate) unsafe fn set_values<M: Model, C: Copy>(
+    c: *mut c_void,
+    function: &'static str,
+    vrs: *const ValueReference,
+    n: usize,
+    values: *const C,
+    ty: VariableType,
+    check_value: impl Fn(&Variable, C) -> Result<(), String>,
+    write: impl Fn(&mut M, ValueReference, C) -> Result<(), ModelError>,
+) -> c_int {
+    // SAFETY: forwarded.
+    unsafe {
+        entry::<M>(c, function, Some(Call::SetValues), |this| {
+            let (Some(vrs), Some(values)) = (slice(vrs, n), slice(values, n)) else {
+                return null_argument(this, function, "valueReferences or values");
+            };
+            this.set_values(function, ty, vrs, values, check_value, write)
+        })
+    }
+}
+
+/// [`get_values`] of the Float64 (FMI 2 Real) variables; time answers value reference 0.
+///
+/// # Safety
+/// As [`get_values`].
 pub(crate) unsafe fn get_f64<M: Model>(
     c: *mut c_void,
     function: &'static str,
@@ -140,26 +196,23 @@ pub(crate) unsafe fn get_f64<M: Model>(
 ) -> c_int {
     // SAFETY: forwarded.
     unsafe {
-        entry::<M>(c, function, Some(Call::GetValues), |this| {
-            let (Some(vrs), Some(values)) = (slice(vrs, n), slice_mut(values, n)) else {
-                return null_argument(this, function, "valueReferences or values");
-            };
-            this.get_values(
-                function,
-                VariableType::Float64,
-                vrs,
-                values,
-                Some,
-                |m, vr| m.get_f64(vr),
-            )
-        })
+        get_values(
+            c,
+            function,
+            vrs,
+            n,
+            values,
+            VariableType::Float64,
+            Some,
+            M::get_f64,
+        )
     }
 }
 
-/// Body of `SetReal` / `SetFloat64`.
+/// [`set_values`] of the Float64 (FMI 2 Real) variables: finite and in range.
 ///
 /// # Safety
-/// As [`get_f64`].
+/// As [`get_values`].
 pub(crate) unsafe fn set_f64<M: Model>(
     c: *mut c_void,
     function: &'static str,
@@ -169,26 +222,23 @@ pub(crate) unsafe fn set_f64<M: Model>(
 ) -> c_int {
     // SAFETY: forwarded.
     unsafe {
-        entry::<M>(c, function, Some(Call::SetValues), |this| {
-            let (Some(vrs), Some(values)) = (slice(vrs, n), slice(values, n)) else {
-                return null_argument(this, function, "valueReferences or values");
-            };
-            this.set_values(
-                function,
-                VariableType::Float64,
-                vrs,
-                values,
-                check_f64,
-                |m, vr, v| m.set_f64(vr, v),
-            )
-        })
+        set_values(
+            c,
+            function,
+            vrs,
+            n,
+            values,
+            VariableType::Float64,
+            check_f64,
+            M::set_f64,
+        )
     }
 }
 
-/// Body of `GetInteger` / `GetInt32`.
+/// [`get_values`] of the Int32 (FMI 2 Integer) variables.
 ///
 /// # Safety
-/// As [`get_f64`].
+/// As [`get_values`].
 pub(crate) unsafe fn get_i32<M: Model>(
     c: *mut c_void,
     function: &'static str,
@@ -198,26 +248,23 @@ pub(crate) unsafe fn get_i32<M: Model>(
 ) -> c_int {
     // SAFETY: forwarded.
     unsafe {
-        entry::<M>(c, function, Some(Call::GetValues), |this| {
-            let (Some(vrs), Some(values)) = (slice(vrs, n), slice_mut(values, n)) else {
-                return null_argument(this, function, "valueReferences or values");
-            };
-            this.get_values(
-                function,
-                VariableType::Int32,
-                vrs,
-                values,
-                |_| None,
-                |m, vr| m.get_i32(vr),
-            )
-        })
+        get_values(
+            c,
+            function,
+            vrs,
+            n,
+            values,
+            VariableType::Int32,
+            |_| None,
+            M::get_i32,
+        )
     }
 }
 
-/// Body of `SetInteger` / `SetInt32`.
+/// [`set_values`] of the Int32 (FMI 2 Integer) variables: in range.
 ///
 /// # Safety
-/// As [`get_f64`].
+/// As [`get_values`].
 pub(crate) unsafe fn set_i32<M: Model>(
     c: *mut c_void,
     function: &'static str,
@@ -227,26 +274,24 @@ pub(crate) unsafe fn set_i32<M: Model>(
 ) -> c_int {
     // SAFETY: forwarded.
     unsafe {
-        entry::<M>(c, function, Some(Call::SetValues), |this| {
-            let (Some(vrs), Some(values)) = (slice(vrs, n), slice(values, n)) else {
-                return null_argument(this, function, "valueReferences or values");
-            };
-            this.set_values(
-                function,
-                VariableType::Int32,
-                vrs,
-                values,
-                check_i32,
-                |m, vr, v| m.set_i32(vr, v),
-            )
-        })
+        set_values(
+            c,
+            function,
+            vrs,
+            n,
+            values,
+            VariableType::Int32,
+            check_i32,
+            M::set_i32,
+        )
     }
 }
 
-/// Body of `GetBoolean` for a C boolean type `B` (FMI 2 `int`, FMI 3 `bool` read as `u8`).
+/// [`get_values`] of the Boolean variables in the C boolean type `B` (FMI 2 `int`, FMI 3
+/// `bool` written as `u8`).
 ///
 /// # Safety
-/// As [`get_f64`].
+/// As [`get_values`].
 pub(crate) unsafe fn get_bool<M: Model, B>(
     c: *mut c_void,
     function: &'static str,
@@ -255,28 +300,26 @@ pub(crate) unsafe fn get_bool<M: Model, B>(
     values: *mut B,
     to_c: fn(bool) -> B,
 ) -> c_int {
+    let read = |m: &M, vr| m.get_bool(vr).map(to_c);
     // SAFETY: forwarded.
     unsafe {
-        entry::<M>(c, function, Some(Call::GetValues), |this| {
-            let (Some(vrs), Some(values)) = (slice(vrs, n), slice_mut(values, n)) else {
-                return null_argument(this, function, "valueReferences or values");
-            };
-            this.get_values(
-                function,
-                VariableType::Boolean,
-                vrs,
-                values,
-                |_| None,
-                |m, vr| m.get_bool(vr).map(to_c),
-            )
-        })
+        get_values(
+            c,
+            function,
+            vrs,
+            n,
+            values,
+            VariableType::Boolean,
+            |_| None,
+            read,
+        )
     }
 }
 
-/// Body of `SetBoolean` for a C boolean type `B`.
+/// [`set_values`] of the Boolean variables in the C boolean type `B`.
 ///
 /// # Safety
-/// As [`get_f64`].
+/// As [`get_values`].
 pub(crate) unsafe fn set_bool<M: Model, B: Copy>(
     c: *mut c_void,
     function: &'static str,
@@ -285,21 +328,20 @@ pub(crate) unsafe fn set_bool<M: Model, B: Copy>(
     values: *const B,
     from_c: fn(B) -> bool,
 ) -> c_int {
+    let write = |m: &mut M, vr, v| m.set_bool(vr, from_c(v));
+    let any = |_: &Variable, _| Ok(());
     // SAFETY: forwarded.
     unsafe {
-        entry::<M>(c, function, Some(Call::SetValues), |this| {
-            let (Some(vrs), Some(values)) = (slice(vrs, n), slice(values, n)) else {
-                return null_argument(this, function, "valueReferences or values");
-            };
-            this.set_values(
-                function,
-                VariableType::Boolean,
-                vrs,
-                values,
-                |_, _| Ok(()),
-                |m, vr, v| m.set_bool(vr, from_c(v)),
-            )
-        })
+        set_values(
+            c,
+            function,
+            vrs,
+            n,
+            values,
+            VariableType::Boolean,
+            any,
+            write,
+        )
     }
 }
 
