@@ -5,7 +5,7 @@
 
 use std::ffi::{c_char, c_int, c_void};
 
-use super::{entry, guard_pointer, slice, text};
+use super::{Typed, entry, guard_pointer, slice, text};
 use crate::instance::{FmiVersion, Instance};
 use crate::logger::{Callback, Fmi2Logger, Logger};
 use crate::model::Model;
@@ -210,7 +210,7 @@ pub unsafe fn fmi2GetReal<M: Model>(
     nvr: usize,
     value: *mut f64,
 ) -> c_int {
-    unsafe { super::get_f64::<M>(c, "fmi2GetReal", vr, nvr, value) }
+    unsafe { super::get_values::<M, _>(c, "fmi2GetReal", vr, nvr, value, &Typed::FLOAT64) }
 }
 
 /// `fmi2GetInteger`.
@@ -220,7 +220,7 @@ pub unsafe fn fmi2GetInteger<M: Model>(
     nvr: usize,
     value: *mut c_int,
 ) -> c_int {
-    unsafe { super::get_i32::<M>(c, "fmi2GetInteger", vr, nvr, value) }
+    unsafe { super::get_values::<M, _>(c, "fmi2GetInteger", vr, nvr, value, &Typed::INT32) }
 }
 
 /// `fmi2GetBoolean` (`fmi2Boolean` is C `int`).
@@ -230,11 +230,7 @@ pub unsafe fn fmi2GetBoolean<M: Model>(
     nvr: usize,
     value: *mut c_int,
 ) -> c_int {
-    unsafe {
-        super::get_bool::<M, c_int>(c, "fmi2GetBoolean", vr, nvr, value, |b| {
-            if b { FMI2_TRUE } else { FMI2_FALSE }
-        })
-    }
+    unsafe { super::get_values::<M, _>(c, "fmi2GetBoolean", vr, nvr, value, &Typed::FMI2_BOOLEAN) }
 }
 
 /// `fmi2GetString`.
@@ -254,7 +250,7 @@ pub unsafe fn fmi2SetReal<M: Model>(
     nvr: usize,
     value: *const f64,
 ) -> c_int {
-    unsafe { super::set_f64::<M>(c, "fmi2SetReal", vr, nvr, value) }
+    unsafe { super::set_values::<M, _>(c, "fmi2SetReal", vr, nvr, value, &Typed::FLOAT64) }
 }
 
 /// `fmi2SetInteger`.
@@ -264,7 +260,7 @@ pub unsafe fn fmi2SetInteger<M: Model>(
     nvr: usize,
     value: *const c_int,
 ) -> c_int {
-    unsafe { super::set_i32::<M>(c, "fmi2SetInteger", vr, nvr, value) }
+    unsafe { super::set_values::<M, _>(c, "fmi2SetInteger", vr, nvr, value, &Typed::INT32) }
 }
 
 /// `fmi2SetBoolean`.
@@ -274,7 +270,7 @@ pub unsafe fn fmi2SetBoolean<M: Model>(
     nvr: usize,
     value: *const c_int,
 ) -> c_int {
-    unsafe { super::set_bool::<M, c_int>(c, "fmi2SetBoolean", vr, nvr, value, |b| b != 0) }
+    unsafe { super::set_values::<M, _>(c, "fmi2SetBoolean", vr, nvr, value, &Typed::FMI2_BOOLEAN) }
 }
 
 /// `fmi2SetString`.

@@ -6,7 +6,7 @@
 
 use std::ffi::{c_char, c_int, c_void};
 
-use super::{entry, guard_pointer, text};
+use super::{Typed, entry, guard_pointer, text};
 use crate::instance::{FmiVersion, Instance};
 use crate::logger::{Callback, Fmi3Logger, Logger};
 use crate::model::Model;
@@ -243,23 +243,41 @@ get_set_pair!(
     fmi3GetFloat64,
     fmi3SetFloat64,
     f64,
-    super::get_f64::<M>,
-    super::set_f64::<M>
+    |c, f, vrs, n, values| super::get_values(c, f, vrs, n, values, &Typed::<M, _>::FLOAT64),
+    |c, f, vrs, n, values| super::set_values(c, f, vrs, n, values, &Typed::<M, _>::FLOAT64)
 );
 get_set_pair!(
     fmi3GetInt32,
     fmi3SetInt32,
     i32,
-    super::get_i32::<M>,
-    super::set_i32::<M>
+    |c, f, vrs, n, values| super::get_values(c, f, vrs, n, values, &Typed::<M, _>::INT32),
+    |c, f, vrs, n, values| super::set_values(c, f, vrs, n, values, &Typed::<M, _>::INT32)
 );
 get_set_pair!(
     fmi3GetBoolean,
     fmi3SetBoolean,
     bool,
-    |c, f, vrs, n, values| super::get_bool::<M, u8>(c, f, vrs, n, values as *mut u8, u8::from),
     // C `bool` arrays are read as bytes: any non-zero byte is true, never an invalid Rust bool.
-    |c, f, vrs, n, values| super::set_bool::<M, u8>(c, f, vrs, n, values as *const u8, |b| b != 0)
+    |c, f, vrs, n, values| {
+        super::get_values(
+            c,
+            f,
+            vrs,
+            n,
+            values as *mut u8,
+            &Typed::<M, _>::FMI3_BOOLEAN,
+        )
+    },
+    |c, f, vrs, n, values| {
+        super::set_values(
+            c,
+            f,
+            vrs,
+            n,
+            values as *const u8,
+            &Typed::<M, _>::FMI3_BOOLEAN,
+        )
+    }
 );
 get_set_pair!(
     fmi3GetString,

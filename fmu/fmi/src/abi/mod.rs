@@ -127,22 +127,79 @@ fn null_argument(this: &Instance<impl Model>, function: &str, what: &str) -> Sta
     this.fail(Status::Error, function, format!("{what} is NULL"))
 }
 
+/// What the typed Get/Set bodies need of one FMI value type, in its C type `C`.
+pub(crate) struct Typed<M, C> {
+    /// The variables' type.
+    ty: VariableType,
+    /// The value of value reference 0 (time) at a time, for the types that have it.
+    time_value: fn(f64) -> Option<C>,
+    /// The model's value of one variable, in `C`.
+    read: fn(&M, ValueReference) -> Result<C, ModelError>,
+    /// Why a value cannot be set (range, finiteness).
+    check_value: fn(&Variable, C) -> Result<(), String>,
+    /// Sets one variable of the model from `C`.
+    write: fn(&mut M, ValueReference, C) -> Result<(), ModelError>,
+}
+
+fn any_value<C>(_: &Variable, _: C) -> Result<(), String> {
+    Ok(())
+}
+
+impl<M: Model> Typed<M, f64> {
+    /// Float64 (FMI 2 Real): time at value reference 0; finite and in range.
+    pub(crate) const FLOAT64: Self = Self {
+        ty: VariableType::Float64,
+        time_value: Some,
+        read: M::get_f64,
+        check_value: check_f64,
+        write: M::set_f64,
+    };
+}
+
+impl<M: Model> Typed<M, i32> {
+    /// Int32 (FMI 2 Integer): in range.
+    pub(crate) const INT32: Self = Self {
+        ty: VariableType::Int32,
+        time_value: |_| None,
+        read: M::get_i32,
+        check_value: check_i32,
+        write: M::set_i32,
+    };
+
+    /// FMI 2 Boolean (C `int`: 0 is false, anything else true; written as 1 / 0).
+    pub(crate) const FMI2_BOOLEAN: Self = Self {
+        ty: VariableType::Boolean,
+        time_value: |_| None,
+        read: |m, vr| m.get_bool(vr).map(c_int::from),
+        check_value: any_value,
+        write: |m, vr, v| m.set_bool(vr, v != 0),
+    };
+}
+
+impl<M: Model> Typed<M, u8> {
+    /// FMI 3 Boolean (C `bool`, read as bytes so that no byte is an invalid Rust `bool`: any
+    /// non-zero byte is true; written as 1 / 0).
+    pub(crate) const FMI3_BOOLEAN: Self = Self {
+        ty: VariableType::Boolean,
+        time_value: |_| None,
+        read: |m, vr| m.get_bool(vr).map(u8::from),
+        check_value: any_value,
+        write: |m, vr, v| m.set_bool(vr, v != 0),
+    };
+}
+
 /// Body of every typed Get (`GetReal`/`GetFloat64`, `GetInteger`/`GetInt32`, `GetBoolean`):
-/// the arrays checked, then each variable of type `ty` read with `read` (already in the C type
-/// `C`); `time_value` answers value reference 0 (time) for the types that have it.
+/// the arrays checked, then each variable read as `typed` says.
 ///
 /// # Safety
 /// C-array contract of [`slice`] for `vrs` and `values` (length `n`).
-#[allow(clippy::too_many_arguments)]
 pub(crate) unsafe fn get_values<M: Model, C>(
     c: *mut c_void,
     function: &'static str,
     vrs: *const ValueReference,
     n: usize,
     values: *mut C,
-    ty: VariableType,
-    time_value: impl Fn(f64) -> Option<C>,
-    read: impl Fn(&M, ValueReference) -> Result<C, ModelError>,
+    typed: &Typed<M, C>,
 ) -> c_int {
     // SAFETY: forwarded.
     unsafe {
@@ -150,27 +207,30 @@ pub(crate) unsafe fn get_values<M: Model, C>(
             let (Some(vrs), Some(values)) = (slice(vrs, n), slice_mut(values, n)) else {
                 return null_argument(this, function, "valueReferences or values");
             };
-            this.get_values(function, ty, vrs, values, time_value, read)
+            this.get_values(
+                function,
+                typed.ty,
+                vrs,
+                values,
+                typed.time_value,
+                typed.read,
+            )
         })
     }
 }
 
 /// Body of every typed Set (`SetReal`/`SetFloat64`, `SetInteger`/`SetInt32`, `SetBoolean`):
-/// the arrays checked, then each value (C type `C`) checked with `check_value` and written
-/// with `write`.
+/// the arrays checked, then each value checked and written as `typed` says.
 ///
 /// # Safety
 /// As [`get_values`].
-#[allow(clippy::too_many_arguments)]
 pub(crate) unsafe fn set_values<M: Model, C: Copy>(
     c: *mut c_void,
     function: &'static str,
     vrs: *const ValueReference,
     n: usize,
     values: *const C,
-    ty: VariableType,
-    check_value: impl Fn(&Variable, C) -> Result<(), String>,
-    write: impl Fn(&mut M, ValueReference, C) -> Result<(), ModelError>,
+    typed: &Typed<M, C>,
 ) -> c_int {
     // SAFETY: forwarded.
     unsafe {
@@ -178,170 +238,15 @@ pub(crate) unsafe fn set_values<M: Model, C: Copy>(
             let (Some(vrs), Some(values)) = (slice(vrs, n), slice(values, n)) else {
                 return null_argument(this, function, "valueReferences or values");
             };
-            this.set_values(function, ty, vrs, values, check_value, write)
+            this.set_values(
+                function,
+                typed.ty,
+                vrs,
+                values,
+                typed.check_value,
+                typed.write,
+            )
         })
-    }
-}
-
-/// [`get_values`] of the Float64 (FMI 2 Real) variables; time answers value reference 0.
-///
-/// # Safety
-/// As [`get_values`].
-pub(crate) unsafe fn get_f64<M: Model>(
-    c: *mut c_void,
-    function: &'static str,
-    vrs: *const ValueReference,
-    n: usize,
-    values: *mut f64,
-) -> c_int {
-    // SAFETY: forwarded.
-    unsafe {
-        get_values(
-            c,
-            function,
-            vrs,
-            n,
-            values,
-            VariableType::Float64,
-            Some,
-            M::get_f64,
-        )
-    }
-}
-
-/// [`set_values`] of the Float64 (FMI 2 Real) variables: finite and in range.
-///
-/// # Safety
-/// As [`get_values`].
-pub(crate) unsafe fn set_f64<M: Model>(
-    c: *mut c_void,
-    function: &'static str,
-    vrs: *const ValueReference,
-    n: usize,
-    values: *const f64,
-) -> c_int {
-    // SAFETY: forwarded.
-    unsafe {
-        set_values(
-            c,
-            function,
-            vrs,
-            n,
-            values,
-            VariableType::Float64,
-            check_f64,
-            M::set_f64,
-        )
-    }
-}
-
-/// [`get_values`] of the Int32 (FMI 2 Integer) variables.
-///
-/// # Safety
-/// As [`get_values`].
-pub(crate) unsafe fn get_i32<M: Model>(
-    c: *mut c_void,
-    function: &'static str,
-    vrs: *const ValueReference,
-    n: usize,
-    values: *mut i32,
-) -> c_int {
-    // SAFETY: forwarded.
-    unsafe {
-        get_values(
-            c,
-            function,
-            vrs,
-            n,
-            values,
-            VariableType::Int32,
-            |_| None,
-            M::get_i32,
-        )
-    }
-}
-
-/// [`set_values`] of the Int32 (FMI 2 Integer) variables: in range.
-///
-/// # Safety
-/// As [`get_values`].
-pub(crate) unsafe fn set_i32<M: Model>(
-    c: *mut c_void,
-    function: &'static str,
-    vrs: *const ValueReference,
-    n: usize,
-    values: *const i32,
-) -> c_int {
-    // SAFETY: forwarded.
-    unsafe {
-        set_values(
-            c,
-            function,
-            vrs,
-            n,
-            values,
-            VariableType::Int32,
-            check_i32,
-            M::set_i32,
-        )
-    }
-}
-
-/// [`get_values`] of the Boolean variables in the C boolean type `B` (FMI 2 `int`, FMI 3
-/// `bool` written as `u8`).
-///
-/// # Safety
-/// As [`get_values`].
-pub(crate) unsafe fn get_bool<M: Model, B>(
-    c: *mut c_void,
-    function: &'static str,
-    vrs: *const ValueReference,
-    n: usize,
-    values: *mut B,
-    to_c: fn(bool) -> B,
-) -> c_int {
-    let read = |m: &M, vr| m.get_bool(vr).map(to_c);
-    // SAFETY: forwarded.
-    unsafe {
-        get_values(
-            c,
-            function,
-            vrs,
-            n,
-            values,
-            VariableType::Boolean,
-            |_| None,
-            read,
-        )
-    }
-}
-
-/// [`set_values`] of the Boolean variables in the C boolean type `B`.
-///
-/// # Safety
-/// As [`get_values`].
-pub(crate) unsafe fn set_bool<M: Model, B: Copy>(
-    c: *mut c_void,
-    function: &'static str,
-    vrs: *const ValueReference,
-    n: usize,
-    values: *const B,
-    from_c: fn(B) -> bool,
-) -> c_int {
-    let write = |m: &mut M, vr, v| m.set_bool(vr, from_c(v));
-    let any = |_: &Variable, _| Ok(());
-    // SAFETY: forwarded.
-    unsafe {
-        set_values(
-            c,
-            function,
-            vrs,
-            n,
-            values,
-            VariableType::Boolean,
-            any,
-            write,
-        )
     }
 }
 
