@@ -1,11 +1,12 @@
 //! The `PantographLumped` FMU: the variable table and the [`Model`] adapter over
-//! [`ThreeMassPantograph`]. Pantograph interface of the design: input `contact_force`, outputs
-//! `head_position` and `head_velocity` (no direct feedthrough), plus each mass's position.
+//! [`ThreeMassPantograph`]. Pantograph interface of the design (crate `pantograph-interface`:
+//! input `contact_force`, outputs `head_position` and `head_velocity`), plus each mass's
+//! position.
 
 use std::path::Path;
 
 use fmi_export::{
-    DefaultExperiment, DisplayUnit, Model, ModelError, StepOutcome, Unit, ValueReference, Variable,
+    DefaultExperiment, Model, ModelError, StepOutcome, Unit, ValueReference, Variable,
 };
 use serde::{Deserialize, Serialize};
 
@@ -14,12 +15,8 @@ use pantograph_lumped::parameters::PantographParameters;
 
 /// Value references (stable: the token and the XML depend on them).
 pub mod vr {
-    /// Input: contact force, N.
-    pub const CONTACT_FORCE: u32 = 1;
-    /// Output: head displacement from the static position, m, up positive.
-    pub const HEAD_POSITION: u32 = 2;
-    /// Output: head velocity, m/s.
-    pub const HEAD_VELOCITY: u32 = 3;
+    pub use pantograph_interface::vr::{CONTACT_FORCE, HEAD_POSITION, HEAD_VELOCITY};
+
     /// Output: m1 (lower frame) displacement, m.
     pub const M1_POSITION: u32 = 4;
     /// Output: m2 (upper frame) displacement, m.
@@ -45,30 +42,9 @@ pub mod vr {
 const DEFAULTS: PantographParameters = PantographParameters::REFERENCE;
 
 const VARIABLES: &[Variable] = &[
-    Variable::float64(
-        vr::CONTACT_FORCE,
-        "contact_force",
-        "force from the wire on the collector head, positive pushing it down",
-    )
-    .input()
-    .start_f64(169.0)
-    .unit("N"),
-    Variable::float64(
-        vr::HEAD_POSITION,
-        "head_position",
-        "collector head displacement from its initial static position, up positive",
-    )
-    .output()
-    .start_f64(0.0)
-    .unit("m"),
-    Variable::float64(
-        vr::HEAD_VELOCITY,
-        "head_velocity",
-        "time derivative of head_position",
-    )
-    .output()
-    .start_f64(0.0)
-    .unit("m/s"),
+    pantograph_interface::contact_force(169.0),
+    pantograph_interface::HEAD_POSITION,
+    pantograph_interface::HEAD_VELOCITY,
     Variable::float64(
         vr::M1_POSITION,
         "m1_position",
@@ -211,13 +187,9 @@ const VARIABLES: &[Variable] = &[
 ];
 
 const UNITS: &[Unit] = &[
-    Unit::si("N", 1, 1, -2),
-    Unit::si("m", 0, 1, 0),
-    Unit::si("m/s", 0, 1, -1).with_display_units(&[DisplayUnit {
-        name: "km/h",
-        factor: 3.6,
-        offset: 0.0,
-    }]),
+    pantograph_interface::UNITS[0],
+    pantograph_interface::UNITS[1],
+    pantograph_interface::UNITS[2],
     Unit::si("kg", 1, 0, 0),
     Unit::si("N/m", 1, 0, -2),
     Unit::si("N.s/m", 1, 0, -1),

@@ -1,7 +1,7 @@
 //! The `PantographMultibody` FMU: the variable table and the [`Model`] adapter over
-//! [`MultibodyPantograph`]. Pantograph interface of the design: input `contact_force`, outputs
-//! `head_position` and `head_velocity` (no direct feedthrough), plus the rising angle and the
-//! frame displacement; every model parameter; the static set-up and the equivalent lumped
+//! [`MultibodyPantograph`]. Pantograph interface of the design (crate `pantograph-interface`:
+//! input `contact_force`, outputs `head_position` and `head_velocity`), plus the rising angle
+//! and the frame displacement; every model parameter; the static set-up and the equivalent lumped
 //! parameters as calculated parameters.
 
 use std::path::Path;
@@ -18,12 +18,8 @@ use pantograph_multibody::statics::StaticSetup;
 
 /// Value references (stable: the token and the XML depend on them).
 pub mod vr {
-    /// Input: contact force, N.
-    pub const CONTACT_FORCE: u32 = 1;
-    /// Output: head displacement from the static position, m, up positive.
-    pub const HEAD_POSITION: u32 = 2;
-    /// Output: head velocity, m/s.
-    pub const HEAD_VELOCITY: u32 = 3;
+    pub use pantograph_interface::vr::{CONTACT_FORCE, HEAD_POSITION, HEAD_VELOCITY};
+
     /// Output: rising angle α, rad.
     pub const FRAME_ANGLE: u32 = 4;
     /// Output: head joint E displacement from its static position, m (the seed's z_E).
@@ -64,12 +60,9 @@ const fn parameter(offset: u32, name: &'static str, description: &'static str) -
 }
 
 const VARIABLES: &[Variable] = &[
-    Variable::float64(vr::CONTACT_FORCE, "contact_force", "force from the wire on the collector head, positive pushing it down")
-        .input().start_f64(START_CONTACT_FORCE).unit("N"),
-    Variable::float64(vr::HEAD_POSITION, "head_position", "collector head displacement from its initial static position, up positive")
-        .output().start_f64(0.0).unit("m"),
-    Variable::float64(vr::HEAD_VELOCITY, "head_velocity", "time derivative of head_position")
-        .output().start_f64(0.0).unit("m/s"),
+    pantograph_interface::contact_force(START_CONTACT_FORCE),
+    pantograph_interface::HEAD_POSITION,
+    pantograph_interface::HEAD_VELOCITY,
     Variable::float64(vr::FRAME_ANGLE, "frame_angle", "rising angle alpha of the lower arm")
         .output().unit("rad").display_unit("deg"),
     Variable::float64(vr::FRAME_POSITION, "frame_position", "head joint E (top of the frame) displacement from its static position, up positive")
@@ -129,13 +122,9 @@ const VARIABLES: &[Variable] = &[
 ];
 
 const UNITS: &[Unit] = &[
-    Unit::si("N", 1, 1, -2),
-    Unit::si("m", 0, 1, 0),
-    Unit::si("m/s", 0, 1, -1).with_display_units(&[DisplayUnit {
-        name: "km/h",
-        factor: 3.6,
-        offset: 0.0,
-    }]),
+    pantograph_interface::UNITS[0],
+    pantograph_interface::UNITS[1],
+    pantograph_interface::UNITS[2],
     Unit::si("m/s2", 0, 1, -2),
     Unit {
         name: "rad",
