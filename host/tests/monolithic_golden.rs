@@ -12,6 +12,8 @@
 //! `contactline validate --section-start 40 --section-end 70` (from x = 0 to 25 m past the
 //! section: 2 138 steps), both filters.
 
+mod support;
+
 use contactline::analysis::analyse;
 use contactline::monolithic;
 use contactline::scenario::Scenario;
@@ -50,6 +52,16 @@ fn short_run() -> (Vec<(&'static str, f64)>, u64) {
     (stats, hash)
 }
 
+/// `value` has the bits of the golden value `bits`.
+fn assert_same_bits(name: &str, value: f64, bits: u64) {
+    assert_eq!(
+        value.to_bits(),
+        bits,
+        "{name} = {value:?}, was {:?}",
+        f64::from_bits(bits)
+    );
+}
+
 #[test]
 fn short_monolithic_run_statistics_are_unchanged_bit_for_bit() {
     let (stats, hash) = short_run();
@@ -57,15 +69,9 @@ fn short_monolithic_run_statistics_are_unchanged_bit_for_bit() {
         println!("(\"{name}\", {:#018x}), // {value:?}", value.to_bits());
     }
     println!("record hash {hash:#018x}");
-    let expected: [(&str, u64); 10] = GOLDEN;
-    for ((name, value), (expected_name, bits)) in stats.iter().zip(expected) {
+    for ((name, value), (expected_name, bits)) in stats.iter().zip(GOLDEN) {
         assert_eq!(*name, expected_name);
-        assert_eq!(
-            value.to_bits(),
-            bits,
-            "{name} = {value:?}, was {:?}",
-            f64::from_bits(bits)
-        );
+        assert_same_bits(name, *value, bits);
     }
     assert_eq!(hash, GOLDEN_RECORD_HASH, "the recorded time series changed");
 }
@@ -91,17 +97,20 @@ const GOLDEN_RECORD_HASH: u64 = 0x353574bfc901163b;
 fn short_validate_run_statistics_are_unchanged_bit_for_bit() {
     let dir = tempfile::tempdir().unwrap();
     let json = dir.path().join("result.json");
-    let output = std::process::Command::new(env!("CARGO_BIN_EXE_contactline"))
-        .args(["validate", "--section-start", "40", "--section-end", "70"])
-        .arg("--result-json")
-        .arg(&json)
-        .output()
-        .unwrap();
-    assert!(
-        output.status.success(),
-        "{}",
-        String::from_utf8_lossy(&output.stderr)
+    let json_path = json.to_str().unwrap();
+    let (ok, _, stderr) = support::contactline(
+        dir.path(),
+        &[
+            "validate",
+            "--section-start",
+            "40",
+            "--section-end",
+            "70",
+            "--result-json",
+            json_path,
+        ],
     );
+    assert!(ok, "{stderr}");
     let result: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(&json).unwrap()).unwrap();
     let number = |value: &serde_json::Value| value.as_f64().unwrap();
@@ -110,18 +119,17 @@ fn short_validate_run_statistics_are_unchanged_bit_for_bit() {
         ("brick_wall", VALIDATE_BRICK_WALL),
     ] {
         for (name, bits) in expected {
-            let value = number(&result[filter][name]);
-            assert_eq!(
-                value.to_bits(),
+            assert_same_bits(
+                &format!("{filter} {name}"),
+                number(&result[filter][name]),
                 bits,
-                "{filter} {name} = {value:?}, was {:?}",
-                f64::from_bits(bits)
             );
         }
     }
-    assert_eq!(
-        number(&result["max_support_uplift"]).to_bits(),
-        0x3fb2a8c8694920c0 // 0.07288792200518213
+    assert_same_bits(
+        "max_support_uplift",
+        number(&result["max_support_uplift"]),
+        0x3fb2a8c8694920c0, // 0.07288792200518213
     );
     assert_eq!(result["section_samples"], 676);
     assert_eq!(result["unknowns"], 14222);

@@ -416,22 +416,15 @@ fn finish(
             log(start, &format!("FAILED {} ({wall}): {message}", job.key));
             Some(message.clone())
         }
-        Outcome::Run(r) => {
+        Outcome::Run(RunResult {
+            butterworth: stats, ..
+        })
+        | Outcome::Fmu(FmuResult { stats, .. }) => {
             log(
                 start,
                 &format!(
                     "done {} ({wall}): Fm {:.2} N, σ {:.2} N",
-                    job.key, r.butterworth.mean, r.butterworth.std
-                ),
-            );
-            None
-        }
-        Outcome::Fmu(r) => {
-            log(
-                start,
-                &format!(
-                    "done {} ({wall}): Fm {:.2} N, σ {:.2} N",
-                    job.key, r.stats.mean, r.stats.std
+                    job.key, stats.mean, stats.std
                 ),
             );
             None
