@@ -3,7 +3,7 @@
 //! `contactline::monolithic::run` (the path of `contactline run --monolithic`), one through
 //! `contactline validate` (the values of the `validate_en50318` example it replaced, same
 //! case). They prove a restructuring behaviour-neutral; they say nothing about whether the
-//! numbers are right (docs/validation.md and tests/catenary_en50318_320.rs check them against
+//! numbers are right (docs/validation.md and host/tests/validate_en50318_320.rs check them against
 //! seed Table 2). When a deliberate change of the physics or the numerics moves them, print
 //! the new values with `--nocapture` and replace them, saying why in the commit.
 //!
