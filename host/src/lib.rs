@@ -20,6 +20,6 @@ pub mod seed378;
 pub mod study;
 pub mod sweep;
 
-/// Filters, EN 50318 statistics and EN 50367 verdicts (crate `contactline-stats`, shared with
-/// the catenary tests).
+/// Filters, EN 50318 statistics and EN 50367 verdicts (crate `contactline-stats`: no FMI, no
+/// model crate).
 pub use contactline_stats as stats;
