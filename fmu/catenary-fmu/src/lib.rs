@@ -19,7 +19,7 @@
 use std::path::Path;
 
 use fmi_export::{
-    DefaultExperiment, DisplayUnit, Model, ModelError, StepOutcome, Unit, ValueReference, Variable,
+    DefaultExperiment, Model, ModelError, StepOutcome, Unit, ValueReference, Variable,
 };
 use serde::{Deserialize, Serialize};
 
@@ -284,13 +284,9 @@ const fn all_variables() -> [Variable; VARIABLE_COUNT] {
 const VARIABLES: &[Variable] = &all_variables();
 
 const UNITS: &[Unit] = &[
-    Unit::si("N", 1, 1, -2),
-    Unit::si("m", 0, 1, 0),
-    Unit::si("m/s", 0, 1, -1).with_display_units(&[DisplayUnit {
-        name: "km/h",
-        factor: 3.6,
-        offset: 0.0,
-    }]),
+    Unit::NEWTON,
+    Unit::METRE,
+    Unit::METRE_PER_SECOND,
     Unit::si("N/m", 1, 0, -2),
     Unit::si("1/s", 0, 0, -1),
     Unit::si("s", 0, 0, 1),

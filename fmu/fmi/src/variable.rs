@@ -359,6 +359,18 @@ pub struct Unit {
 }
 
 impl Unit {
+    /// Newton, N (force).
+    pub const NEWTON: Unit = Unit::si("N", 1, 1, -2);
+    /// Metre, m (length).
+    pub const METRE: Unit = Unit::si("m", 0, 1, 0);
+    /// Metre per second, m/s (velocity), offered in km/h for display.
+    pub const METRE_PER_SECOND: Unit =
+        Unit::si("m/s", 0, 1, -1).with_display_units(&[DisplayUnit {
+            name: "km/h",
+            factor: 3.6,
+            offset: 0.0,
+        }]);
+
     /// A coherent SI unit `kg^kg · m^m · s^s` (factor 1).
     pub const fn si(name: &'static str, kg: i32, m: i32, s: i32) -> Self {
         Unit {

@@ -1,10 +1,10 @@
 //! The pantograph side of the design's coupling interface, once for every pantograph FMU
 //! (`pantograph-lumped-fmu`, `pantograph-multibody-fmu`): input `contact_force`, outputs
-//! `head_position` and `head_velocity` (no direct feedthrough), with their value references,
-//! variable-table entries and units. A host swaps one pantograph FMU for another because these
-//! are the same in each.
+//! `head_position` and `head_velocity` (no direct feedthrough), with their value references
+//! and variable-table entries (units N, m, m/s: `fmi_export::Unit::NEWTON` and its siblings).
+//! A host swaps one pantograph FMU for another because these are the same in each.
 
-use fmi_export::{DisplayUnit, Unit, Variable};
+use fmi_export::Variable;
 
 /// Value references of the interface (stable: the token and the XML depend on them).
 pub mod vr {
@@ -47,15 +47,3 @@ pub const HEAD_VELOCITY: Variable = Variable::float64(
 .output()
 .start_f64(0.0)
 .unit("m/s");
-
-/// The units of the interface, first in every pantograph FMU's unit table: N, m, and m/s with
-/// km/h for display (the speed parameter).
-pub const UNITS: [Unit; 3] = [
-    Unit::si("N", 1, 1, -2),
-    Unit::si("m", 0, 1, 0),
-    Unit::si("m/s", 0, 1, -1).with_display_units(&[DisplayUnit {
-        name: "km/h",
-        factor: 3.6,
-        offset: 0.0,
-    }]),
-];

@@ -187,9 +187,9 @@ const VARIABLES: &[Variable] = &[
 ];
 
 const UNITS: &[Unit] = &[
-    pantograph_interface::UNITS[0],
-    pantograph_interface::UNITS[1],
-    pantograph_interface::UNITS[2],
+    Unit::NEWTON,
+    Unit::METRE,
+    Unit::METRE_PER_SECOND,
     Unit::si("kg", 1, 0, 0),
     Unit::si("N/m", 1, 0, -2),
     Unit::si("N.s/m", 1, 0, -1),

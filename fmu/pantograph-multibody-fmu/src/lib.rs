@@ -122,9 +122,9 @@ const VARIABLES: &[Variable] = &[
 ];
 
 const UNITS: &[Unit] = &[
-    pantograph_interface::UNITS[0],
-    pantograph_interface::UNITS[1],
-    pantograph_interface::UNITS[2],
+    Unit::NEWTON,
+    Unit::METRE,
+    Unit::METRE_PER_SECOND,
     Unit::si("m/s2", 0, 1, -2),
     Unit {
         name: "rad",
