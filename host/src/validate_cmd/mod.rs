@@ -36,8 +36,9 @@ fn print_single(o: &RunOptions) -> Result<()> {
         o.filter.describe()
     );
     println!(
-        "line {}; k_c = {} N/m, pantograph c = {:?} N s/m, F0 = {} N, Rayleigh α = {} 1/s, β = {} s\n",
+        "line {}; catenary {}; k_c = {} N/m, pantograph c = {:?} N s/m, F0 = {} N, Rayleigh α = {} 1/s, β = {} s\n",
         o.line,
+        result.catenary_model,
         o.contact_stiffness,
         o.dampings(),
         o.static_force,

@@ -71,9 +71,13 @@ pub struct RunOptions {
     /// Time step replacing the catenary's default, s.
     #[arg(long, value_name = "S")]
     pub step: Option<f64>,
-    /// Newton relative residual tolerance replacing the catenary's default.
+    /// Newton relative residual tolerance replacing the catenary's default (catenary
+    /// parameter `newton_relative_tolerance`).
     #[arg(long, value_name = "TOL")]
     pub newton_relative_tolerance: Option<f64>,
+    /// Catenary model replacing the default nonlinear one (catenary parameter `model`).
+    #[arg(long, value_name = "MODEL", value_parser = ["linearised", "nonlinear"])]
+    pub catenary_model: Option<String>,
     /// Start of the analysis section, pantograph position, m.
     #[arg(long, value_name = "M", default_value_t = SECTION.0)]
     pub section_start: f64,

@@ -10,6 +10,7 @@ use catenary::simulation::{CatenarySimulation, SimulationConfig};
 use contactline::fmi::Value;
 use contactline::monolithic::{self, Customise};
 use contactline::scenario::Scenario;
+use contactline::scenario::overrides::Overrides;
 use contactline::stats::band::FilterKind;
 use contactline::stats::contact::{ContactStatistics, window_from_positions};
 use serde::{Deserialize, Serialize};
@@ -91,6 +92,10 @@ pub struct RunResult {
     pub setup_s: f64,
     /// Time-loop wall time (s).
     pub wall_s: f64,
+    /// The catenary model and its Newton tolerance (empty in results written before it was
+    /// recorded).
+    #[serde(default)]
+    pub catenary_model: String,
 }
 
 impl RunResult {
@@ -170,8 +175,8 @@ fn statistics(
     ))
 }
 
-/// What the scenario cannot say: the line's mesh and steady arms, the Newton tolerance; and
-/// what the run reports of its set-up.
+/// What the scenario cannot say: the line's mesh and steady arms; and what the run reports of
+/// its set-up.
 struct Validation<'a> {
     options: &'a RunOptions,
     unknowns: usize,
@@ -180,11 +185,7 @@ struct Validation<'a> {
 
 impl Customise for Validation<'_> {
     fn configure(&mut self, config: &mut SimulationConfig) -> Result<(), String> {
-        adjust_line(self.options, &mut config.line).map_err(|e| format!("{e:#}"))?;
-        if let Some(tolerance) = self.options.newton_relative_tolerance {
-            config.dynamics.relative_tolerance = tolerance;
-        }
-        Ok(())
+        adjust_line(self.options, &mut config.line).map_err(|e| format!("{e:#}"))
     }
 
     fn set_up(&mut self, simulation: &CatenarySimulation) {
@@ -193,18 +194,22 @@ impl Customise for Validation<'_> {
     }
 }
 
-/// The built-in EN 50318 scenario with the case of `o`: one pantograph from x = 0, until it is
-/// 25 m past the section (filter edge effects stay outside it).
+/// The built-in EN 50318 scenario with the case of `o` (speed, step, catenary model and Newton
+/// tolerance as the scenario overrides of `contactline run`): one pantograph from x = 0, until
+/// it is 25 m past the section (filter edge effects stay outside it).
 ///
 /// # Errors
-/// When the built-in scenario cannot be read.
+/// When the built-in scenario cannot be read or an override makes it invalid.
 fn scenario(o: &RunOptions) -> Result<Scenario> {
     let mut scenario = Scenario::builtin_default()?;
     scenario.title = format!("EN 50318 validation, {} km/h", o.speed_kmh);
-    scenario.simulation.speed_kmh = o.speed_kmh;
-    if let Some(step) = o.step {
-        scenario.simulation.step_s = step;
-    }
+    scenario.apply(&Overrides {
+        speed_kmh: Some(o.speed_kmh),
+        step_s: o.step,
+        catenary_model: o.catenary_model.clone(),
+        newton_relative_tolerance: o.newton_relative_tolerance,
+        ..Overrides::default()
+    })?;
     let (start, end) = o.section();
     scenario.analysis.start_m = start;
     scenario.analysis.end_m = end;
@@ -301,6 +306,7 @@ pub fn simulate(o: &RunOptions) -> Result<RunResult> {
         simulated_s: outcome.completed_steps as f64 * dt,
         setup_s,
         wall_s: outcome.wall_time_s,
+        catenary_model: outcome.catenary_model.clone(),
     })
 }
 
