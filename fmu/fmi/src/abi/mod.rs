@@ -12,11 +12,11 @@ use std::ffi::{CStr, c_char, c_int, c_void};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 
 use crate::instance::{INSTANCE_MAGIC, Instance, check_f64, check_i32};
-use crate::model::Model;
+use crate::model::{Model, ModelError};
 use crate::snapshot::{SNAPSHOT_MAGIC, SnapshotHandle};
 use crate::state_machine::{Call, FmiState};
 use crate::status::Status;
-use crate::variable::{ValueReference, VariableType};
+use crate::variable::{ValueReference, Variable, VariableType};
 
 /// The instance behind a component pointer, if the pointer is non-NULL and carries the tag.
 ///
@@ -127,16 +127,79 @@ fn null_argument(this: &Instance<impl Model>, function: &str, what: &str) -> Sta
     this.fail(Status::Error, function, format!("{what} is NULL"))
 }
 
-/// Body of `GetReal` / `GetFloat64`.
+/// What the typed Get/Set bodies need of one FMI value type, in its C type `C`.
+pub(crate) struct Typed<M, C> {
+    /// The variables' type.
+    ty: VariableType,
+    /// The value of value reference 0 (time) at a time, for the types that have it.
+    time_value: fn(f64) -> Option<C>,
+    /// The model's value of one variable, in `C`.
+    read: fn(&M, ValueReference) -> Result<C, ModelError>,
+    /// Why a value cannot be set (range, finiteness).
+    check_value: fn(&Variable, C) -> Result<(), String>,
+    /// Sets one variable of the model from `C`.
+    write: fn(&mut M, ValueReference, C) -> Result<(), ModelError>,
+}
+
+fn any_value<C>(_: &Variable, _: C) -> Result<(), String> {
+    Ok(())
+}
+
+impl<M: Model> Typed<M, f64> {
+    /// Float64 (FMI 2 Real): time at value reference 0; finite and in range.
+    pub(crate) const FLOAT64: Self = Self {
+        ty: VariableType::Float64,
+        time_value: Some,
+        read: M::get_f64,
+        check_value: check_f64,
+        write: M::set_f64,
+    };
+}
+
+impl<M: Model> Typed<M, i32> {
+    /// Int32 (FMI 2 Integer): in range.
+    pub(crate) const INT32: Self = Self {
+        ty: VariableType::Int32,
+        time_value: |_| None,
+        read: M::get_i32,
+        check_value: check_i32,
+        write: M::set_i32,
+    };
+
+    /// FMI 2 Boolean (C `int`: 0 is false, anything else true; written as 1 / 0).
+    pub(crate) const FMI2_BOOLEAN: Self = Self {
+        ty: VariableType::Boolean,
+        time_value: |_| None,
+        read: |m, vr| m.get_bool(vr).map(c_int::from),
+        check_value: any_value,
+        write: |m, vr, v| m.set_bool(vr, v != 0),
+    };
+}
+
+impl<M: Model> Typed<M, u8> {
+    /// FMI 3 Boolean (C `bool`, read as bytes so that no byte is an invalid Rust `bool`: any
+    /// non-zero byte is true; written as 1 / 0).
+    pub(crate) const FMI3_BOOLEAN: Self = Self {
+        ty: VariableType::Boolean,
+        time_value: |_| None,
+        read: |m, vr| m.get_bool(vr).map(u8::from),
+        check_value: any_value,
+        write: |m, vr, v| m.set_bool(vr, v != 0),
+    };
+}
+
+/// Body of every typed Get (`GetReal`/`GetFloat64`, `GetInteger`/`GetInt32`, `GetBoolean`):
+/// the arrays checked, then each variable read as `typed` says.
 ///
 /// # Safety
 /// C-array contract of [`slice`] for `vrs` and `values` (length `n`).
-pub(crate) unsafe fn get_f64<M: Model>(
+pub(crate) unsafe fn get_values<M: Model, C>(
     c: *mut c_void,
     function: &'static str,
     vrs: *const ValueReference,
     n: usize,
-    values: *mut f64,
+    values: *mut C,
+    typed: &Typed<M, C>,
 ) -> c_int {
     // SAFETY: forwarded.
     unsafe {
@@ -146,26 +209,28 @@ pub(crate) unsafe fn get_f64<M: Model>(
             };
             this.get_values(
                 function,
-                VariableType::Float64,
+                typed.ty,
                 vrs,
                 values,
-                Some,
-                |m, vr| m.get_f64(vr),
+                typed.time_value,
+                typed.read,
             )
         })
     }
 }
 
-/// Body of `SetReal` / `SetFloat64`.
+/// Body of every typed Set (`SetReal`/`SetFloat64`, `SetInteger`/`SetInt32`, `SetBoolean`):
+/// the arrays checked, then each value checked and written as `typed` says.
 ///
 /// # Safety
-/// As [`get_f64`].
-pub(crate) unsafe fn set_f64<M: Model>(
+/// As [`get_values`].
+pub(crate) unsafe fn set_values<M: Model, C: Copy>(
     c: *mut c_void,
     function: &'static str,
     vrs: *const ValueReference,
     n: usize,
-    values: *const f64,
+    values: *const C,
+    typed: &Typed<M, C>,
 ) -> c_int {
     // SAFETY: forwarded.
     unsafe {
@@ -175,129 +240,11 @@ pub(crate) unsafe fn set_f64<M: Model>(
             };
             this.set_values(
                 function,
-                VariableType::Float64,
+                typed.ty,
                 vrs,
                 values,
-                check_f64,
-                |m, vr, v| m.set_f64(vr, v),
-            )
-        })
-    }
-}
-
-/// Body of `GetInteger` / `GetInt32`.
-///
-/// # Safety
-/// As [`get_f64`].
-pub(crate) unsafe fn get_i32<M: Model>(
-    c: *mut c_void,
-    function: &'static str,
-    vrs: *const ValueReference,
-    n: usize,
-    values: *mut i32,
-) -> c_int {
-    // SAFETY: forwarded.
-    unsafe {
-        entry::<M>(c, function, Some(Call::GetValues), |this| {
-            let (Some(vrs), Some(values)) = (slice(vrs, n), slice_mut(values, n)) else {
-                return null_argument(this, function, "valueReferences or values");
-            };
-            this.get_values(
-                function,
-                VariableType::Int32,
-                vrs,
-                values,
-                |_| None,
-                |m, vr| m.get_i32(vr),
-            )
-        })
-    }
-}
-
-/// Body of `SetInteger` / `SetInt32`.
-///
-/// # Safety
-/// As [`get_f64`].
-pub(crate) unsafe fn set_i32<M: Model>(
-    c: *mut c_void,
-    function: &'static str,
-    vrs: *const ValueReference,
-    n: usize,
-    values: *const i32,
-) -> c_int {
-    // SAFETY: forwarded.
-    unsafe {
-        entry::<M>(c, function, Some(Call::SetValues), |this| {
-            let (Some(vrs), Some(values)) = (slice(vrs, n), slice(values, n)) else {
-                return null_argument(this, function, "valueReferences or values");
-            };
-            this.set_values(
-                function,
-                VariableType::Int32,
-                vrs,
-                values,
-                check_i32,
-                |m, vr, v| m.set_i32(vr, v),
-            )
-        })
-    }
-}
-
-/// Body of `GetBoolean` for a C boolean type `B` (FMI 2 `int`, FMI 3 `bool` read as `u8`).
-///
-/// # Safety
-/// As [`get_f64`].
-pub(crate) unsafe fn get_bool<M: Model, B>(
-    c: *mut c_void,
-    function: &'static str,
-    vrs: *const ValueReference,
-    n: usize,
-    values: *mut B,
-    to_c: fn(bool) -> B,
-) -> c_int {
-    // SAFETY: forwarded.
-    unsafe {
-        entry::<M>(c, function, Some(Call::GetValues), |this| {
-            let (Some(vrs), Some(values)) = (slice(vrs, n), slice_mut(values, n)) else {
-                return null_argument(this, function, "valueReferences or values");
-            };
-            this.get_values(
-                function,
-                VariableType::Boolean,
-                vrs,
-                values,
-                |_| None,
-                |m, vr| m.get_bool(vr).map(to_c),
-            )
-        })
-    }
-}
-
-/// Body of `SetBoolean` for a C boolean type `B`.
-///
-/// # Safety
-/// As [`get_f64`].
-pub(crate) unsafe fn set_bool<M: Model, B: Copy>(
-    c: *mut c_void,
-    function: &'static str,
-    vrs: *const ValueReference,
-    n: usize,
-    values: *const B,
-    from_c: fn(B) -> bool,
-) -> c_int {
-    // SAFETY: forwarded.
-    unsafe {
-        entry::<M>(c, function, Some(Call::SetValues), |this| {
-            let (Some(vrs), Some(values)) = (slice(vrs, n), slice(values, n)) else {
-                return null_argument(this, function, "valueReferences or values");
-            };
-            this.set_values(
-                function,
-                VariableType::Boolean,
-                vrs,
-                values,
-                |_, _| Ok(()),
-                |m, vr, v| m.set_bool(vr, from_c(v)),
+                typed.check_value,
+                typed.write,
             )
         })
     }
