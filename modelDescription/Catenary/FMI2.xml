@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="2.0"
   modelName="Catenary"
-  guid="{82e5eeaf-4845-c38c-e92a-6113f50608a4}"
+  guid="{997d03b7-768b-799e-de50-11085f5bfd43}"
   description="ANCF catenary (fully nonlinear, or linearised about its static equilibrium) with moving penalty contact for up to 4 pantographs"
   generationTool="contactline fmi-export 0.1.0"
   variableNamingConvention="structured"
@@ -55,8 +55,8 @@
       <Real/>
     </ScalarVariable>
     <!-- index 2 -->
-    <ScalarVariable name="speed" valueReference="1" description="train speed, below the contact-wire wave speed" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="m/s" displayUnit="km/h" min="0" start="88.88888888888889"/>
+    <ScalarVariable name="speed" valueReference="1" description="train speed, &gt; 0 and below the contact-wire wave speed" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m/s" displayUnit="km/h" min="2.2250738585072014e-308" start="88.88888888888889"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="pantograph_count" valueReference="2" description="number of pantographs in use (pantograph[1] leads)" causality="parameter" variability="fixed" initial="exact">
@@ -88,7 +88,7 @@
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="time_step" valueReference="9" description="internal time step; the communication step must be a whole multiple of it" causality="parameter" variability="fixed" initial="exact">
-      <Real unit="s" min="1e-6" start="0.0005"/>
+      <Real unit="s" min="1e-6" max="0.002" start="0.0005"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="support_count" valueReference="10" description="number of supports of the line (support[j] outputs beyond it are 0)" causality="output" variability="discrete" initial="calculated">

@@ -2,7 +2,7 @@
 <fmiModelDescription
   fmiVersion="3.0"
   modelName="Catenary"
-  instantiationToken="{82e5eeaf-4845-c38c-e92a-6113f50608a4}"
+  instantiationToken="{997d03b7-768b-799e-de50-11085f5bfd43}"
   description="ANCF catenary (fully nonlinear, or linearised about its static equilibrium) with moving penalty contact for up to 4 pantographs"
   generationTool="contactline fmi-export 0.1.0"
   variableNamingConvention="structured">
@@ -54,7 +54,7 @@
   <DefaultExperiment startTime="0" stopTime="0.1" stepSize="0.0005"/>
   <ModelVariables>
     <Float64 name="time" valueReference="0" description="simulation time" causality="independent" variability="continuous"/>
-    <Float64 name="speed" valueReference="1" description="train speed, below the contact-wire wave speed" causality="parameter" variability="fixed" initial="exact" unit="m/s" displayUnit="km/h" min="0" start="88.88888888888889"/>
+    <Float64 name="speed" valueReference="1" description="train speed, &gt; 0 and below the contact-wire wave speed" causality="parameter" variability="fixed" initial="exact" unit="m/s" displayUnit="km/h" min="2.2250738585072014e-308" start="88.88888888888889"/>
     <Int32 name="pantograph_count" valueReference="2" description="number of pantographs in use (pantograph[1] leads)" causality="parameter" variability="fixed" initial="exact" min="1" max="4" start="1"/>
     <Float64 name="contact_stiffness" valueReference="3" description="penalty contact stiffness (50 kN/m recalled for the benchmark; the seed uses 200 kN/m)" causality="parameter" variability="fixed" initial="exact" unit="N/m" min="1" start="50000"/>
     <String name="line" valueReference="4" description="line: a built-in name (en50318, single-wire) or a path to a line TOML file" causality="parameter" variability="fixed" initial="exact">
@@ -64,7 +64,7 @@
     <Float64 name="messenger_wire_tension" valueReference="6" description="messenger-wire tension override, 0 = the line file's value" causality="parameter" variability="fixed" initial="exact" unit="N" min="0" start="0"/>
     <Float64 name="rayleigh_alpha" valueReference="7" description="mass-proportional Rayleigh damping (0.0125 1/s: benchmark value as recalled, unverified)" causality="parameter" variability="fixed" initial="exact" unit="1/s" min="0" start="0.0125"/>
     <Float64 name="rayleigh_beta" valueReference="8" description="stiffness-proportional Rayleigh damping (1e-4 s: benchmark value as recalled, unverified)" causality="parameter" variability="fixed" initial="exact" unit="s" min="0" start="0.0001"/>
-    <Float64 name="time_step" valueReference="9" description="internal time step; the communication step must be a whole multiple of it" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-6" start="0.0005"/>
+    <Float64 name="time_step" valueReference="9" description="internal time step; the communication step must be a whole multiple of it" causality="parameter" variability="fixed" initial="exact" unit="s" min="1e-6" max="0.002" start="0.0005"/>
     <Int32 name="support_count" valueReference="10" description="number of supports of the line (support[j] outputs beyond it are 0)" causality="output" variability="discrete" initial="calculated"/>
     <String name="model" valueReference="11" description="catenary model: nonlinear (default: the full ANCF model, Newton every step, the reference) or linearised (constant matrices about the static equilibrium, contacts and slack droppers as local corrections; its accuracy against nonlinear is in the readme)" causality="parameter" variability="fixed" initial="exact">
       <Start value="nonlinear"/>

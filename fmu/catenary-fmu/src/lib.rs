@@ -86,16 +86,37 @@ pub mod vr {
     pub const SUPPORT: u32 = 1000;
 }
 
+/// The variable of a catenary parameter: description, start, unit and range from
+/// `catenary::parameters`, so that the model description declares, and the FMI glue enforces on
+/// `set`, the range the simulation checks. An unbounded side (`f64::MIN` / `f64::MAX`) is not
+/// declared, nor the unit of a dimensionless parameter (`"1"`).
+const fn real_parameter(
+    vr: ValueReference,
+    name: &'static str,
+    p: parameters::RealParameter,
+) -> Variable {
+    let mut variable = Variable::float64(vr, name, p.description)
+        .parameter()
+        .start_f64(p.default);
+    if !matches!(p.unit.as_bytes(), b"1") {
+        variable = variable.unit(p.unit);
+    }
+    if p.min > f64::MIN {
+        variable = variable.min(p.min);
+    }
+    if p.max < f64::MAX {
+        variable = variable.max(p.max);
+    }
+    variable
+}
+
 macro_rules! pantograph_variables {
     ($($i:literal => $b:expr),*) => {
         [$(
-            Variable::float64($b + vr::OFFSET, concat!("pantograph[", $i, "].offset"),
-                parameters::OFFSET.description)
-                .parameter().start_f64(parameters::OFFSET.default).unit(parameters::OFFSET.unit),
-            Variable::float64($b + vr::STATIC_FORCE, concat!("pantograph[", $i, "].static_force"),
-                parameters::STATIC_FORCE.description)
-                .parameter().start_f64(parameters::STATIC_FORCE.default).unit(parameters::STATIC_FORCE.unit)
-                .min(parameters::STATIC_FORCE.min),
+            real_parameter($b + vr::OFFSET, concat!("pantograph[", $i, "].offset"),
+                parameters::OFFSET),
+            real_parameter($b + vr::STATIC_FORCE, concat!("pantograph[", $i, "].static_force"),
+                parameters::STATIC_FORCE),
             Variable::float64($b + vr::HEAD_POSITION, concat!("pantograph[", $i, "].head_position"),
                 "collector head displacement from its initial static position, up positive")
                 .input().start_f64(0.0).unit("m"),
@@ -128,16 +149,7 @@ macro_rules! support_variables {
 }
 
 const GLOBAL_VARIABLES: [Variable; 12] = [
-    Variable::float64(
-        vr::SPEED,
-        parameters::SPEED.name,
-        parameters::SPEED.description,
-    )
-    .parameter()
-    .start_f64(parameters::SPEED.default)
-    .unit(parameters::SPEED.unit)
-    .display_unit("km/h")
-    .min(parameters::SPEED.min),
+    real_parameter(vr::SPEED, parameters::SPEED.name, parameters::SPEED).display_unit("km/h"),
     Variable::int32(
         vr::PANTOGRAPH_COUNT,
         "pantograph_count",
@@ -147,15 +159,11 @@ const GLOBAL_VARIABLES: [Variable; 12] = [
     .start_i32(1)
     .min(1.0)
     .max(MAX_PANTOGRAPHS as f64),
-    Variable::float64(
+    real_parameter(
         vr::CONTACT_STIFFNESS,
         parameters::CONTACT_STIFFNESS.name,
-        parameters::CONTACT_STIFFNESS.description,
-    )
-    .parameter()
-    .start_f64(parameters::CONTACT_STIFFNESS.default)
-    .unit(parameters::CONTACT_STIFFNESS.unit)
-    .min(parameters::CONTACT_STIFFNESS.min),
+        parameters::CONTACT_STIFFNESS,
+    ),
     Variable::string(
         vr::LINE,
         "line",
@@ -163,51 +171,31 @@ const GLOBAL_VARIABLES: [Variable; 12] = [
     )
     .parameter()
     .start_str(parameters::DEFAULT_LINE),
-    Variable::float64(
+    real_parameter(
         vr::CONTACT_WIRE_TENSION,
         parameters::CONTACT_WIRE_TENSION.name,
-        parameters::CONTACT_WIRE_TENSION.description,
-    )
-    .parameter()
-    .start_f64(parameters::CONTACT_WIRE_TENSION.default)
-    .unit(parameters::CONTACT_WIRE_TENSION.unit)
-    .min(parameters::CONTACT_WIRE_TENSION.min),
-    Variable::float64(
+        parameters::CONTACT_WIRE_TENSION,
+    ),
+    real_parameter(
         vr::MESSENGER_WIRE_TENSION,
         parameters::MESSENGER_WIRE_TENSION.name,
-        parameters::MESSENGER_WIRE_TENSION.description,
-    )
-    .parameter()
-    .start_f64(parameters::MESSENGER_WIRE_TENSION.default)
-    .unit(parameters::MESSENGER_WIRE_TENSION.unit)
-    .min(parameters::MESSENGER_WIRE_TENSION.min),
-    Variable::float64(
+        parameters::MESSENGER_WIRE_TENSION,
+    ),
+    real_parameter(
         vr::RAYLEIGH_ALPHA,
         parameters::RAYLEIGH_ALPHA.name,
-        parameters::RAYLEIGH_ALPHA.description,
-    )
-    .parameter()
-    .start_f64(parameters::RAYLEIGH_ALPHA.default)
-    .unit(parameters::RAYLEIGH_ALPHA.unit)
-    .min(parameters::RAYLEIGH_ALPHA.min),
-    Variable::float64(
+        parameters::RAYLEIGH_ALPHA,
+    ),
+    real_parameter(
         vr::RAYLEIGH_BETA,
         parameters::RAYLEIGH_BETA.name,
-        parameters::RAYLEIGH_BETA.description,
-    )
-    .parameter()
-    .start_f64(parameters::RAYLEIGH_BETA.default)
-    .unit(parameters::RAYLEIGH_BETA.unit)
-    .min(parameters::RAYLEIGH_BETA.min),
-    Variable::float64(
+        parameters::RAYLEIGH_BETA,
+    ),
+    real_parameter(
         vr::TIME_STEP,
         parameters::TIME_STEP.name,
-        parameters::TIME_STEP.description,
-    )
-    .parameter()
-    .start_f64(parameters::TIME_STEP.default)
-    .unit(parameters::TIME_STEP.unit)
-    .min(parameters::TIME_STEP.min),
+        parameters::TIME_STEP,
+    ),
     Variable::int32(
         vr::SUPPORT_COUNT,
         "support_count",
@@ -221,15 +209,11 @@ const GLOBAL_VARIABLES: [Variable; 12] = [
     )
     .parameter()
     .start_str(parameters::DEFAULT_MODEL.name()),
-    Variable::float64(
+    real_parameter(
         vr::NEWTON_RELATIVE_TOLERANCE,
         parameters::NEWTON_RELATIVE_TOLERANCE.name,
-        parameters::NEWTON_RELATIVE_TOLERANCE.description,
-    )
-    .parameter()
-    .start_f64(parameters::NEWTON_RELATIVE_TOLERANCE.default)
-    .min(parameters::NEWTON_RELATIVE_TOLERANCE.min)
-    .max(parameters::NEWTON_RELATIVE_TOLERANCE.max),
+        parameters::NEWTON_RELATIVE_TOLERANCE,
+    ),
 ];
 
 const PANTOGRAPH_VARIABLES: [Variable; 7 * MAX_PANTOGRAPHS] = pantograph_variables!(

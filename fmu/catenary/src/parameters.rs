@@ -45,14 +45,17 @@ impl RealParameter {
     }
 }
 
-/// Train speed (m/s); 320 km/h is the EN 50318 reference case.
+/// Train speed (m/s); 320 km/h is the EN 50318 reference case. Must be > 0: FMI bounds are
+/// inclusive, so the smallest positive `f64` stands for it. The upper bound is the line's
+/// contact-wire wave speed, checked when the line is known
+/// (`crate::simulation::SimulationError::Supercritical`).
 pub const SPEED: RealParameter = RealParameter {
     name: "speed",
     unit: "m/s",
     default: 320.0 / 3.6,
-    min: 0.0,
+    min: f64::MIN_POSITIVE,
     max: f64::MAX,
-    description: "train speed, below the contact-wire wave speed",
+    description: "train speed, > 0 and below the contact-wire wave speed",
 };
 
 /// Penalty contact stiffness (N/m).

@@ -92,7 +92,9 @@ impl SimulationConfig {
     /// [`SimulationError`] naming the value.
     pub fn validate(&self) -> Result<(), SimulationError> {
         let wave_speed = self.contact_wire_wave_speed();
-        if !(self.speed.is_finite() && self.speed > 0.0) {
+        // The ranges of `crate::parameters` (what the FMU declares), also for a configuration
+        // built in code.
+        if parameters::SPEED.check(self.speed).is_err() {
             return Err(SimulationError::Parameter {
                 name: "speed",
                 value: self.speed,
@@ -105,11 +107,14 @@ impl SimulationConfig {
                 wave_speed,
             });
         }
-        if !(self.contact_stiffness.is_finite() && self.contact_stiffness > 0.0) {
+        if parameters::CONTACT_STIFFNESS
+            .check(self.contact_stiffness)
+            .is_err()
+        {
             return Err(SimulationError::Parameter {
                 name: "contact_stiffness",
                 value: self.contact_stiffness,
-                expected: "finite and > 0 N/m".into(),
+                expected: format!("finite and >= {} N/m", parameters::CONTACT_STIFFNESS.min),
             });
         }
         if self.pantographs.is_empty() {
@@ -134,7 +139,14 @@ impl SimulationConfig {
             }
         }
         self.dynamics.validate()?;
-        let max_time_step = parameters::TIME_STEP.max;
+        let (min_time_step, max_time_step) = (parameters::TIME_STEP.min, parameters::TIME_STEP.max);
+        if self.dynamics.dt < min_time_step {
+            return Err(SimulationError::Parameter {
+                name: "time_step",
+                value: self.dynamics.dt,
+                expected: format!("at least {min_time_step} s"),
+            });
+        }
         if self.dynamics.dt > max_time_step {
             return Err(SimulationError::Parameter {
                 name: "time_step",
