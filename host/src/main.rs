@@ -20,9 +20,10 @@ use contactline::report::{RunInfo, write_summary};
 use contactline::scenario::overrides::Overrides;
 use contactline::scenario::{Hold, MasterKind, Scenario};
 use contactline::stats::band::FilterKind;
-use contactline::study::{Reference, run_study, study_table};
+use contactline::study::{Reference, StudyError, run_study, study_table};
 
-/// Most `cosim-study --jobs`: a study has a few dozen runs at most, each on one core.
+/// Most `cosim-study --jobs` and `sweep --jobs`: each run or case takes one core and its own
+/// catenary model in memory, so a value like 100 000 is a typo to refuse, not a request.
 const MAX_JOBS: i64 = 64;
 
 #[derive(Parser)]
@@ -125,9 +126,9 @@ fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match &cli.command {
         Command::Run(args) => run(args),
-        Command::CosimStudy(args) => study(args).map(|()| ExitCode::SUCCESS),
-        Command::Statics(args) => statics_cmd::run(args).map(|()| ExitCode::SUCCESS),
-        Command::Sweep(args) => sweep_cmd::run(args).map(|()| ExitCode::SUCCESS),
+        Command::CosimStudy(args) => study(args),
+        Command::Statics(args) => statics_cmd::run(args),
+        Command::Sweep(args) => sweep_cmd::run(args),
     };
     match result {
         Ok(code) => code,
@@ -401,7 +402,7 @@ fn run(args: &RunArgs) -> Result<ExitCode> {
     Ok(ExitCode::SUCCESS)
 }
 
-fn study(args: &StudyArgs) -> Result<()> {
+fn study(args: &StudyArgs) -> Result<ExitCode> {
     let mut scenario = load_scenario(args.scenario.as_deref())?;
     scenario.apply(&Overrides {
         catenary: args.catenary.clone(),
@@ -418,7 +419,13 @@ fn study(args: &StudyArgs) -> Result<()> {
     };
     // Captured once: the tree may move on (other commits) while the study runs.
     let commit = git_commit();
-    let render = |study: &contactline::study::Study, complete: bool| {
+    let total_runs = contactline::study::study_runs().len()
+        + match args.reference {
+            Reference::Monolithic => contactline::study::STUDY_STEPS.len(),
+            Reference::FineIterative => 1,
+        };
+    // `note`: None for the finished study, else what the table is (partial, interrupted).
+    let render = |study: &contactline::study::Study, note: Option<&str>| {
         format!(
             "Scenario: {} ({} km/h, section {} m to {} m, filter {:?}; leading pantograph), \
              contactline {} started at `{}`{}.\n\n{}",
@@ -429,23 +436,18 @@ fn study(args: &StudyArgs) -> Result<()> {
             scenario.analysis.filter,
             env!("CARGO_PKG_VERSION"),
             commit,
-            if complete {
-                String::new()
-            } else {
-                format!(
-                    " — PARTIAL: {} of {} runs so far",
-                    study.references.len() + study.rows.len(),
-                    contactline::study::study_runs().len()
-                        + match args.reference {
-                            Reference::Monolithic => contactline::study::STUDY_STEPS.len(),
-                            Reference::FineIterative => 1,
-                        }
-                )
-            },
+            note.map_or(String::new(), |note| format!(" — {note}")),
             study_table(&reference_name, study)
         )
     };
-    let study = run_study(
+    let interrupt =
+        interrupt::Interrupt::install().context("installing the SIGINT/SIGTERM/SIGHUP handlers")?;
+    let stop = || {
+        interrupt
+            .received()
+            .map(|signal| format!("interrupted by {}", interrupt::name(signal)))
+    };
+    let outcome = run_study(
         &scenario,
         args.reference,
         usize::from(args.jobs),
@@ -461,19 +463,46 @@ fn study(args: &StudyArgs) -> Result<()> {
                 s.min,
                 row.wall_time_s
             );
+            let note = format!(
+                "PARTIAL: {} of {total_runs} runs so far",
+                partial.references.len() + partial.rows.len()
+            );
             if let Some(path) = &args.out
-                && let Err(error) = std::fs::write(path, render(partial, false))
+                && let Err(error) = std::fs::write(path, render(partial, Some(&note)))
             {
                 eprintln!("cannot write {}: {error}", path.display());
             }
         },
-    )?;
-    let table = render(&study, true);
+        &stop,
+    );
+    let (table, stopped) = match outcome {
+        Ok(study) => (render(&study, None), None),
+        Err(StudyError::Interrupted {
+            reason,
+            partial,
+            finished,
+            total,
+        }) => {
+            let note = format!("INCOMPLETE: {reason}; {finished} of {total} runs finished");
+            (render(&partial, Some(&note)), Some(note))
+        }
+        Err(error) => return Err(error.into()),
+    };
     print!("{table}");
     if let Some(path) = &args.out {
         std::fs::write(path, &table).with_context(|| format!("writing {}", path.display()))?;
     }
-    Ok(())
+    if let (Some(note), Some(signal)) = (stopped, interrupt.received()) {
+        eprintln!(
+            "{}: the study stopped ({note}); the table of the finished runs is above{}",
+            interrupt::name(signal),
+            args.out
+                .as_ref()
+                .map_or(String::new(), |path| format!(" and in {}", path.display()))
+        );
+        return Ok(ExitCode::from(128 + signal as u8));
+    }
+    Ok(ExitCode::SUCCESS)
 }
 
 /// The commit the working tree is at (for the study's provenance), or "unknown".

@@ -7,6 +7,10 @@ use catenary::line::resolve_line;
 use catenary::mesh::WireKind;
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use std::time::Duration;
+
+use crate::interrupt::{self, Interrupt};
 
 /// Arguments of `contactline statics`.
 #[derive(Debug, Clone, clap::Args)]
@@ -25,15 +29,40 @@ pub struct StaticsArgs {
     pub span: Option<usize>,
 }
 
-/// Runs the command.
+/// How often the waiting command looks for an interrupt while the analysis runs.
+const INTERRUPT_POLL: Duration = Duration::from_millis(50);
+
+/// Runs the command. SIGINT/SIGTERM/SIGHUP during the analysis (form-finding can take minutes
+/// on a long line) stop it at once with nothing written; the plots are written each to a
+/// temporary name and renamed, so no half-written plot is ever left.
 ///
 /// # Errors
 /// Line file, form-finding, static solve or plot errors, with context.
-pub fn run(args: &StaticsArgs) -> anyhow::Result<()> {
+pub fn run(args: &StaticsArgs) -> anyhow::Result<ExitCode> {
+    let interrupt =
+        Interrupt::install().context("installing the SIGINT/SIGTERM/SIGHUP handlers")?;
     let line = resolve_line(&args.line).with_context(|| format!("loading line `{}`", args.line))?;
     let t = std::time::Instant::now();
-    let analysis = StaticAnalysis::run(&line)
-        .with_context(|| format!("static analysis of `{}`", line.name))?;
+    // On its own thread, so that an interrupt is answered while it runs: the analysis has no
+    // stop check, and ending the process abandons it (it holds no file or temporary folder).
+    let (send, receive) = std::sync::mpsc::channel();
+    let worker_line = line.clone();
+    std::thread::spawn(move || {
+        let _ = send.send(StaticAnalysis::run(&worker_line));
+    });
+    let analysis = loop {
+        if let Some(signal) = interrupt.received() {
+            return Ok(stopped(signal, &line.name, "during the static analysis"));
+        }
+        match receive.recv_timeout(INTERRUPT_POLL) {
+            Ok(result) => break result,
+            Err(std::sync::mpsc::RecvTimeoutError::Timeout) => {}
+            Err(std::sync::mpsc::RecvTimeoutError::Disconnected) => {
+                anyhow::bail!("static analysis of `{}` ended without a result", line.name)
+            }
+        }
+    }
+    .with_context(|| format!("static analysis of `{}`", line.name))?;
     let solve_time = t.elapsed();
     let span = args.span.unwrap_or(analysis.central_span);
     anyhow::ensure!(
@@ -45,14 +74,17 @@ pub fn run(args: &StaticsArgs) -> anyhow::Result<()> {
     let x0 = line.supports[span].x;
     let x1 = line.supports[span + 1].x;
     let along = analysis.elasticity_along(x0, x1, 221)?;
+    if let Some(signal) = interrupt.received() {
+        return Ok(stopped(signal, &line.name, "before writing the plots"));
+    }
     std::fs::create_dir_all(&args.out)
         .with_context(|| format!("creating {}", args.out.display()))?;
     let shape_path = args.out.join("static_shape.svg");
-    plot_shape(&analysis, &shape_path)
-        .with_context(|| format!("writing {}", shape_path.display()))?;
+    write_whole(&shape_path, |path| plot_shape(&analysis, path))?;
     let elasticity_path = args.out.join("elasticity.svg");
-    plot_elasticity(&along, &table, &elasticity_path)
-        .with_context(|| format!("writing {}", elasticity_path.display()))?;
+    write_whole(&elasticity_path, |path| {
+        plot_elasticity(&along, &table, path)
+    })?;
     if args.json {
         println!("{}", json(&table));
     } else {
@@ -101,7 +133,39 @@ pub fn run(args: &StaticsArgs) -> anyhow::Result<()> {
             elasticity_path.display()
         );
     }
-    Ok(())
+    if let Some(signal) = interrupt.received() {
+        // Arrived while the plots were written: they are whole; the exit code says it.
+        eprintln!(
+            "{}: received after the analysis; the plots are complete",
+            interrupt::name(signal)
+        );
+        return Ok(ExitCode::from(128 + signal as u8));
+    }
+    Ok(ExitCode::SUCCESS)
+}
+
+/// The message and exit code (128 + the signal) of an interrupted `statics`.
+fn stopped(signal: i32, line: &str, when: &str) -> ExitCode {
+    eprintln!(
+        "{}: statics of `{line}` stopped {when}; nothing was written",
+        interrupt::name(signal)
+    );
+    ExitCode::from(128 + signal as u8)
+}
+
+/// Writes `path` through `write` into a temporary file beside it, renamed over `path` when
+/// complete: an interrupt or a failure never leaves a half-written file.
+fn write_whole(path: &Path, write: impl FnOnce(&Path) -> anyhow::Result<()>) -> anyhow::Result<()> {
+    let mut partial = path.as_os_str().to_owned();
+    partial.push(".partial");
+    let partial = PathBuf::from(partial);
+    let result = write(&partial).and_then(|()| {
+        std::fs::rename(&partial, path).with_context(|| format!("renaming {}", partial.display()))
+    });
+    if result.is_err() {
+        let _ = std::fs::remove_file(&partial);
+    }
+    result.with_context(|| format!("writing {}", path.display()))
 }
 
 /// Spans covered by more than one tension section (the overlaps), with those sections' names.

@@ -7,7 +7,7 @@
 use std::fmt::Write;
 
 use crate::analysis::{AnalysisError, analyse};
-use crate::cosim::{self, RunError, RunOptions, RunOutcome};
+use crate::cosim::{self, Progress, RunError, RunOptions, RunOutcome};
 use crate::monolithic::{self, MonolithicError};
 use crate::scenario::{Hold, MasterKind, Scenario, ScenarioError};
 use crate::stats::contact::ContactStatistics;
@@ -65,6 +65,31 @@ pub enum StudyError {
         /// The failure.
         source: AnalysisError,
     },
+    /// The study was stopped (a stop signal) before every run finished.
+    #[error("{reason}: {finished} of {total} runs finished")]
+    Interrupted {
+        /// Why it stopped.
+        reason: String,
+        /// The runs that finished, as far as they can be tabulated (a co-simulation needs its
+        /// reference).
+        partial: Box<Study>,
+        /// Runs finished.
+        finished: usize,
+        /// Runs in the study.
+        total: usize,
+    },
+}
+
+/// What a study's runs report while they step: nothing to show; they stop before their next
+/// step once the study's stop check says why.
+struct StopCheck<'a>(&'a (dyn Fn() -> Option<String> + Sync));
+
+impl Progress for StopCheck<'_> {
+    fn step(&mut self, _n: usize, _total: usize, _time: f64) {}
+
+    fn stop(&mut self) -> Option<String> {
+        (self.0)()
+    }
 }
 
 /// One run of the study (leading pantograph's statistics).
@@ -120,27 +145,30 @@ fn run_one(
     master: MasterKind,
     hold: Hold,
     step: f64,
+    stop: &(dyn Fn() -> Option<String> + Sync),
 ) -> Result<StudyRow, StudyError> {
     let mut scenario = at_step(base, step)?;
     scenario.simulation.master = master;
     scenario.simulation.hold = hold;
     let (name, step_ms) = (master.as_str(), step * 1e3);
-    let outcome = cosim::run(
-        &scenario,
-        &RunOptions::default(),
-        &mut |_: usize, _: usize, _: f64| {},
-    )
-    .map_err(|source| StudyError::Run {
-        master: name,
-        step_ms,
-        source: Box::new(source),
-    })?;
+    let outcome =
+        cosim::run(&scenario, &RunOptions::default(), &mut StopCheck(stop)).map_err(|source| {
+            StudyError::Run {
+                master: name,
+                step_ms,
+                source: Box::new(source),
+            }
+        })?;
     row(&scenario, &outcome, name, label(master, hold), step)
 }
 
-fn run_monolithic(base: &Scenario, step: f64) -> Result<StudyRow, StudyError> {
+fn run_monolithic(
+    base: &Scenario,
+    step: f64,
+    stop: &(dyn Fn() -> Option<String> + Sync),
+) -> Result<StudyRow, StudyError> {
     let scenario = at_step(base, step)?;
-    let outcome = monolithic::run(&scenario, &mut |_: usize, _: usize, _: f64| {})?;
+    let outcome = monolithic::run(&scenario, &mut StopCheck(stop))?;
     row(
         &scenario,
         &outcome,
@@ -245,19 +273,23 @@ fn assemble(slots: &[Option<Result<StudyRow, StudyError>>], reference_count: usi
 }
 
 /// Runs the references and every co-simulation of [`study_runs`], `workers` at a time (in the
-/// order of [`priority`]), calling `progress` with the study so far after each run.
+/// order of [`priority`]), calling `progress` with the study so far after each run. Once
+/// `stop` gives a reason (an interrupt), no run starts and the running ones stop before their
+/// next step.
 ///
 /// With [`Reference::Monolithic`] every step has its own monolithic run at that step, so the
 /// catenary discretisation (internal step = communication step, set by the host) is the same
 /// on both sides and the deviation is the coupling error alone.
 ///
 /// # Errors
-/// The first [`StudyError`] in table order.
+/// The first [`StudyError`] in table order; [`StudyError::Interrupted`] with the finished runs
+/// when `stop` ended the study and no run had failed.
 pub fn run_study(
     base: &Scenario,
     reference: Reference,
     workers: usize,
     progress: &(dyn Fn(&StudyRow, &Study) + Sync),
+    stop: &(dyn Fn() -> Option<String> + Sync),
 ) -> Result<Study, StudyError> {
     let mut jobs: Vec<Job> = match reference {
         Reference::Monolithic => STUDY_STEPS.into_iter().map(Job::Monolithic).collect(),
@@ -286,10 +318,19 @@ pub fn run_study(
                     let Some(&index) = order.get(started) else {
                         break;
                     };
+                    if stop().is_some() {
+                        break;
+                    }
                     let result = match jobs[index] {
-                        Job::Monolithic(step) => run_monolithic(base, step),
-                        Job::Cosimulation(master, hold, step) => run_one(base, master, hold, step),
+                        Job::Monolithic(step) => run_monolithic(base, step, stop),
+                        Job::Cosimulation(master, hold, step) => {
+                            run_one(base, master, hold, step, stop)
+                        }
                     };
+                    if result.is_err() && stop().is_some() {
+                        // Stopped by the interrupt: not a result of the study.
+                        break;
+                    }
                     let failed = result.is_err();
                     if let Ok(mut slots) = results.lock() {
                         let row = result.as_ref().ok().cloned();
@@ -314,7 +355,16 @@ pub fn run_study(
     {
         return Err(error);
     }
-    Ok(assemble(&slots, reference_count))
+    let study = assemble(&slots, reference_count);
+    match stop() {
+        Some(reason) if slots.iter().any(Option::is_none) => Err(StudyError::Interrupted {
+            reason,
+            partial: Box::new(study),
+            finished: slots.iter().filter(|s| s.is_some()).count(),
+            total: jobs.len(),
+        }),
+        _ => Ok(study),
+    }
 }
 
 /// The study as Markdown tables: the references, then every co-simulation with its deviations

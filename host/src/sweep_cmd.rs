@@ -1,6 +1,7 @@
 //! `contactline sweep STUDY --out DIR`: run a parameter study (see `contactline::sweep`).
 
 use std::path::PathBuf;
+use std::process::ExitCode;
 
 use anyhow::{Context, Result, bail};
 
@@ -16,9 +17,9 @@ pub struct SweepArgs {
     /// Output folder (cases/, cases.csv, plots, report.md).
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
-    /// Cases at a time, each in its own process (each uses one core).
-    #[arg(long, default_value_t = 2)]
-    pub jobs: usize,
+    /// Cases at a time, 1 to 64, each in its own process (each uses one core).
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u16).range(1..=crate::MAX_JOBS))]
+    pub jobs: u16,
     /// Continue a sweep in DIR: finished cases are kept, the others are run.
     #[arg(long)]
     pub resume: bool,
@@ -38,12 +39,14 @@ pub struct SweepArgs {
     pub quiet: bool,
 }
 
-/// Runs the command.
+/// Runs the command. On SIGINT/SIGTERM/SIGHUP no further case starts, the running cases stop
+/// and keep what they have (marked `INCOMPLETE`, pending), the collected results of the
+/// finished cases are written, and the exit code is 128 + the signal.
 ///
 /// # Errors
 /// Bad study or output folder (before any case runs), failed cases (after all ran and the
 /// results are written).
-pub fn run(args: &SweepArgs) -> Result<()> {
+pub fn run(args: &SweepArgs) -> Result<ExitCode> {
     let study = Study::from_file(&args.study)?;
     // The case scenarios are read from their own folders: the output folder must be absolute.
     let out = std::path::absolute(&args.out)
@@ -62,15 +65,31 @@ pub fn run(args: &SweepArgs) -> Result<()> {
             );
         };
         claim(&study, &args.out, false, true)?;
-        run_case(&study, case, &args.out)
-            .map_err(|e| anyhow::anyhow!("case {} ({}): {e}", case.id, study.describe(case)))?;
-        return Ok(());
+        let interrupt = crate::interrupt::Interrupt::install()
+            .context("installing the SIGINT/SIGTERM/SIGHUP handlers")?;
+        let stop = || {
+            interrupt
+                .received()
+                .map(|signal| format!("interrupted by {}", crate::interrupt::name(signal)))
+        };
+        let result = run_case(&study, case, &args.out, &stop);
+        if let Some(signal) = interrupt.received() {
+            eprintln!(
+                "{}: case {} stopped; what it produced is in {} (marked INCOMPLETE)",
+                crate::interrupt::name(signal),
+                case.id,
+                contactline::sweep::case::case_dir(&args.out, case).display()
+            );
+            return Ok(ExitCode::from(128 + signal as u8));
+        }
+        result.map_err(|e| anyhow::anyhow!("case {} ({}): {e}", case.id, study.describe(case)))?;
+        return Ok(ExitCode::SUCCESS);
     }
     if args.collect {
         claim(&study, &args.out, false, true)?;
         let files = write_outputs(&study, &args.out).map_err(anyhow::Error::msg)?;
         println!("{} files in {}", files.len(), args.out.display());
-        return Ok(());
+        return Ok(ExitCode::SUCCESS);
     }
     // Every case is checked before the folder is touched or any case runs.
     study.check_all()?;
@@ -87,14 +106,20 @@ pub fn run(args: &SweepArgs) -> Result<()> {
                 serde_json::json!({"index": case.index, "id": case.id, "values": case.values, "state": state})
             );
         }
-        return Ok(());
-    }
-    if args.jobs == 0 {
-        bail!("--jobs must be at least 1");
+        return Ok(ExitCode::SUCCESS);
     }
     let exe = std::env::current_exe().context("locating the contactline executable")?;
+    let interrupt = crate::interrupt::Interrupt::install()
+        .context("installing the SIGINT/SIGTERM/SIGHUP handlers")?;
     let started = std::time::Instant::now();
-    let summary = run_pending(&study, &args.out, args.jobs, &exe, args.quiet);
+    let summary = run_pending(
+        &study,
+        &args.out,
+        usize::from(args.jobs),
+        &exe,
+        args.quiet,
+        &|| interrupt.received(),
+    );
     let files = write_outputs(&study, &args.out).map_err(anyhow::Error::msg)?;
     if !args.quiet {
         println!(
@@ -107,6 +132,28 @@ pub fn run(args: &SweepArgs) -> Result<()> {
             files.len(),
             args.out.display()
         );
+    }
+    if let Some(signal) = interrupt.received() {
+        eprintln!(
+            "{}: the sweep stopped; {} of {} cases are done, {} were stopped mid-run (their \
+             partial results are marked INCOMPLETE){}; cases.csv and report.md in {} hold the \
+             finished cases; continue with --resume",
+            crate::interrupt::name(signal),
+            study
+                .cases
+                .iter()
+                .filter(|c| state(&args.out, c) == CaseState::Done)
+                .count(),
+            study.cases.len(),
+            summary.interrupted.len(),
+            if summary.failed.is_empty() {
+                String::new()
+            } else {
+                format!(", {} failed", summary.failed.len())
+            },
+            args.out.display()
+        );
+        return Ok(ExitCode::from(128 + signal as u8));
     }
     if !summary.failed.is_empty() {
         let list: Vec<String> = summary
@@ -122,5 +169,5 @@ pub fn run(args: &SweepArgs) -> Result<()> {
             list.join("\n")
         );
     }
-    Ok(())
+    Ok(ExitCode::SUCCESS)
 }

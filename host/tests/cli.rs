@@ -99,12 +99,17 @@ fn bad_arguments_and_scenarios_exit_non_zero() {
 }
 
 #[test]
-fn study_jobs_outside_1_to_64_are_refused() {
+fn study_and_sweep_jobs_outside_1_to_64_are_refused() {
     let cwd = tempfile::tempdir().unwrap();
     for jobs in ["0", "65", "100000"] {
-        let (ok, _, stderr) = contactline(cwd.path(), &["cosim-study", "--jobs", jobs]);
-        assert!(!ok, "--jobs {jobs} accepted");
-        assert!(stderr.contains("1..=64"), "{jobs}: {stderr}");
+        for args in [
+            vec!["cosim-study", "--jobs", jobs],
+            vec!["sweep", "study.toml", "--out", "out", "--jobs", jobs],
+        ] {
+            let (ok, _, stderr) = contactline(cwd.path(), &args);
+            assert!(!ok, "{args:?} accepted");
+            assert!(stderr.contains("1..=64"), "{args:?}: {stderr}");
+        }
     }
     assert!(entries(cwd.path()).is_empty());
 }

@@ -12,7 +12,7 @@ use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
 mod support;
-use support::{contactline, packaged_fmu, write_short_line};
+use support::{contactline, entries, packaged_fmu, send_signal, write_short_line};
 
 /// Scenario file in `dir`: one pantograph from x = 0, section from 1 m (entered after 23
 /// steps) to 500 m, results in `dir/res`.
@@ -86,23 +86,7 @@ fn wait_for_rows(dir: &Path, child: &mut Child, rows: usize) {
 }
 
 fn send(child: &Child, signal: &str) {
-    let status = Command::new("kill")
-        .arg(format!("-{signal}"))
-        .arg(child.id().to_string())
-        .status()
-        .unwrap();
-    assert!(status.success());
-}
-
-fn entries(dir: &Path) -> Vec<String> {
-    let mut names: Vec<String> = std::fs::read_dir(dir)
-        .map(|d| {
-            d.map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-                .collect()
-        })
-        .unwrap_or_default();
-    names.sort();
-    names
+    send_signal(child.id(), signal);
 }
 
 fn read(path: PathBuf) -> String {

@@ -390,3 +390,77 @@ fn the_seed_study_and_its_scenarios_are_valid_before_anything_runs() {
     // passes the line checks.
     study.check_all().unwrap();
 }
+
+#[cfg(unix)]
+#[test]
+fn sigterm_to_the_sweep_stops_its_running_case_starts_no_other_and_keeps_the_folder_resumable() {
+    use support::{entries, send_signal, wait_for_unpacked_fmu};
+    let dir = tempfile::tempdir().unwrap();
+    let file = study(dir.path(), "study.toml", GRID);
+    let out = dir.path().join("out");
+    let tmp = dir.path().join("tmp");
+    std::fs::create_dir(&tmp).unwrap();
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_contactline"))
+        .current_dir(dir.path())
+        .env("TMPDIR", &tmp)
+        .args(["sweep", file.to_str().unwrap(), "--out"])
+        .arg(&out)
+        .args(["--jobs", "1", "--quiet"])
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    // The first case's process has unpacked its FMUs; the signal goes to the sweep only (as
+    // from `kill` or a service manager, not a terminal's process group), which passes it on.
+    wait_for_unpacked_fmu(&tmp, &mut child);
+    std::thread::sleep(std::time::Duration::from_millis(300));
+    send_signal(child.id(), "TERM");
+    let output = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert_eq!(output.status.code(), Some(143), "{stderr}");
+    assert!(
+        stderr
+            .contains("SIGTERM: the sweep stopped; 0 of 4 cases are done, 1 were stopped mid-run")
+            && stderr.contains("continue with --resume"),
+        "{stderr}"
+    );
+    let case = out.join("cases/case-000");
+    let incomplete = std::fs::read_to_string(case.join("INCOMPLETE")).unwrap();
+    assert!(
+        incomplete.contains("interrupted by SIGTERM"),
+        "{incomplete}"
+    );
+    assert!(
+        !case.join("FAILED").exists(),
+        "an interrupted case is not failed"
+    );
+    let log = std::fs::read_to_string(out.join("cases/case-000.log")).unwrap();
+    assert!(log.contains("SIGTERM: case case-000 stopped"), "{log}");
+    assert!(
+        !out.join("cases/case-001").exists(),
+        "a case started after the signal"
+    );
+    let rows = csv_rows(&out);
+    assert!(rows[1..].iter().all(|r| r[1] == "pending"), "{rows:?}");
+    assert!(entries(&tmp).is_empty(), "{:?}", entries(&tmp));
+    // The interrupted case is pending: a resumed sweep runs it again.
+    let (ok, stdout, stderr) = sweep(
+        dir.path(),
+        &[
+            file.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--resume",
+            "--list",
+        ],
+    );
+    assert!(ok, "{stderr}");
+    assert!(
+        stdout
+            .lines()
+            .next()
+            .unwrap()
+            .contains(r#""state":"pending""#),
+        "{stdout}"
+    );
+}

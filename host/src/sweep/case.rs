@@ -9,7 +9,7 @@
 use std::path::{Path, PathBuf};
 
 use crate::analysis::analyse;
-use crate::cosim::{self, RunOptions};
+use crate::cosim::{self, Progress, RunOptions};
 use crate::report::{RunInfo, write_results};
 use crate::scenario::Scenario;
 
@@ -47,12 +47,25 @@ pub fn state(out: &Path, case: &Case) -> CaseState {
     }
 }
 
-/// Runs one scenario to its result files (no terminal output); the error of a failed run.
+/// A case run's progress hooks: nothing to show; the run stops before its next step once the
+/// stop check gives a reason (an interrupt).
+struct StopCheck<'a>(&'a dyn Fn() -> Option<String>);
+
+impl Progress for StopCheck<'_> {
+    fn step(&mut self, _n: usize, _total: usize, _time: f64) {}
+
+    fn stop(&mut self) -> Option<String> {
+        (self.0)()
+    }
+}
+
+/// Runs one scenario to its result files (no terminal output); the error of a failed run. A
+/// run stopped by `stop` writes what it has, marked `INCOMPLETE` with the reason.
 ///
 /// # Errors
 /// Set-up, stepping, analysis or writing failures, as text.
-pub fn run_scenario(scenario: &Scenario) -> Result<(), String> {
-    let outcome = cosim::run(scenario, &RunOptions::default(), &mut |_, _, _| {})
+pub fn run_scenario(scenario: &Scenario, stop: &dyn Fn() -> Option<String>) -> Result<(), String> {
+    let outcome = cosim::run(scenario, &RunOptions::default(), &mut StopCheck(stop))
         .map_err(|e| format!("setting up the co-simulation: {e}"))?;
     let (results, failure) = match analyse(scenario, &outcome) {
         Ok(results) => (results, outcome.failure.clone()),
@@ -81,11 +94,18 @@ pub fn run_scenario(scenario: &Scenario) -> Result<(), String> {
 }
 
 /// Prepares and runs `case` into its folder under `out`, replacing what a killed or failed
-/// earlier attempt left; on failure the folder gets a `FAILED` file with the error.
+/// earlier attempt left; on failure the folder gets a `FAILED` file with the error. A case
+/// stopped by `stop` (an interrupt) is not failed: it keeps what it wrote, marked
+/// `INCOMPLETE`, and stays pending (run again on `--resume`).
 ///
 /// # Errors
-/// The failure, as text (also written to `FAILED`).
-pub fn run_case(study: &Study, case: &Case, out: &Path) -> Result<(), String> {
+/// The failure, as text (also written to `FAILED` unless the case was stopped).
+pub fn run_case(
+    study: &Study,
+    case: &Case,
+    out: &Path,
+    stop: &dyn Fn() -> Option<String>,
+) -> Result<(), String> {
     let dir = case_dir(out, case);
     if dir.exists() {
         std::fs::remove_dir_all(&dir)
@@ -94,8 +114,10 @@ pub fn run_case(study: &Study, case: &Case, out: &Path) -> Result<(), String> {
     let result = study
         .prepare(case, &dir, &dir)
         .map_err(|e| e.to_string())
-        .and_then(|scenario| run_scenario(&scenario));
-    if let Err(error) = &result {
+        .and_then(|scenario| run_scenario(&scenario, stop));
+    if let Err(error) = &result
+        && stop().is_none()
+    {
         mark_failed(&dir, error);
     }
     result

@@ -136,11 +136,33 @@ pub struct Summary {
     pub ran: usize,
     /// Failed cases: (id, error).
     pub failed: Vec<(String, String)>,
+    /// Cases stopped mid-run by an interrupt (ids): pending, their partial results marked
+    /// `INCOMPLETE`.
+    pub interrupted: Vec<String>,
+}
+
+/// How often a running case is looked at (for its end, and to pass on an interrupt).
+const CHILD_POLL: std::time::Duration = std::time::Duration::from_millis(50);
+
+/// How one case process ended.
+enum CaseEnd {
+    Done,
+    Failed(String),
+    Interrupted,
 }
 
 /// Runs every case of `study` that is not done, `jobs` at a time, each as
-/// `exe sweep STUDY --out OUT --case K`.
-pub fn run_pending(study: &Study, out: &Path, jobs: usize, exe: &Path, quiet: bool) -> Summary {
+/// `exe sweep STUDY --out OUT --case K`. Once `stop` gives a signal number (an interrupt), no
+/// case starts and the running case processes get that signal (they stop cleanly and write
+/// what they have, marked `INCOMPLETE`).
+pub fn run_pending(
+    study: &Study,
+    out: &Path,
+    jobs: usize,
+    exe: &Path,
+    quiet: bool,
+    stop: &(dyn Fn() -> Option<i32> + Sync),
+) -> Summary {
     let pending: Vec<&Case> = study
         .cases
         .iter()
@@ -164,19 +186,27 @@ pub fn run_pending(study: &Study, out: &Path, jobs: usize, exe: &Path, quiet: bo
     bar.set_message("0 failed");
     let next = AtomicUsize::new(0);
     let failed = Mutex::new(Vec::new());
+    let interrupted = Mutex::new(Vec::new());
     let ran = AtomicUsize::new(0);
     std::thread::scope(|scope| {
         for _ in 0..jobs.max(1).min(pending.len().max(1)) {
             scope.spawn(|| {
                 loop {
+                    if stop().is_some() {
+                        break;
+                    }
                     let k = next.fetch_add(1, Ordering::SeqCst);
                     let Some(case) = pending.get(k) else { break };
-                    match run_child(study, case, out, exe) {
-                        Ok(()) => {
+                    match run_child(study, case, out, exe, stop) {
+                        CaseEnd::Done => {
                             ran.fetch_add(1, Ordering::SeqCst);
                             bar.inc(1);
                         }
-                        Err(error) => {
+                        CaseEnd::Interrupted => interrupted
+                            .lock()
+                            .expect("no panics while held")
+                            .push(case.id.clone()),
+                        CaseEnd::Failed(error) => {
                             let mut failed = failed.lock().expect("no panics while held");
                             bar.println(format!(
                                 "case {} ({}) failed: {error}",
@@ -194,20 +224,64 @@ pub fn run_pending(study: &Study, out: &Path, jobs: usize, exe: &Path, quiet: bo
     bar.finish_and_clear();
     let mut failed = failed.into_inner().expect("threads joined");
     failed.sort();
+    let mut interrupted = interrupted.into_inner().expect("threads joined");
+    interrupted.sort();
     Summary {
         reused,
         ran: ran.into_inner(),
         failed,
+        interrupted,
     }
 }
 
+/// Sends `signal` to the case process (it stops as `contactline run` does on that signal).
+#[cfg(unix)]
+fn pass_on(child: &mut std::process::Child, signal: i32) {
+    let Ok(pid) = libc::pid_t::try_from(child.id()) else {
+        return;
+    };
+    // SAFETY: kill(2) has no memory effects; the pid is our child's, not yet reaped (try_wait
+    // returned None), so it cannot name another process.
+    unsafe {
+        libc::kill(pid, signal);
+    }
+}
+
+/// Without POSIX signals the case process is ended.
+#[cfg(not(unix))]
+fn pass_on(child: &mut std::process::Child, _signal: i32) {
+    let _ = child.kill();
+}
+
 /// One case in a child process; its stderr goes to the case folder's `run.log`.
-fn run_child(study: &Study, case: &Case, out: &Path, exe: &Path) -> Result<(), String> {
+fn run_child(
+    study: &Study,
+    case: &Case,
+    out: &Path,
+    exe: &Path,
+    stop: &(dyn Fn() -> Option<i32> + Sync),
+) -> CaseEnd {
+    match run_child_process(study, case, out, exe, stop) {
+        Ok(()) => CaseEnd::Done,
+        Err(_) if stop().is_some() && state(out, case) == CaseState::Pending => {
+            CaseEnd::Interrupted
+        }
+        Err(error) => CaseEnd::Failed(error),
+    }
+}
+
+fn run_child_process(
+    study: &Study,
+    case: &Case,
+    out: &Path,
+    exe: &Path,
+    stop: &(dyn Fn() -> Option<i32> + Sync),
+) -> Result<(), String> {
     let dir = case_dir(out, case);
     std::fs::create_dir_all(out.join("cases")).map_err(|e| e.to_string())?;
     let log_path = out.join("cases").join(format!("{}.log", case.id));
     let log = std::fs::File::create(&log_path).map_err(|e| e.to_string())?;
-    let status = Command::new(exe)
+    let mut child = Command::new(exe)
         .arg("sweep")
         .arg(&study.path)
         .arg("--out")
@@ -217,8 +291,25 @@ fn run_child(study: &Study, case: &Case, out: &Path, exe: &Path) -> Result<(), S
         .stdin(Stdio::null())
         .stdout(Stdio::null())
         .stderr(log)
-        .status()
+        .spawn()
         .map_err(|e| format!("cannot start {}: {e}", exe.display()))?;
+    let mut passed_on = false;
+    let status = loop {
+        if let Some(status) = child
+            .try_wait()
+            .map_err(|e| format!("waiting for the case process: {e}"))?
+        {
+            break status;
+        }
+        if !passed_on && let Some(signal) = stop() {
+            pass_on(&mut child, signal);
+            passed_on = true;
+        }
+        std::thread::sleep(CHILD_POLL);
+    };
+    if passed_on && state(out, case) == CaseState::Pending {
+        return Err(format!("interrupted ({status})"));
+    }
     match state(out, case) {
         CaseState::Done if status.success() => Ok(()),
         CaseState::Failed(error) => Err(error),

@@ -51,3 +51,45 @@ pub fn contactline(cwd: &Path, args: &[&str]) -> (bool, String, String) {
         String::from_utf8_lossy(&output.stderr).into_owned(),
     )
 }
+
+/// Sends `signal` ("INT", "TERM", "HUP") to process `pid` with kill(1).
+pub fn send_signal(pid: u32, signal: &str) {
+    let status = Command::new("kill")
+        .arg(format!("-{signal}"))
+        .arg(pid.to_string())
+        .status()
+        .unwrap();
+    assert!(status.success(), "kill -{signal} {pid}");
+}
+
+/// The names in `dir`, sorted (none when it does not exist).
+pub fn entries(dir: &Path) -> Vec<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)
+        .map(|d| {
+            d.map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+                .collect()
+        })
+        .unwrap_or_default();
+    names.sort();
+    names
+}
+
+/// Waits (at most 5 min) until `dir` holds an unpacked FMU (`contactline-fmu-*`): a
+/// co-simulation has started; panics if `child` ends first.
+pub fn wait_for_unpacked_fmu(dir: &Path, child: &mut std::process::Child) {
+    let started = std::time::Instant::now();
+    while !entries(dir)
+        .iter()
+        .any(|n| n.starts_with("contactline-fmu-"))
+    {
+        if let Some(status) = child.try_wait().unwrap() {
+            panic!("the process ended ({status}) before unpacking an FMU");
+        }
+        assert!(
+            started.elapsed() < std::time::Duration::from_secs(300),
+            "no FMU unpacked in {} after 5 min",
+            dir.display()
+        );
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+}
