@@ -44,6 +44,20 @@ pub enum RunError {
     /// The recorder could not start (e.g. the output file cannot be created).
     #[error("{0}")]
     Output(String),
+    /// The catenary refused its internal step, which the host sets to the communication step.
+    #[error(
+        "communication step {step_s} s: the catenary integrates with the communication step \
+         (its parameter '{name}' is set to it unless [catenary.parameters] sets it) and refused \
+         it: {source}"
+    )]
+    CatenaryStep {
+        /// The communication step, s.
+        step_s: f64,
+        /// The catenary's time-step parameter.
+        name: String,
+        /// The FMU's refusal.
+        source: FmuError,
+    },
 }
 
 /// Progress reports during stepping, and where recorded rows and interrupts come from.
@@ -283,7 +297,13 @@ pub fn run(
     if let Some(name) = catenary_ports.time_step.as_deref()
         && !scenario.catenary.parameters.contains_key(name)
     {
-        catenary.set_value(name, &Value::Real(sim.step_s))?;
+        catenary
+            .set_value(name, &Value::Real(sim.step_s))
+            .map_err(|source| RunError::CatenaryStep {
+                step_s: sim.step_s,
+                name: name.to_string(),
+                source,
+            })?;
     }
     for (name, value) in &scenario.catenary.parameters {
         catenary.set_value(name, value)?;

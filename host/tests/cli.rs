@@ -152,3 +152,47 @@ fn a_load_error_names_its_cause_once() {
     let io = "No such file or directory";
     assert_eq!(stderr.matches(io).count(), 1, "{stderr}");
 }
+
+#[test]
+fn a_communication_step_above_the_catenary_time_step_maximum_names_the_step() {
+    // The catenary integrates with the communication step: 0.05 s ended mid-run in "iteration
+    // matrix is not positive definite"; now it is refused when set, naming the step and the
+    // limit the Catenary FMU declares, before any line is built.
+    let cwd = tempfile::tempdir().unwrap();
+    let fmus = [
+        "--catenary",
+        packaged_fmu("fmi3", "Catenary").to_str().unwrap(),
+        "--pantograph",
+        packaged_fmu("fmi3", "PantographLumped").to_str().unwrap(),
+    ]
+    .map(str::to_string);
+    let mut args: Vec<&str> = vec!["run", "--quiet", "--step", "0.05", "--out", "res"];
+    args.extend(fmus.iter().map(String::as_str));
+    let (ok, _, stderr) = contactline(cwd.path(), &args);
+    assert!(!ok);
+    assert!(
+        stderr.contains(
+            "communication step 0.05 s: the catenary integrates with the communication step"
+        ) && stderr.contains("time_step: value 0.05 is above max 0.002"),
+        "{stderr}"
+    );
+    // The monolithic run checks the same range (catenary::parameters).
+    let (ok, _, stderr) = contactline(
+        cwd.path(),
+        &[
+            "run",
+            "--quiet",
+            "--monolithic",
+            "--step",
+            "0.05",
+            "--out",
+            "res",
+        ],
+    );
+    assert!(!ok);
+    assert!(
+        stderr.contains("time_step = 0.05 is out of range") && stderr.contains("at most 0.002 s"),
+        "{stderr}"
+    );
+    assert!(entries(cwd.path()).is_empty(), "{:?}", entries(cwd.path()));
+}
