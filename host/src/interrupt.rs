@@ -1,6 +1,8 @@
-//! SIGINT, SIGTERM and SIGHUP stop `contactline run` cleanly: the run stops before its next
-//! step and writes what it has, marked INCOMPLETE. A second signal while stopping ends the
-//! process at once (exit code 128 + the signal number, as a shell reports it).
+//! SIGINT, SIGTERM and SIGHUP stop `contactline run`, `cosim-study`, `sweep` and `statics`
+//! cleanly: a run stops before its next step and writes what it has, marked INCOMPLETE (a study
+//! its table of the finished runs, a sweep its finished cases, statics nothing); the exit code
+//! is 128 + the signal number, as a shell reports it. A second signal while stopping ends the
+//! process at once with that code.
 //!
 //! Uses `signal-hook`: its handlers only store into atomics (async-signal-safe).
 
