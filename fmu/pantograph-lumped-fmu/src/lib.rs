@@ -10,7 +10,7 @@ use fmi_export::{
 use serde::{Deserialize, Serialize};
 
 use pantograph_lumped::pantograph::{PantographState, ThreeMassPantograph};
-use pantograph_lumped::parameters::PantographParameters;
+use pantograph_lumped::parameters::{MIN_MASS, PantographParameters};
 
 /// Value references (stable: the token and the XML depend on them).
 pub mod vr {
@@ -101,7 +101,7 @@ const VARIABLES: &[Variable] = &[
     .parameter()
     .start_f64(DEFAULTS.masses[0])
     .unit("kg")
-    .min(1e-3),
+    .min(MIN_MASS),
     Variable::float64(
         vr::MASS[1],
         "m2",
@@ -110,7 +110,7 @@ const VARIABLES: &[Variable] = &[
     .parameter()
     .start_f64(DEFAULTS.masses[1])
     .unit("kg")
-    .min(1e-3),
+    .min(MIN_MASS),
     Variable::float64(
         vr::MASS[2],
         "m3",
@@ -119,7 +119,7 @@ const VARIABLES: &[Variable] = &[
     .parameter()
     .start_f64(DEFAULTS.masses[2])
     .unit("kg")
-    .min(1e-3),
+    .min(MIN_MASS),
     Variable::float64(
         vr::STIFFNESS[0],
         "k1",

@@ -3,6 +3,10 @@
 
 use serde::{Deserialize, Serialize};
 
+/// Smallest mass, kg (each of m1, m2, m3): the model divides by the masses, and a gram is far
+/// below any pantograph part. The FMU declares it as the masses' `min`.
+pub const MIN_MASS: f64 = 1e-3;
+
 /// Parameters of the three-mass chain roof — k1,c1 — m1 — k2,c2 — m2 — k3,c3 — m3 (head).
 ///
 /// Indices count from the roof up, as in the reference data (`en50318.toml`,
@@ -10,7 +14,7 @@ use serde::{Deserialize, Serialize};
 /// All values SI.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct PantographParameters {
-    /// Masses m1, m2, m3 in kg (default 6, 9, 7.5 — sourced); each > 0.
+    /// Masses m1, m2, m3 in kg (default 6, 9, 7.5 — sourced); each ≥ [`MIN_MASS`].
     pub masses: [f64; 3],
     /// Stiffnesses k1 (roof–m1), k2 (m1–m2), k3 (m2–m3) in N/m (default 160, 15 500, 7 000 —
     /// sourced); each ≥ 0.
@@ -57,8 +61,8 @@ impl Default for PantographParameters {
 /// A parameter outside its valid range.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum ParameterError {
-    /// A mass that is not finite and positive.
-    #[error("mass m{index} must be finite and > 0 kg, got {value}")]
+    /// A mass that is not finite or below [`MIN_MASS`].
+    #[error("mass m{index} must be finite and >= {MIN_MASS} kg, got {value}")]
     Mass {
         /// 1-based mass index.
         index: usize,
@@ -89,6 +93,14 @@ pub enum ParameterError {
         /// The value.
         value: f64,
     },
+    /// A negative static force or speed.
+    #[error("{name} must be >= 0, got {value}")]
+    Negative {
+        /// Parameter name.
+        name: &'static str,
+        /// The value.
+        value: f64,
+    },
 }
 
 impl PantographParameters {
@@ -104,7 +116,7 @@ impl PantographParameters {
     /// The first [`ParameterError`] found.
     pub fn validate(&self) -> Result<(), ParameterError> {
         for (i, &value) in self.masses.iter().enumerate() {
-            if !(value.is_finite() && value > 0.0) {
+            if !(value.is_finite() && value >= MIN_MASS) {
                 return Err(ParameterError::Mass {
                     index: i + 1,
                     value,
@@ -134,6 +146,11 @@ impl PantographParameters {
         ] {
             if !value.is_finite() {
                 return Err(ParameterError::NotFinite { name, value });
+            }
+        }
+        for (name, value) in [("static_force", self.static_force), ("speed", self.speed)] {
+            if value < 0.0 {
+                return Err(ParameterError::Negative { name, value });
             }
         }
         Ok(())

@@ -230,7 +230,7 @@ fn invalid_parameters_are_rejected_with_their_name() {
     let error = ThreeMassPantograph::try_new(bad).unwrap_err();
     assert_eq!(
         error.to_string(),
-        "mass m2 must be finite and > 0 kg, got -1"
+        "mass m2 must be finite and >= 0.001 kg, got -1"
     );
     let mut pantograph = ThreeMassPantograph::try_new(PantographParameters::default()).unwrap();
     pantograph.set_contact_force(f64::NAN);
