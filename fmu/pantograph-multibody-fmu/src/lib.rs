@@ -13,7 +13,10 @@ use serde::{Deserialize, Serialize};
 
 use pantograph_multibody::linearisation::Linearisation;
 use pantograph_multibody::model::{MultibodyPantograph, Snapshot, StepError};
-use pantograph_multibody::parameters::PantographParameters;
+use pantograph_multibody::parameters::{
+    ARM_LENGTH, BODY_MASS, HEAD_MASS, HEAD_STIFFNESS, MAX_INTERNAL_STEP, PantographParameters,
+    ROD_CD_LENGTH, WORKING_HEIGHT,
+};
 use pantograph_multibody::statics::StaticSetup;
 
 /// Value references (stable: the token and the XML depend on them).
@@ -74,24 +77,24 @@ const VARIABLES: &[Variable] = &[
         .output().unit("rad").display_unit("deg"),
     Variable::float64(vr::FRAME_POSITION, "frame_position", "head joint E (top of the frame) displacement from its static position, up positive")
         .output().start_f64(0.0).unit("m"),
-    parameter(0, "lower_arm_length", "lower arm A-C, seed l1 (design value)").start_f64(1.60).unit("m").min(1e-3).max(5.0),
-    parameter(1, "lower_link_length", "lower link B-D, seed l2 (design value)").start_f64(1.64).unit("m").min(1e-3).max(5.0),
-    parameter(2, "upper_arm_length", "upper arm C-E, seed l3 (design value)").start_f64(1.85).unit("m").min(1e-3).max(5.0),
-    parameter(3, "rod_cd_length", "rod C-D rigid with the upper arm, seed l4 (design value)").start_f64(0.30).unit("m").min(1e-3).max(2.0),
+    parameter(0, "lower_arm_length", "lower arm A-C, seed l1 (design value)").start_f64(1.60).unit("m").min(ARM_LENGTH.min).max(ARM_LENGTH.max),
+    parameter(1, "lower_link_length", "lower link B-D, seed l2 (design value)").start_f64(1.64).unit("m").min(ARM_LENGTH.min).max(ARM_LENGTH.max),
+    parameter(2, "upper_arm_length", "upper arm C-E, seed l3 (design value)").start_f64(1.85).unit("m").min(ARM_LENGTH.min).max(ARM_LENGTH.max),
+    parameter(3, "rod_cd_length", "rod C-D rigid with the upper arm, seed l4 (design value)").start_f64(0.30).unit("m").min(ROD_CD_LENGTH.min).max(ROD_CD_LENGTH.max),
     parameter(4, "rod_cd_angle", "fixed angle from the upper arm to rod CD, seed delta (design value 36 deg)").start_f64(0.6283185307179586).unit("rad").display_unit("deg"),
     parameter(5, "base_horizontal_offset", "B behind A, seed lf (design value)").start_f64(0.25).unit("m"),
     parameter(6, "base_vertical_offset", "B above A, seed le (design value)").start_f64(0.40).unit("m"),
-    parameter(7, "lower_arm_mass", "lower arm mass, seed m1").start_f64(21.0).unit("kg").min(1e-3).max(200.0),
+    parameter(7, "lower_arm_mass", "lower arm mass, seed m1").start_f64(21.0).unit("kg").min(BODY_MASS.min).max(BODY_MASS.max),
     parameter(8, "lower_arm_inertia", "lower arm inertia about its centre of mass, seed J1").start_f64(4.48).unit("kg.m2").min(0.0),
     parameter(9, "lower_arm_centre_of_mass", "distance A-F to the lower arm centre of mass, seed l5").start_f64(0.75).unit("m").min(0.0),
-    parameter(10, "lower_link_mass", "lower link mass, seed m2").start_f64(4.5).unit("kg").min(1e-3).max(200.0),
+    parameter(10, "lower_link_mass", "lower link mass, seed m2").start_f64(4.5).unit("kg").min(BODY_MASS.min).max(BODY_MASS.max),
     parameter(11, "lower_link_inertia", "lower link inertia about its centre of mass, seed J2").start_f64(1.01).unit("kg.m2").min(0.0),
     parameter(12, "lower_link_centre_of_mass", "distance B-G to the lower link centre of mass, seed l6").start_f64(0.82).unit("m").min(0.0),
-    parameter(13, "upper_arm_mass", "upper arm mass with rod CD, seed m3").start_f64(12.0).unit("kg").min(1e-3).max(200.0),
+    parameter(13, "upper_arm_mass", "upper arm mass with rod CD, seed m3").start_f64(12.0).unit("kg").min(BODY_MASS.min).max(BODY_MASS.max),
     parameter(14, "upper_arm_inertia", "upper arm inertia about its centre of mass, seed J3").start_f64(3.42).unit("kg.m2").min(0.0),
     parameter(15, "upper_arm_centre_of_mass", "distance C-P to the upper arm centre of mass, seed l7").start_f64(0.75).unit("m").min(0.0),
-    parameter(16, "head_mass", "collector head mass, seed mh (DSA380 m1)").start_f64(7.12).unit("kg").min(1e-3).max(100.0),
-    parameter(17, "head_stiffness", "head suspension stiffness, seed kh (DSA380 k1)").start_f64(9430.0).unit("N/m").min(1e-3).max(1e7),
+    parameter(16, "head_mass", "collector head mass, seed mh (DSA380 m1)").start_f64(7.12).unit("kg").min(HEAD_MASS.min).max(HEAD_MASS.max),
+    parameter(17, "head_stiffness", "head suspension stiffness, seed kh (DSA380 k1)").start_f64(9430.0).unit("N/m").min(HEAD_STIFFNESS.min).max(HEAD_STIFFNESS.max),
     parameter(18, "head_damping", "head suspension damping, seed ch (DSA380 c1)").start_f64(0.0).unit("N.s/m").min(0.0),
     parameter(19, "damping_a", "rotational damping of joint A, seed CA (70 N s/m at the head, DSA380 c3)").start_f64(380.0).unit("N.m.s/rad").min(0.0),
     parameter(20, "damping_b", "rotational damping of joint B, seed CB").start_f64(2.0).unit("N.m.s/rad").min(0.0),
@@ -99,13 +102,13 @@ const VARIABLES: &[Variable] = &[
     parameter(22, "damping_d", "rotational damping of joint D, seed CD").start_f64(2.0).unit("N.m.s/rad").min(0.0),
     parameter(23, "frame_stiffness", "equivalent roof stiffness of the frame at the working height (DSA380 k3); sets the uplift moment slope").start_f64(0.1).unit("N/m"),
     parameter(24, "static_force", "static contact force at the working height without wind (70 N, China); the uplift moment M0 follows").start_f64(70.0).unit("N").min(0.0),
-    parameter(25, "working_height", "height of the head joint E above joint A in the static position").start_f64(1.5).unit("m").min(1e-3).max(10.0),
+    parameter(25, "working_height", "height of the head joint E above joint A in the static position").start_f64(1.5).unit("m").min(WORKING_HEIGHT.min).max(WORKING_HEIGHT.max),
     parameter(26, "speed", "train speed v for the aerodynamic uplift").start_f64(DEFAULT_SPEED).unit("m/s").display_unit("km/h").min(0.0),
     parameter(27, "aero_quadratic", "a2 in the head uplift a2 v^2 + a1 v + a0 (0.00095 N/(km/h)^2)").start_f64(0.00095 * 3.6 * 3.6).unit("N.s2/m2"),
     parameter(28, "aero_linear", "a1 in the head uplift (0.0017 N/(km/h))").start_f64(0.0017 * 3.6).unit("N.s/m"),
     parameter(29, "aero_constant", "a0 in the head uplift").start_f64(-0.2).unit("N"),
     parameter(30, "gravity", "gravitational acceleration").start_f64(9.81).unit("m/s2").min(0.0),
-    parameter(31, "max_internal_step", "largest internal RK4 step").start_f64(1e-4).unit("s").min(1e-7).max(1e-2),
+    parameter(31, "max_internal_step", "largest internal RK4 step").start_f64(1e-4).unit("s").min(MAX_INTERNAL_STEP.min).max(MAX_INTERNAL_STEP.max),
     Variable::float64(vr::STATIC_CONTACT_FORCE, "static_contact_force", "static_force + aerodynamic uplift: the contact force that holds the pantograph at its initial position")
         .calculated_parameter().unit("N"),
     Variable::float64(vr::UPLIFT_MOMENT, "uplift_moment", "static uplift moment M0 at joint A at the working height")

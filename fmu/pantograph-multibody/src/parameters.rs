@@ -21,18 +21,76 @@ pub enum ParameterError {
         /// What the range is.
         reason: &'static str,
     },
+    /// A value outside its [`Range`].
+    #[error("parameter {name} = {value} is out of range: must be in [{min}, {max}]")]
+    OutsideRange {
+        /// Field name.
+        name: &'static str,
+        /// Offending value.
+        value: f64,
+        /// Smallest valid value.
+        min: f64,
+        /// Largest valid value.
+        max: f64,
+    },
 }
+
+/// Valid range `[min, max]` of a bounded parameter. [`PantographParameters::validate`] checks
+/// it and the PantographMultibody FMU declares it as the variable's `min` and `max`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Range {
+    /// Smallest valid value.
+    pub min: f64,
+    /// Largest valid value.
+    pub max: f64,
+}
+
+/// Arm and link lengths (m): 1 mm to 5 m.
+pub const ARM_LENGTH: Range = Range {
+    min: 1e-3,
+    max: 5.0,
+};
+/// Rod C–D length (m): 1 mm to 2 m.
+pub const ROD_CD_LENGTH: Range = Range {
+    min: 1e-3,
+    max: 2.0,
+};
+/// Arm and link masses (kg): 1 g to 200 kg.
+pub const BODY_MASS: Range = Range {
+    min: 1e-3,
+    max: 200.0,
+};
+/// Head mass (kg): 1 g to 100 kg.
+pub const HEAD_MASS: Range = Range {
+    min: 1e-3,
+    max: 100.0,
+};
+/// Head suspension stiffness (N/m): 1e-3 to 1e7.
+pub const HEAD_STIFFNESS: Range = Range {
+    min: 1e-3,
+    max: 1e7,
+};
+/// Working height (m): 1 mm to 10 m.
+pub const WORKING_HEIGHT: Range = Range {
+    min: 1e-3,
+    max: 10.0,
+};
+/// Largest internal RK4 step (s): 0.1 µs to 10 ms.
+pub const MAX_INTERNAL_STEP: Range = Range {
+    min: 1e-7,
+    max: 1e-2,
+};
 
 /// All parameters of the multibody pantograph, SI units.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct PantographParameters {
-    /// Lower arm A–C, seed $l_1$ (m). Default 1.60, range (0, 5].
+    /// Lower arm A–C, seed $l_1$ (m). Default 1.60, range [`ARM_LENGTH`].
     pub lower_arm_length: f64,
-    /// Lower link (push rod) B–D, seed $l_2$ (m). Default 1.64, range (0, 5].
+    /// Lower link (push rod) B–D, seed $l_2$ (m). Default 1.64, range [`ARM_LENGTH`].
     pub lower_link_length: f64,
-    /// Upper arm C–E (elbow to head), seed $l_3$ (m). Default 1.85, range (0, 5].
+    /// Upper arm C–E (elbow to head), seed $l_3$ (m). Default 1.85, range [`ARM_LENGTH`].
     pub upper_arm_length: f64,
-    /// Rod C–D, rigid with the upper arm, seed $l_4$ (m). Default 0.30, range (0, 2].
+    /// Rod C–D, rigid with the upper arm, seed $l_4$ (m). Default 0.30, range [`ROD_CD_LENGTH`].
     pub rod_cd_length: f64,
     /// Fixed angle from the upper arm to rod CD, seed $\delta$ (rad). Default 36° = 0.6283.
     pub rod_cd_angle: f64,
@@ -40,19 +98,19 @@ pub struct PantographParameters {
     pub base_horizontal_offset: f64,
     /// Vertical distance from A to B, B above A, seed $l_e$ (m). Default 0.40.
     pub base_vertical_offset: f64,
-    /// Lower arm mass, seed $m_1$ (kg). Default 21.0, range (0, 200].
+    /// Lower arm mass, seed $m_1$ (kg). Default 21.0, range [`BODY_MASS`].
     pub lower_arm_mass: f64,
     /// Lower arm moment of inertia about its centre of mass F, seed $J_1$ (kg m²). Default 4.48.
     pub lower_arm_inertia: f64,
     /// Distance A–F to the lower arm centre of mass, seed $l_5$ (m). Default 0.75.
     pub lower_arm_centre_of_mass: f64,
-    /// Lower link mass, seed $m_2$ (kg). Default 4.5, range (0, 200].
+    /// Lower link mass, seed $m_2$ (kg). Default 4.5, range [`BODY_MASS`].
     pub lower_link_mass: f64,
     /// Lower link moment of inertia about its centre of mass G, seed $J_2$ (kg m²). Default 1.01.
     pub lower_link_inertia: f64,
     /// Distance B–G to the lower link centre of mass, seed $l_6$ (m). Default 0.82.
     pub lower_link_centre_of_mass: f64,
-    /// Upper arm mass (with rod CD), seed $m_3$ (kg). Default 12.0, range (0, 200].
+    /// Upper arm mass (with rod CD), seed $m_3$ (kg). Default 12.0, range [`BODY_MASS`].
     pub upper_arm_mass: f64,
     /// Upper arm moment of inertia about its centre of mass P, seed $J_3$ (kg m²). Default 3.42.
     pub upper_arm_inertia: f64,
@@ -93,7 +151,7 @@ pub struct PantographParameters {
     pub aero_constant: f64,
     /// Gravitational acceleration (m/s²). Default 9.81.
     pub gravity: f64,
-    /// Largest internal integration step (s). Default 1e-4, range (0, 1e-2].
+    /// Largest internal integration step (s). Default 1e-4, range [`MAX_INTERNAL_STEP`].
     pub max_internal_step: f64,
 }
 
@@ -167,25 +225,30 @@ impl PantographParameters {
     /// # Errors
     /// [`ParameterError::OutOfRange`] naming the first offending field.
     pub fn validate(&self) -> Result<(), ParameterError> {
-        let positive = [
-            ("lower_arm_length", self.lower_arm_length, 5.0),
-            ("lower_link_length", self.lower_link_length, 5.0),
-            ("upper_arm_length", self.upper_arm_length, 5.0),
-            ("rod_cd_length", self.rod_cd_length, 2.0),
-            ("lower_arm_mass", self.lower_arm_mass, 200.0),
-            ("lower_link_mass", self.lower_link_mass, 200.0),
-            ("upper_arm_mass", self.upper_arm_mass, 200.0),
-            ("head_mass", self.head_mass, 100.0),
-            ("head_stiffness", self.head_stiffness, 1e7),
-            ("working_height", self.working_height, 10.0),
-            ("max_internal_step", self.max_internal_step, 1e-2),
+        let bounded = [
+            ("lower_arm_length", self.lower_arm_length, ARM_LENGTH),
+            ("lower_link_length", self.lower_link_length, ARM_LENGTH),
+            ("upper_arm_length", self.upper_arm_length, ARM_LENGTH),
+            ("rod_cd_length", self.rod_cd_length, ROD_CD_LENGTH),
+            ("lower_arm_mass", self.lower_arm_mass, BODY_MASS),
+            ("lower_link_mass", self.lower_link_mass, BODY_MASS),
+            ("upper_arm_mass", self.upper_arm_mass, BODY_MASS),
+            ("head_mass", self.head_mass, HEAD_MASS),
+            ("head_stiffness", self.head_stiffness, HEAD_STIFFNESS),
+            ("working_height", self.working_height, WORKING_HEIGHT),
+            (
+                "max_internal_step",
+                self.max_internal_step,
+                MAX_INTERNAL_STEP,
+            ),
         ];
-        for (name, value, upper) in positive {
-            if !(value > 0.0 && value <= upper) {
-                return Err(ParameterError::OutOfRange {
+        for (name, value, range) in bounded {
+            if !(range.min..=range.max).contains(&value) {
+                return Err(ParameterError::OutsideRange {
                     name,
                     value,
-                    reason: "must be positive and below its upper limit",
+                    min: range.min,
+                    max: range.max,
                 });
             }
         }
