@@ -56,7 +56,7 @@ pub enum RunError {
         /// The catenary's time-step parameter.
         name: String,
         /// The FMU's refusal.
-        source: FmuError,
+        source: Box<FmuError>,
     },
 }
 
@@ -302,7 +302,7 @@ pub fn run(
             .map_err(|source| RunError::CatenaryStep {
                 step_s: sim.step_s,
                 name: name.to_string(),
-                source,
+                source: Box::new(source),
             })?;
     }
     for (name, value) in &scenario.catenary.parameters {
