@@ -569,6 +569,14 @@ impl Parser {
                 variable.declared_type = attrs.get("declaredType").cloned();
                 self.variables.push(variable);
             }
+            // FMI 3: a String variable's start is a child, <String ...><Start value="..."/>.
+            (Some("String"), "Start") if self.version == Some(FmiVersion::V3) => {
+                if let Some(variable) = self.variables.last_mut()
+                    && variable.start.is_none()
+                {
+                    variable.start = attrs.get("value").cloned();
+                }
+            }
             _ => {}
         }
         Ok(())

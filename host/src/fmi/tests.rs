@@ -104,6 +104,22 @@ impl Scratch {
 }
 
 #[test]
+fn the_committed_catenary_descriptions_give_the_model_start_value_in_both_versions() {
+    // FMI 3 writes a String start as a child element, FMI 2 as an attribute.
+    let root =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription/Catenary");
+    for file in ["FMI2.xml", "FMI3.xml"] {
+        let xml = std::fs::read_to_string(root.join(file)).unwrap();
+        let md = ModelDescription::parse(&xml).unwrap();
+        assert_eq!(
+            md.variable("model").and_then(|v| v.start.as_deref()),
+            Some(catenary::parameters::DEFAULT_MODEL.name()),
+            "{file}"
+        );
+    }
+}
+
+#[test]
 fn parses_fmi2_model_description_with_units_and_flags() {
     let md = ModelDescription::parse(FMI2_XML).unwrap();
     assert_eq!(md.version, FmiVersion::V2);
