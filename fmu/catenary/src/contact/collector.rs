@@ -68,6 +68,9 @@ pub struct ContactOutput {
     pub in_contact: bool,
     /// Over the line (a contact-wire element under the collector).
     pub on_line: bool,
+    /// Contact wires touched (two where the collector passes an overlap and both run low).
+    #[serde(default)]
+    pub wires_touched: usize,
 }
 
 /// Penalty contact force for a penetration $g_0$ at zero force and head compliance $c$:

@@ -5,7 +5,8 @@
 //! $F = k_c \max(0, g)$ with the penetration $g = z_c(t, F) - z_w(q)$ at the design
 //! position $x_0 + s\,t$ of the collector. The wire height $z_w$ and the consistent nodal
 //! force $S^\top(\xi) F e_z$ come from the Hermite shape functions of the contact-wire
-//! element under the collector. The contact stiffness enters the catenary's own tangent
+//! element under the collector; where two contact wires run side by side (a section
+//! overlap) the collector touches each wire below it, and they share its force. The contact stiffness enters the catenary's own tangent
 //! ($k_\text{eff}\, s s^\top$, $s = S_z^\top$); the stepper reuses its factorisation across
 //! steps, so the moving contact never forces a refactorisation (modified Newton absorbs the
 //! stale contact location, $k_c \ll M/(\beta\Delta t^2)$).

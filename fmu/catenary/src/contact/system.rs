@@ -3,8 +3,8 @@
 use faer::sparse::SymbolicSparseColMatRef;
 use nalgebra::Vector3;
 
-use super::collector::{Collector, ContactOutput, penalty_force};
-use crate::dynamics::{DynamicSystem, StructureSystem};
+use super::collector::{Collector, ContactOutput};
+use crate::dynamics::{DynamicSystem, StructureSystem, WirePointsAt};
 use crate::element::shape;
 use crate::mesh::WirePoint;
 
@@ -68,33 +68,84 @@ impl<'a> ContactSystem<'a> {
         }
     }
 
-    /// Contact of collector `i` at `t` on the current configuration: output, point, ∂F/∂g.
-    fn contact_of(&mut self, i: usize, t: f64) -> Option<(WirePoint, f64)> {
+    /// Contact of collector `i` at `t` on the current configuration: sets its output and
+    /// returns each touched wire point with its force and ∂F/∂z_w (≤ 0).
+    ///
+    /// Where two contact wires run side by side (an overlap) the collector touches both:
+    /// with the head's compliance $c$ and the free penetrations $g_w = z_c - z_w$, the
+    /// wires in contact $A$ share $F = k \sum_A g_w / (1 + c k |A|)$, each carrying
+    /// $F_w = k (g_w - c F)$. Choosing only the lowest wire would switch wires inside a Newton
+    /// iteration where both are at nearly the same height, and Newton would not converge.
+    fn contact_of(
+        &mut self,
+        i: usize,
+        t: f64,
+    ) -> [Option<(WirePoint, f64, f64)>; WirePointsAt::CAPACITY] {
         let collector = self.collectors[i];
         let x = collector.x(t);
-        let out = &mut self.outputs[i];
-        out.x = x;
-        let Some(point) = self.structure.contact_wire_point(x) else {
-            out.force = 0.0;
-            out.in_contact = false;
-            out.on_line = false;
-            out.head_position = collector.law.free_position(t);
-            return None;
-        };
-        let wire_height = self.structure.position(point).z;
         let head_free = collector.law.free_position(t);
-        let penetration = collector.static_height + head_free - wire_height;
-        let (force, derivative) =
-            penalty_force(self.stiffness, penetration, collector.law.compliance);
-        *out = ContactOutput {
+        let mut touched = [None; WirePointsAt::CAPACITY];
+        let points = self.structure.contact_wire_points(x);
+        if points.is_empty() {
+            self.outputs[i] = ContactOutput {
+                x,
+                force: 0.0,
+                wire_height: 0.0,
+                head_position: head_free,
+                in_contact: false,
+                on_line: false,
+                wires_touched: 0,
+            };
+            return touched;
+        }
+        // Free penetration of each wire, deepest first.
+        let mut wires: [Option<(WirePoint, f64, f64)>; WirePointsAt::CAPACITY] =
+            [None; WirePointsAt::CAPACITY];
+        let mut lowest = f64::INFINITY;
+        for (slot, point) in wires.iter_mut().zip(points.iter()) {
+            let z = self.structure.position(point).z;
+            lowest = lowest.min(z);
+            *slot = Some((point, z, collector.static_height + head_free - z));
+        }
+        wires.sort_by(|a, b| match (a, b) {
+            (Some(a), Some(b)) => b.2.total_cmp(&a.2),
+            (Some(_), None) => std::cmp::Ordering::Less,
+            (None, Some(_)) => std::cmp::Ordering::Greater,
+            (None, None) => std::cmp::Ordering::Equal,
+        });
+        // The active set: the m deepest wires with g_w > c F.
+        let (k, c) = (self.stiffness, collector.law.compliance);
+        let mut total = 0.0;
+        let mut active = 0;
+        let mut sum = 0.0;
+        for (m, wire) in wires.iter().flatten().enumerate() {
+            if wire.2 <= 0.0 {
+                break;
+            }
+            let trial_sum = sum + wire.2;
+            let trial = k * trial_sum / (1.0 + c * k * (m + 1) as f64);
+            if wire.2 - c * trial <= 0.0 {
+                break;
+            }
+            (sum, total, active) = (trial_sum, trial, m + 1);
+        }
+        // ∂F_w/∂z_w of each touched wire (its own term; the cross terms through c are
+        // left out of the tangent): −k (1 + c k (m − 1)) / (1 + c k m), −k/(1 + c k) alone.
+        let m = active as f64;
+        let derivative = -k * (1.0 + c * k * (m - 1.0)) / (1.0 + c * k * m);
+        for (slot, wire) in touched.iter_mut().zip(wires.iter().flatten().take(active)) {
+            *slot = Some((wire.0, k * (wire.2 - c * total), derivative));
+        }
+        self.outputs[i] = ContactOutput {
             x,
-            force,
-            wire_height,
-            head_position: head_free - collector.law.compliance * force,
-            in_contact: force > 0.0,
+            force: total,
+            wire_height: lowest,
+            head_position: head_free - c * total,
+            in_contact: total > 0.0,
             on_line: true,
+            wires_touched: active,
         };
-        Some((point, derivative))
+        touched
     }
 }
 
@@ -122,36 +173,34 @@ impl DynamicSystem for ContactSystem<'_> {
         // The structure scatters q into its configuration first; the contact reads it.
         self.structure.force(t, q, v, force, tangent.as_deref_mut());
         for i in 0..self.collectors.len() {
-            let Some((point, derivative)) = self.contact_of(i, t) else {
-                continue;
-            };
-            let contact_force = self.outputs[i].force;
-            if contact_force == 0.0 && derivative == 0.0 {
-                continue;
-            }
-            let mesh = &self.structure.assembly().mesh;
-            let beam = &mesh.beams[point.element.0];
-            let ids = mesh.ancf_coordinates(beam.nodes);
-            // s = ∂z_w/∂e: the vertical row of the shape matrix.
-            let s = shape::point_force(point.xi, beam.l0, &Vector3::z());
-            let dofs = ids.map(|id| mesh.dof(id).map(|d| d.0));
-            for (dof, sk) in dofs.iter().zip(s.iter()) {
-                if let Some(d) = dof {
-                    // The wire is pushed up by F: f = Q_int − Q_ext gets −sᵀF.
-                    force[*d] -= sk * contact_force;
+            for (point, contact_force, derivative) in self.contact_of(i, t).into_iter().flatten() {
+                let mesh = &self.structure.assembly().mesh;
+                let beam = &mesh.beams[point.element.0];
+                let ids = mesh.ancf_coordinates(beam.nodes);
+                // s = ∂z_w/∂e: the vertical row of the shape matrix.
+                let s = shape::point_force(point.xi, beam.l0, &Vector3::z());
+                let dofs = ids.map(|id| mesh.dof(id).map(|d| d.0));
+                for (dof, sk) in dofs.iter().zip(s.iter()) {
+                    if let Some(d) = dof {
+                        // The wire is pushed up by F: f = Q_int − Q_ext gets −sᵀF.
+                        force[*d] -= sk * contact_force;
+                    }
                 }
-            }
-            if let Some(values) = tangent.as_deref_mut() {
-                let pattern = self.structure.pattern();
-                let (col_ptr, row_idx) = (pattern.col_ptr(), pattern.row_idx());
-                for (b, sb) in dofs.iter().zip(s.iter()) {
-                    let Some(col) = b else { continue };
-                    let rows = &row_idx[col_ptr[*col]..col_ptr[*col + 1]];
-                    for (a, sa) in dofs.iter().zip(s.iter()) {
-                        let Some(row) = a else { continue };
-                        // The element block is in the pattern: the beam couples its coordinates.
-                        if let Ok(k) = rows.binary_search(row) {
-                            values[col_ptr[*col] + k] += derivative * sa * sb;
+                if let Some(values) = tangent.as_deref_mut() {
+                    // ∂(−sF)/∂e = −s ∂F/∂z_w sᵀ; the coupling between two touched wires
+                    // through the compliance is not in the pattern and is left out of the
+                    // iteration matrix (the residual is exact).
+                    let pattern = self.structure.pattern();
+                    let (col_ptr, row_idx) = (pattern.col_ptr(), pattern.row_idx());
+                    for (b, sb) in dofs.iter().zip(s.iter()) {
+                        let Some(col) = b else { continue };
+                        let rows = &row_idx[col_ptr[*col]..col_ptr[*col + 1]];
+                        for (a, sa) in dofs.iter().zip(s.iter()) {
+                            let Some(row) = a else { continue };
+                            // The element block is in the pattern: the beam couples its coordinates.
+                            if let Ok(k) = rows.binary_search(row) {
+                                values[col_ptr[*col] + k] -= derivative * sa * sb;
+                            }
                         }
                     }
                 }

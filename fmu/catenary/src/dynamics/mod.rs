@@ -70,5 +70,5 @@ pub use report::{StageTimers, StepError, StepReport};
 pub(crate) use sparse::{SymmetricLower, checked_pattern};
 pub use state::DynamicState;
 pub use stepper::{FactorizationOrigin, Stepper};
-pub use structure_system::{MovingLoad, StructureSystem};
+pub use structure_system::{MovingLoad, StructureSystem, WirePointsAt};
 pub use system::DynamicSystem;

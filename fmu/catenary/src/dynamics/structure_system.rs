@@ -198,6 +198,36 @@ impl<'a> StructureSystem<'a> {
         self.contact_wire_point_by(x, |p| self.position_at(p, u).z)
     }
 
+    /// Every contact wire at design position `x` (two in an overlap, where a collector
+    /// touches both), in the order of the mesh's wires, without allocating.
+    pub fn contact_wire_points(&self, x: f64) -> WirePointsAt {
+        let mesh = &self.assembly.mesh;
+        let mut out = WirePointsAt::default();
+        for wire in mesh.wires.iter().filter(|w| w.kind == WireKind::Contact) {
+            let (Some(first), Some(last)) = (wire.elements.first(), wire.elements.last()) else {
+                continue;
+            };
+            let x_first = mesh.nodes[mesh.beams[first.0].nodes[0].0].x;
+            let x_last = mesh.nodes[mesh.beams[last.0].nodes[1].0].x;
+            let margin = crate::mesh::CONTACT_WIRE_END_TOLERANCE;
+            if x < x_first - margin || x > x_last + margin {
+                continue;
+            }
+            let k = wire
+                .elements
+                .partition_point(|e| mesh.nodes[mesh.beams[e.0].nodes[1].0].x < x)
+                .min(wire.elements.len() - 1);
+            let element = wire.elements[k];
+            let [a, b] = mesh.beams[element.0].nodes;
+            let (xa, xb) = (mesh.nodes[a.0].x, mesh.nodes[b.0].x);
+            out.push(WirePoint {
+                element,
+                xi: ((x - xa) / (xb - xa)).clamp(0.0, 1.0),
+            });
+        }
+        out
+    }
+
     fn contact_wire_point_by(
         &self,
         x: f64,
@@ -512,5 +542,33 @@ impl DynamicSystem for StructureSystem<'_> {
 
     fn update_active_set(&mut self, q: &[f64]) -> bool {
         self.refresh_dropper_status_at(Some(q))
+    }
+}
+
+/// The contact-wire points at one design x ([`StructureSystem::contact_wire_points`]): at
+/// most [`WirePointsAt::CAPACITY`] (an overlap has two running wires side by side).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct WirePointsAt {
+    points: [Option<WirePoint>; WirePointsAt::CAPACITY],
+}
+
+impl WirePointsAt {
+    /// Most contact wires side by side at one x.
+    pub const CAPACITY: usize = 4;
+
+    fn push(&mut self, point: WirePoint) {
+        if let Some(slot) = self.points.iter_mut().find(|p| p.is_none()) {
+            *slot = Some(point);
+        }
+    }
+
+    /// The points.
+    pub fn iter(&self) -> impl Iterator<Item = WirePoint> + '_ {
+        self.points.iter().flatten().copied()
+    }
+
+    /// No contact wire at this x.
+    pub fn is_empty(&self) -> bool {
+        self.points[0].is_none()
     }
 }

@@ -471,16 +471,15 @@ impl LinearisedStepper {
         }
     }
 
-    /// The contact rows at `t` (collector laws as set), with the wire element chosen on the
-    /// predictor.
+    /// The contact rows at `t` (collector laws as set): one per collector and contact wire
+    /// under it (two in an overlap; each its own penalty, the head's compliance taken per
+    /// wire, exact for co-simulation where it is 0).
     fn contact_rows(&self, system: &ContactSystem<'_>, t: f64) -> Vec<Option<ContactRow>> {
         let structure = system.structure();
         let mesh = &structure.assembly().mesh;
-        system
-            .collectors()
-            .iter()
-            .map(|c| {
-                let point = structure.contact_wire_point_at(c.x(t), &self.q_predicted)?;
+        let mut rows = Vec::new();
+        for c in system.collectors() {
+            for point in structure.contact_wire_points(c.x(t)).iter() {
                 let beam = &mesh.beams[point.element.0];
                 let ids = mesh.ancf_coordinates(beam.nodes);
                 let s = shape::point_force(point.xi, beam.l0, &Vector3::z());
@@ -504,9 +503,10 @@ impl LinearisedStepper {
                         None => row.height -= sk * structure.coordinate_at(*id, &self.q0),
                     }
                 }
-                Some(row)
-            })
-            .collect()
+                rows.push(Some(row));
+            }
+        }
+        rows
     }
 
     /// Contacts and droppers: the active-set passes of the step; leaves the acceleration in
