@@ -10,7 +10,9 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use crate::coupling::interface::{self, CatenaryPorts, InterfaceError, PantographPorts};
+use crate::coupling::plan::{self, Endpoint, Unit};
 use crate::coupling::system::{Connection, CoupledSystem, Port, Role};
+use crate::fmi::model_description::ModelDescription;
 use crate::fmi::{Fmu, FmuError, FmuInstance, LoadOptions, Value};
 use crate::master::{self, Master, MasterError};
 use crate::record::TimeSeries;
@@ -195,41 +197,119 @@ fn load(
     Ok(fmu)
 }
 
-/// Sets `name` to `value` if the FMU has such a variable.
-fn set_if_present(
-    instance: &mut FmuInstance,
-    name: Option<&str>,
-    value: Value,
-) -> Result<(), FmuError> {
-    match name {
-        Some(name) if instance.description().variable(name).is_some() => {
-            instance.set_value(name, &value)
-        }
-        _ => Ok(()),
-    }
-}
-
-/// Sets the speed parameter `name` (m/s) if present and declared in m/s or without unit; a
-/// speed in another unit is left alone rather than set wrongly.
-fn set_speed(
-    instance: &mut FmuInstance,
-    name: Option<&str>,
-    speed_m_s: f64,
-) -> Result<(), FmuError> {
-    let in_m_s = name
-        .and_then(|n| instance.description().variable(n))
-        .is_some_and(|v| v.unit.as_deref().is_none_or(|u| u == "m/s"));
-    if in_m_s {
-        set_if_present(instance, name, Value::Real(speed_m_s))?;
-    }
-    Ok(())
-}
-
 fn port(slave: usize, (name, reference): &(String, u32)) -> Port {
     Port {
         slave,
         reference: *reference,
         name: name.clone(),
+    }
+}
+
+/// The FMUs of a scenario, loaded, with their interfaces checked.
+pub struct LoadedSystem {
+    /// The catenary FMU.
+    pub catenary: Fmu,
+    /// The pantograph FMUs, leading first (one FMU loaded once however often it is used).
+    pub pantographs: Vec<Fmu>,
+    /// The catenary's interface for the scenario's pantographs.
+    pub catenary_ports: CatenaryPorts,
+    /// Each pantograph's interface.
+    pub pantograph_ports: Vec<PantographPorts>,
+}
+
+/// Loads the scenario's FMUs and checks their interfaces.
+///
+/// # Errors
+/// A missing or unloadable FMU, or one without the interface it is used for.
+pub fn load_system(scenario: &Scenario, options: &RunOptions) -> Result<LoadedSystem, RunError> {
+    let load_options = LoadOptions {
+        temp_parent: options.temp_parent.clone(),
+        ..LoadOptions::default()
+    };
+    let mut cache = HashMap::new();
+    let catenary = load(
+        &mut cache,
+        &scenario.catenary.fmu,
+        "catenary".into(),
+        &load_options,
+    )?;
+    let mut pantographs = Vec::new();
+    for p in &scenario.pantographs {
+        pantographs.push(load(
+            &mut cache,
+            &p.fmu,
+            format!("pantograph '{}'", p.name),
+            &load_options,
+        )?);
+    }
+    let catenary_ports = interface::resolve_catenary(
+        catenary.description(),
+        &scenario.catenary.fmu.display().to_string(),
+        &scenario.catenary.variables,
+        scenario.pantographs.len(),
+    )?;
+    let mut pantograph_ports = Vec::new();
+    for (p, fmu) in scenario.pantographs.iter().zip(&pantographs) {
+        pantograph_ports.push(interface::resolve_pantograph(
+            fmu.description(),
+            &p.fmu.display().to_string(),
+            &p.variables,
+        )?);
+    }
+    Ok(LoadedSystem {
+        catenary,
+        pantographs,
+        catenary_ports,
+        pantograph_ports,
+    })
+}
+
+/// Instantiates every pantograph, sets its parameters ([`plan::pantograph_parameters`]),
+/// enters initialisation and reads its [`STATIC_CONTACT_FORCE`] if it has one (the force the
+/// catenary starts in equilibrium under).
+///
+/// # Errors
+/// Whatever the FMUs report.
+pub fn start_pantographs(
+    loaded: &LoadedSystem,
+    scenario: &Scenario,
+    echo_fmu_log: bool,
+) -> Result<(Vec<FmuInstance>, Vec<Option<f64>>), RunError> {
+    let sim = &scenario.simulation;
+    let mut instances = Vec::new();
+    let mut static_forces = Vec::new();
+    for (i, (p, fmu)) in scenario
+        .pantographs
+        .iter()
+        .zip(&loaded.pantographs)
+        .enumerate()
+    {
+        let mut instance = fmu.instantiate(&p.name, echo_fmu_log)?;
+        for (name, value) in plan::pantograph_parameters(scenario, i, fmu.description()) {
+            instance.set_value(&name, &value)?;
+        }
+        instance.enter_initialization(sim.start_time_s, Some(sim.stop_time_s))?;
+        static_forces.push(
+            if instance
+                .description()
+                .variable(STATIC_CONTACT_FORCE)
+                .is_some()
+            {
+                Some(instance.get_f64_by_name(STATIC_CONTACT_FORCE)?)
+            } else {
+                None
+            },
+        );
+        instances.push(instance);
+    }
+    Ok((instances, static_forces))
+}
+
+/// Label of a unit's FMU for errors.
+fn slaves_label(scenario: &Scenario, unit: Unit) -> String {
+    match unit {
+        Unit::Catenary => scenario.catenary.fmu.display().to_string(),
+        Unit::Pantograph(i) => scenario.pantographs[i].fmu.display().to_string(),
     }
 }
 
@@ -242,71 +322,38 @@ pub fn run(
     options: &RunOptions,
     progress: &mut dyn Progress,
 ) -> Result<RunOutcome, RunError> {
-    let load_options = LoadOptions {
-        temp_parent: options.temp_parent.clone(),
-        ..LoadOptions::default()
-    };
-    let mut cache = HashMap::new();
-    let catenary_fmu = load(
-        &mut cache,
-        &scenario.catenary.fmu,
-        "catenary".into(),
-        &load_options,
-    )?;
-    let mut pantograph_fmus = Vec::new();
-    for p in &scenario.pantographs {
-        pantograph_fmus.push(load(
-            &mut cache,
-            &p.fmu,
-            format!("pantograph '{}'", p.name),
-            &load_options,
-        )?);
-    }
-    let catenary_label = scenario.catenary.fmu.display().to_string();
-    let catenary_ports: CatenaryPorts = interface::resolve_catenary(
-        catenary_fmu.description(),
-        &catenary_label,
-        &scenario.catenary.variables,
-        scenario.pantographs.len(),
-    )?;
-    let mut pantograph_ports: Vec<PantographPorts> = Vec::new();
-    for (p, fmu) in scenario.pantographs.iter().zip(&pantograph_fmus) {
-        pantograph_ports.push(interface::resolve_pantograph(
-            fmu.description(),
-            &p.fmu.display().to_string(),
-            &p.variables,
-        )?);
-    }
+    let loaded = load_system(scenario, options)?;
+    let catenary_ports = &loaded.catenary_ports;
 
-    // Instantiate and parameterise (before initialisation mode).
+    // Instantiate and parameterise (before initialisation mode); the catenary starts in
+    // equilibrium under the pantographs' static contact forces.
     let speed = scenario.speed_m_s();
-    let mut catenary = catenary_fmu.instantiate("catenary", options.echo_fmu_log)?;
-    set_speed(&mut catenary, catenary_ports.speed.as_deref(), speed)?;
-    set_if_present(
-        &mut catenary,
-        catenary_ports.pantograph_count.as_deref(),
-        Value::Integer(scenario.pantographs.len() as i64),
-    )?;
-    let start_positions = scenario.start_positions_m();
-    for (slot, &x) in catenary_ports.slots.iter().zip(&start_positions) {
-        set_if_present(&mut catenary, slot.offset.as_deref(), Value::Real(x))?;
-    }
     let sim = &scenario.simulation;
-    // The catenary integrates with the communication step (as the monolithic run does),
-    // unless the scenario says otherwise.
-    if let Some(name) = catenary_ports.time_step.as_deref()
-        && !scenario.catenary.parameters.contains_key(name)
-    {
-        catenary
-            .set_value(name, &Value::Real(sim.step_s))
-            .map_err(|source| RunError::CatenaryStep {
-                step_s: sim.step_s,
-                name: name.to_string(),
-                source: Box::new(source),
-            })?;
-    }
-    for (name, value) in &scenario.catenary.parameters {
-        catenary.set_value(name, value)?;
+    let start_positions = scenario.start_positions_m();
+    let mut catenary = loaded
+        .catenary
+        .instantiate("catenary", options.echo_fmu_log)?;
+    let (pantographs, static_forces) = start_pantographs(&loaded, scenario, options.echo_fmu_log)?;
+    for (name, value) in plan::catenary_parameters(
+        scenario,
+        catenary_ports,
+        loaded.catenary.description(),
+        &static_forces,
+    ) {
+        // The catenary integrates with the communication step (as the monolithic run does),
+        // unless the scenario says otherwise; a refusal of the step the host chose says so.
+        let chosen_step = catenary_ports.time_step.as_deref() == Some(name.as_str())
+            && !scenario.catenary.parameters.contains_key(&name);
+        match catenary.set_value(&name, &value) {
+            Err(source) if chosen_step => {
+                return Err(RunError::CatenaryStep {
+                    step_s: sim.step_s,
+                    name,
+                    source: Box::new(source),
+                });
+            }
+            other => other?,
+        }
     }
     let declared = |name: &str| -> Option<String> {
         match scenario.catenary.parameters.get(name) {
@@ -322,78 +369,51 @@ pub fn run(
         declared(CATENARY_MODEL).as_deref(),
         declared(NEWTON_RELATIVE_TOLERANCE).as_deref(),
     );
+    catenary.enter_initialization(sim.start_time_s, Some(sim.stop_time_s))?;
     let mut slaves = vec![catenary];
-    for (i, (p, fmu)) in scenario
-        .pantographs
-        .iter()
-        .zip(&pantograph_fmus)
-        .enumerate()
-    {
-        let mut instance = fmu.instantiate(&p.name, options.echo_fmu_log)?;
-        set_speed(&mut instance, Some("speed"), speed)?;
-        for (name, value) in &p.parameters {
-            instance.set_value(name, value)?;
-        }
-        instance.enter_initialization(sim.start_time_s, Some(sim.stop_time_s))?;
-        // Start the catenary in equilibrium under this pantograph's static contact force,
-        // unless the scenario sets it explicitly.
-        let catenary_name = catenary_ports.slots[i].static_force.clone();
-        if let Some(catenary_name) = catenary_name
-            && !scenario.catenary.parameters.contains_key(&catenary_name)
-            && instance
-                .description()
-                .variable(STATIC_CONTACT_FORCE)
-                .is_some()
-        {
-            let force = instance.get_f64_by_name(STATIC_CONTACT_FORCE)?;
-            slaves[0].set_value(&catenary_name, &Value::Real(force))?;
-        }
-        slaves.push(instance);
-    }
-    slaves[0].enter_initialization(sim.start_time_s, Some(sim.stop_time_s))?;
+    slaves.extend(pantographs);
 
-    // Connections and probes.
+    // Connections (the coupling table of `plan`, names resolved to value references) and
+    // probes.
+    let descriptions: Vec<&ModelDescription> = std::iter::once(&loaded.catenary)
+        .chain(&loaded.pantographs)
+        .map(Fmu::description)
+        .collect();
+    let port_of = |endpoint: &Endpoint| -> Result<Port, RunError> {
+        let slave = endpoint.unit.slave();
+        let variable = descriptions[slave]
+            .variable(&endpoint.variable)
+            .ok_or_else(|| InterfaceError::Missing {
+                fmu: slaves_label(scenario, endpoint.unit),
+                interface: "coupling",
+                name: endpoint.variable.clone(),
+                meaning: "connected variable",
+            })?;
+        Ok(Port {
+            slave,
+            reference: variable.value_reference,
+            name: endpoint.variable.clone(),
+        })
+    };
     let mut connections = Vec::new();
+    for planned in plan::scenario_connections(scenario) {
+        connections.push(Connection {
+            from: port_of(&planned.from)?,
+            to: port_of(&planned.to)?,
+            role: planned.role,
+        });
+    }
     let mut probes = Vec::new();
     let mut names = vec!["time_s".to_string()];
     let mut columns = Vec::new();
     let mut probe_columns: Vec<usize> = Vec::new();
-    for (i, (p, ports)) in scenario
-        .pantographs
-        .iter()
-        .zip(&pantograph_ports)
-        .enumerate()
-    {
-        let slave = i + 1;
+    for (i, p) in scenario.pantographs.iter().enumerate() {
         let slot = &catenary_ports.slots[i];
-        let force_connection = connections.len();
-        connections.push(Connection {
-            from: port(0, &slot.contact_force),
-            to: port(
-                slave,
-                &(p.variables.contact_force.clone(), ports.contact_force),
-            ),
-            role: Role::Force,
-        });
-        let position_connection = connections.len();
-        connections.push(Connection {
-            from: port(
-                slave,
-                &(p.variables.head_position.clone(), ports.head_position),
-            ),
-            to: port(0, &slot.head_position),
-            role: Role::Position,
-        });
-        connections.push(Connection {
-            from: port(
-                slave,
-                &(p.variables.head_velocity.clone(), ports.head_velocity),
-            ),
-            to: port(0, &slot.head_velocity),
-            role: Role::Velocity {
-                position: position_connection,
-            },
-        });
+        // plan::connections lists force, position and velocity for each pantograph in turn.
+        let force_connection = 3 * i;
+        let position_connection = 3 * i + 1;
+        debug_assert_eq!(connections[force_connection].role, Role::Force);
+        debug_assert_eq!(connections[position_connection].role, Role::Position);
         let base = names.len();
         names.push(format!("{}.contact_force_N", p.name));
         names.push(format!("{}.head_position_m", p.name));

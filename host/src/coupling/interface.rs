@@ -229,7 +229,8 @@ pub fn resolve_pantograph(
     Ok(ports)
 }
 
-fn indexed(pattern: &str, key: &str, index: usize) -> String {
+/// `pattern` with `key` (`{i}` or `{j}`) replaced by the 1-based `index`.
+pub(crate) fn indexed(pattern: &str, key: &str, index: usize) -> String {
     pattern.replace(key, &index.to_string())
 }
 
