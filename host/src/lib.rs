@@ -17,6 +17,7 @@ pub mod record;
 pub mod report;
 pub mod scenario;
 pub mod seed378;
+pub mod ssp;
 pub mod study;
 pub mod sweep;
 

@@ -52,6 +52,36 @@ enum Command {
     /// EN 50318 validation, monolithic, beside seed Table 2: one variant, a saved record, or
     /// the whole suite of docs/validation.md.
     Validate(Box<validate_cmd::ValidateArgs>),
+    /// Write a scenario's coupled system as an SSP 1.0 package (FMUs, connections, parameter
+    /// values, default experiment) for system simulators.
+    ExportSsp(ExportArgs),
+}
+
+#[derive(Args)]
+struct ExportArgs {
+    /// Scenario file (TOML); without it the built-in EN 50318 320 km/h scenario.
+    scenario: Option<PathBuf>,
+    /// The package to write (.ssp; replaced if it exists).
+    #[arg(long, value_name = "FILE.ssp")]
+    out: PathBuf,
+    /// Catenary FMU replacing the scenario's.
+    #[arg(long, value_name = "FMU")]
+    catenary: Option<PathBuf>,
+    /// Pantograph FMU replacing the scenario's (repeat for more pantographs).
+    #[arg(long = "pantograph", value_name = "FMU")]
+    pantographs: Vec<PathBuf>,
+    /// Train speed, km/h.
+    #[arg(long, value_name = "KMH")]
+    speed: Option<f64>,
+    /// Master recorded for `contactline run FILE.ssp`.
+    #[arg(long, value_enum)]
+    master: Option<MasterKind>,
+    /// Hold recorded for `contactline run FILE.ssp`.
+    #[arg(long, value_enum)]
+    hold: Option<Hold>,
+    /// Communication step, s.
+    #[arg(long, value_name = "S")]
+    step: Option<f64>,
 }
 
 #[derive(Args)]
@@ -77,8 +107,15 @@ struct StudyArgs {
 
 #[derive(Args)]
 struct RunArgs {
-    /// Scenario file (TOML); without it the built-in EN 50318 320 km/h scenario is run.
+    /// Scenario file (TOML) or SSP package (.ssp); without it the built-in EN 50318 320 km/h
+    /// scenario is run.
     scenario: Option<PathBuf>,
+    /// Start of the analysis section, m (for an .ssp package that does not give it).
+    #[arg(long, value_name = "M", requires = "analysis_end")]
+    analysis_start: Option<f64>,
+    /// End of the analysis section, m (for an .ssp package that does not give it).
+    #[arg(long, value_name = "M", requires = "analysis_start")]
+    analysis_end: Option<f64>,
     /// Catenary FMU replacing the scenario's.
     #[arg(long, value_name = "FMU")]
     catenary: Option<PathBuf>,
@@ -135,6 +172,7 @@ fn main() -> ExitCode {
         Command::Statics(args) => statics_cmd::run(args),
         Command::Sweep(args) => sweep_cmd::run(args),
         Command::Validate(args) => validate_cmd::run(args).map(|()| ExitCode::SUCCESS),
+        Command::ExportSsp(args) => export_ssp(args).map(|()| ExitCode::SUCCESS),
     };
     match result {
         Ok(code) => code,
@@ -269,8 +307,75 @@ impl Progress for Recorder<'_> {
     }
 }
 
-fn run(args: &RunArgs) -> Result<ExitCode> {
+/// Whether `path` names an SSP package.
+fn is_ssp(path: &std::path::Path) -> bool {
+    path.extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("ssp"))
+}
+
+fn export_ssp(args: &ExportArgs) -> Result<()> {
     let mut scenario = load_scenario(args.scenario.as_deref())?;
+    scenario.apply(&Overrides {
+        catenary: args.catenary.clone(),
+        pantographs: args.pantographs.clone(),
+        speed_kmh: args.speed,
+        master: args.master,
+        hold: args.hold,
+        step_s: args.step,
+        ..Overrides::default()
+    })?;
+    contactline::scenario::track::check_section(&scenario)?;
+    let exported = contactline::ssp::export(&scenario, &args.out, &RunOptions::default())
+        .with_context(|| format!("exporting '{}' to {}", scenario.title, args.out.display()))?;
+    let p = &exported.package;
+    println!(
+        "wrote {}: SSP 1.0, {} components ({}), {} connections, {} s to {} s at {} s steps; \
+         files: {}",
+        args.out.display(),
+        p.components.len(),
+        p.components
+            .iter()
+            .map(|c| c.name.as_str())
+            .collect::<Vec<_>>()
+            .join(", "),
+        p.connections.len(),
+        p.start_time.unwrap_or(0.0),
+        p.stop_time.unwrap_or(0.0),
+        p.step_size.unwrap_or(0.0),
+        exported.files.join(", ")
+    );
+    Ok(())
+}
+
+fn run(args: &RunArgs) -> Result<ExitCode> {
+    let analysis = args.analysis_start.zip(args.analysis_end);
+    // An .ssp package is unpacked for the whole run (the FMUs are loaded from there).
+    let mut _package = None;
+    let mut scenario = match args.scenario.as_deref() {
+        Some(path) if is_ssp(path) => {
+            let imported = contactline::ssp::import(
+                path,
+                &contactline::ssp::ImportOptions {
+                    step_s: args.step,
+                    analysis,
+                    temp_parent: None,
+                },
+            )
+            .with_context(|| format!("reading the SSP package {}", path.display()))?;
+            let scenario = imported.scenario.clone();
+            _package = Some(imported);
+            scenario
+        }
+        path => {
+            let mut scenario = load_scenario(path)?;
+            if let Some((start, end)) = analysis {
+                scenario.analysis.start_m = start;
+                scenario.analysis.end_m = end;
+                scenario.validate("the command line")?;
+            }
+            scenario
+        }
+    };
     scenario.apply(&Overrides {
         catenary: args.catenary.clone(),
         pantographs: args.pantographs.clone(),

@@ -1,0 +1,308 @@
+//! `contactline export-ssp` and `contactline run FILE.ssp` on the short 3-span case
+//! (examples/scenarios/short-3span-ssp.toml, FMI 2.0 FMUs of `cargo xtask fmus`, Jacobi, 0.6 s):
+//! what the package holds, the round trip (the package runs exactly like the scenario) and the
+//! packages refused before anything runs.
+
+mod support;
+
+use std::io::{Read, Write};
+use std::path::{Path, PathBuf};
+
+use contactline::fmi::Value;
+use contactline::ssp::model::{Connection, parameter_set, parse_ssd};
+use contactline::ssp::xml;
+use support::{contactline, packaged_fmu, workspace};
+
+fn scenario() -> PathBuf {
+    packaged_fmu("fmi2", "Catenary");
+    packaged_fmu("fmi2", "PantographLumped");
+    workspace().join("examples/scenarios/short-3span-ssp.toml")
+}
+
+/// Exports the short case into `dir`; returns the package path.
+fn export(dir: &Path) -> PathBuf {
+    let package = dir.join("short.ssp");
+    let (ok, stdout, stderr) = contactline(
+        dir,
+        &[
+            "export-ssp",
+            scenario().to_str().unwrap(),
+            "--out",
+            package.to_str().unwrap(),
+        ],
+    );
+    assert!(ok, "export failed:\n{stdout}\n{stderr}");
+    package
+}
+
+/// Every entry of a zip: name → bytes.
+fn entries(path: &Path) -> Vec<(String, Vec<u8>)> {
+    let mut archive = zip::ZipArchive::new(std::fs::File::open(path).unwrap()).unwrap();
+    (0..archive.len())
+        .map(|i| {
+            let mut entry = archive.by_index(i).unwrap();
+            let mut bytes = Vec::new();
+            entry.read_to_end(&mut bytes).unwrap();
+            (entry.name().unwrap().to_string(), bytes)
+        })
+        .collect()
+}
+
+fn write_zip(path: &Path, entries: &[(String, Vec<u8>)]) {
+    let mut zip = zip::ZipWriter::new(std::fs::File::create(path).unwrap());
+    for (name, bytes) in entries {
+        zip.start_file(name.as_str(), zip::write::SimpleFileOptions::default())
+            .unwrap();
+        zip.write_all(bytes).unwrap();
+    }
+    zip.finish().unwrap();
+}
+
+fn text_of(entries: &[(String, Vec<u8>)], name: &str) -> String {
+    let (_, bytes) = entries
+        .iter()
+        .find(|(n, _)| n == name)
+        .unwrap_or_else(|| panic!("no {name} in the package"));
+    String::from_utf8(bytes.clone()).unwrap()
+}
+
+fn stats(dir: &Path) -> serde_json::Value {
+    serde_json::from_str(&std::fs::read_to_string(dir.join("stats.json")).unwrap()).unwrap()
+}
+
+#[test]
+fn exported_package_holds_the_fmus_the_coupling_and_the_host_parameters() {
+    let dir = tempfile::tempdir().unwrap();
+    let package = export(dir.path());
+    let entries = entries(&package);
+    let mut names: Vec<&str> = entries.iter().map(|(n, _)| n.as_str()).collect();
+    names.sort_unstable();
+    assert_eq!(
+        names,
+        [
+            "SystemStructure.ssd",
+            "resources/Catenary.fmu",
+            "resources/PantographLumped.fmu",
+            "resources/catenary.ssv",
+            "resources/leading.ssv",
+            "resources/short-3span.toml",
+        ]
+    );
+    // The FMUs and the line travel unchanged.
+    let same = |inside: &str, outside: PathBuf| {
+        let (_, bytes) = entries.iter().find(|(n, _)| n == inside).unwrap();
+        assert_eq!(*bytes, std::fs::read(outside).unwrap(), "{inside}");
+    };
+    same("resources/Catenary.fmu", packaged_fmu("fmi2", "Catenary"));
+    same(
+        "resources/PantographLumped.fmu",
+        packaged_fmu("fmi2", "PantographLumped"),
+    );
+    same(
+        "resources/short-3span.toml",
+        workspace().join("examples/lines/short-3span.toml"),
+    );
+
+    let read_ssv = |source: &str| Ok(text_of(&entries, source));
+    let ssd = parse_ssd(&text_of(&entries, "SystemStructure.ssd"), &read_ssv).unwrap();
+    assert_eq!((ssd.start_time, ssd.stop_time), (Some(0.0), Some(0.6)));
+    assert_eq!(ssd.step_size, Some(0.0005));
+    let connection = |a: &str, b: &str, c: &str, d: &str| Connection {
+        start_element: Some(a.into()),
+        start_connector: b.into(),
+        end_element: Some(c.into()),
+        end_connector: d.into(),
+    };
+    assert_eq!(
+        ssd.connections,
+        [
+            connection(
+                "catenary",
+                "pantograph[1].contact_force",
+                "leading",
+                "contact_force"
+            ),
+            connection(
+                "leading",
+                "head_position",
+                "catenary",
+                "pantograph[1].head_position"
+            ),
+            connection(
+                "leading",
+                "head_velocity",
+                "catenary",
+                "pantograph[1].head_velocity"
+            ),
+        ]
+    );
+    let catenary = ssd.component("catenary").unwrap();
+    assert_eq!(catenary.source, "resources/Catenary.fmu");
+    let value = |name: &str| {
+        catenary
+            .parameters
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|(_, v)| v.clone())
+            .unwrap_or_else(|| panic!("no catenary parameter {name}"))
+    };
+    // 320 km/h in m/s; the lumped pantograph's EN 50318 static force (169 N, seed Table 2's
+    // case); the communication step as the catenary's internal step; the line inside.
+    assert_eq!(value("speed"), Value::Real(320.0 / 3.6));
+    assert_eq!(value("pantograph_count"), Value::Integer(1));
+    assert_eq!(value("pantograph[1].offset"), Value::Real(0.0));
+    assert_eq!(value("time_step"), Value::Real(0.0005));
+    match value("pantograph[1].static_force") {
+        Value::Real(f) => assert!((f - 169.0).abs() < 1e-9, "{f}"),
+        other => panic!("{other:?}"),
+    }
+    assert_eq!(
+        value("line"),
+        Value::Text("resources/short-3span.toml".into())
+    );
+    let leading = ssd.component("leading").unwrap();
+    assert_eq!(
+        leading.parameters,
+        [("speed".to_string(), Value::Real(320.0 / 3.6))]
+    );
+    // Every parameter set is an SSP 1.0 ParameterSet of the same name (Ecos applies by name).
+    for source in ["resources/catenary.ssv", "resources/leading.ssv"] {
+        let root = xml::parse(&text_of(&entries, source)).unwrap();
+        assert_eq!(root.attribute("name"), Some("contactline"));
+        parameter_set(&root, source).unwrap();
+    }
+}
+
+#[test]
+fn exported_package_runs_exactly_like_its_scenario() {
+    let dir = tempfile::tempdir().unwrap();
+    let package = export(dir.path());
+    let from_package = dir.path().join("from-package");
+    let from_scenario = dir.path().join("from-scenario");
+    for (input, out) in [
+        (package.as_path(), &from_package),
+        (scenario().as_path(), &from_scenario),
+    ] {
+        let (ok, stdout, stderr) = contactline(
+            dir.path(),
+            &[
+                "run",
+                input.to_str().unwrap(),
+                "--out",
+                out.to_str().unwrap(),
+                "--quiet",
+            ],
+        );
+        assert!(ok, "run {} failed:\n{stdout}\n{stderr}", input.display());
+    }
+    let (a, b) = (stats(&from_package), stats(&from_scenario));
+    assert_eq!(a["master"], "jacobi");
+    assert_eq!(a["pantographs"], b["pantographs"]);
+    assert!(a["pantographs"][0]["std_N"].as_f64().unwrap() > 5.0);
+    assert_eq!(
+        std::fs::read(from_package.join("timeseries.csv")).unwrap(),
+        std::fs::read(from_scenario.join("timeseries.csv")).unwrap(),
+        "the package's run differs from the scenario's"
+    );
+}
+
+/// Writes the exported package with `change` applied, runs it and returns stderr; asserts the
+/// run was refused before any output directory was made.
+fn refused(change: impl FnOnce(&mut Vec<(String, Vec<u8>)>)) -> String {
+    let dir = tempfile::tempdir().unwrap();
+    let mut entries = entries(&export(dir.path()));
+    change(&mut entries);
+    let bad = dir.path().join("bad.ssp");
+    write_zip(&bad, &entries);
+    let out = dir.path().join("out");
+    let (ok, stdout, stderr) = contactline(
+        dir.path(),
+        &[
+            "run",
+            bad.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--quiet",
+        ],
+    );
+    assert!(!ok, "a bad package ran:\n{stdout}");
+    assert!(!out.exists(), "the refused run made {}", out.display());
+    stderr
+}
+
+fn edit(entries: &mut [(String, Vec<u8>)], name: &str, from: &str, to: &str) {
+    let entry = entries.iter_mut().find(|(n, _)| n == name).unwrap();
+    let text = String::from_utf8(entry.1.clone()).unwrap();
+    assert!(text.contains(from), "{name} has no {from}");
+    entry.1 = text.replacen(from, to, 1).into_bytes();
+}
+
+#[test]
+fn package_without_an_fmu_is_refused_naming_it() {
+    let stderr = refused(|entries| entries.retain(|(n, _)| n != "resources/PantographLumped.fmu"));
+    assert!(
+        stderr.contains(
+            "the package has no FMU of component 'leading' 'resources/PantographLumped.fmu'"
+        ),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn connection_to_an_unknown_connector_is_refused_naming_it() {
+    let stderr = refused(|entries| {
+        edit(
+            entries,
+            "SystemStructure.ssd",
+            "startElement=\"leading\" startConnector=\"head_velocity\"",
+            "startElement=\"leading\" startConnector=\"head_speed\"",
+        )
+    });
+    assert!(
+        stderr.contains("component 'leading' has no connector 'head_speed'"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn parameter_of_the_wrong_type_is_refused_naming_it() {
+    let stderr = refused(|entries| {
+        edit(
+            entries,
+            "resources/catenary.ssv",
+            "<ssv:Integer value=\"1\"/>",
+            "<ssv:String value=\"one\"/>",
+        )
+    });
+    assert!(
+        stderr.contains("parameter 'pantograph_count' is given as String (\"one\"), but the FMU variable is Integer"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn zip_slip_entry_is_refused_naming_it() {
+    let stderr = refused(|entries| entries.push(("../escaped.txt".into(), b"outside".to_vec())));
+    assert!(
+        stderr.contains("unsafe zip entry '../escaped.txt': path contains '..'"),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn connection_outside_the_coupling_is_refused() {
+    // A well-formed SSP connection the host's coupling does not have: the head velocity into
+    // the catenary's head position input instead of the head position.
+    let stderr = refused(|entries| {
+        edit(
+            entries,
+            "SystemStructure.ssd",
+            "startConnector=\"head_position\" endElement=\"catenary\" endConnector=\"pantograph[1].head_position\"",
+            "startConnector=\"head_velocity\" endElement=\"catenary\" endConnector=\"pantograph[1].head_position\"",
+        )
+    });
+    assert!(
+        stderr.contains("is not coupled the way contactline couples"),
+        "{stderr}"
+    );
+}
