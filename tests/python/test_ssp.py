@@ -1,0 +1,82 @@
+"""The SSP package of `contactline export-ssp` opened whole by third-party system simulators.
+
+The short case examples/scenarios/short-3span-ssp.toml (the EN 50318 line shortened to 3 spans,
+320 km/h, 0.5 ms, 0.6 s, section 10-50 m, FMI 2.0 FMUs, Jacobi with the sample hold) is exported
+once; Ecos (ecospy, `EcosSimulation(step, ssp_path=...)`) and OSP libcosim (libcosimpy,
+`CosimExecution.from_ssp_file`) run the package through examples/ssp_cosim.py, and their
+statistics must agree with `contactline run PACKAGE.ssp` (the same master) within the
+tolerance of tests/reference/tolerances.toml [ssp]. Run with -s to see the table of
+docs/ssp.md.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+import tomllib
+import zipfile
+from pathlib import Path
+
+import pytest
+
+from conftest import FMU_DIR, ROOT
+
+sys.path.insert(0, str(ROOT / "examples"))
+import cosim_common  # noqa: E402
+
+SCENARIO = ROOT / "examples" / "scenarios" / "short-3span-ssp.toml"
+TOLERANCES = tomllib.loads((ROOT / "tests" / "reference" / "tolerances.toml").read_text())["ssp"]
+
+
+@pytest.fixture(scope="session")
+def package(host_binary, tmp_path_factory) -> Path:
+    for model in ("Catenary", "PantographLumped"):
+        if not (FMU_DIR / "fmi2" / f"{model}.fmu").is_file():
+            pytest.fail(f"fmi2/{model}.fmu is missing: run `cargo xtask fmus` first")
+    path = tmp_path_factory.mktemp("ssp") / "short-3span.ssp"
+    done = subprocess.run(
+        [str(host_binary), "export-ssp", str(SCENARIO), "--out", str(path)], capture_output=True, text=True
+    )
+    if done.returncode != 0:
+        pytest.fail(f"export-ssp failed (exit {done.returncode}):\n{done.stderr[-3000:]}")
+    with zipfile.ZipFile(path) as archive:
+        names = set(archive.namelist())
+    assert {"SystemStructure.ssd", "resources/Catenary.fmu", "resources/short-3span.toml"} <= names, names
+    return path
+
+
+@pytest.fixture(scope="session")
+def host_stats(host_binary, package, tmp_path_factory) -> dict:
+    out = tmp_path_factory.mktemp("ssp-host") / "results"
+    done = subprocess.run([str(host_binary), "run", str(package), "--out", str(out), "--quiet"], capture_output=True, text=True)
+    if done.returncode != 0:
+        pytest.fail(f"contactline run {package.name} failed (exit {done.returncode}):\n{done.stderr[-3000:]}")
+    stats = json.loads((out / "stats.json").read_text())
+    assert stats["master"] == "jacobi"
+    return stats
+
+
+@pytest.mark.parametrize("tool", ["ecospy", "libcosimpy"])
+def test_third_party_tool_runs_the_package_like_the_host(tool, package, host_stats, tmp_path):
+    out = tmp_path / tool
+    # A subprocess: a crash in a third-party library must not take pytest down.
+    done = subprocess.run(
+        [sys.executable, str(ROOT / "examples" / "ssp_cosim.py"), str(package), "--tool", tool, "--out", str(out), "--quiet"],
+        capture_output=True,
+        text=True,
+    )
+    if done.returncode != 0:
+        pytest.fail(f"ssp_cosim.py --tool {tool} failed (exit {done.returncode}):\n{done.stdout[-2000:]}\n{done.stderr[-3000:]}")
+    stats = json.loads((out / "stats.json").read_text())
+    assert stats["simulated_time_s"] == pytest.approx(0.6, abs=1e-9)
+    ours, host = stats["pantographs"][0], host_stats["pantographs"][0]
+    # A real dynamic case, not a flat line that agrees trivially.
+    assert host["std_N"] > 5.0 and host["max_N"] - host["min_N"] > 30.0, host
+    rows = cosim_common.compare(ours, host)
+    cells = " | ".join(f"{percent:+.0e}" for _, _, _, percent in rows)
+    print(f"\n| {tool} vs contactline run, Jacobi | {cells} |  ({', '.join(r[0] for r in rows)}; %)")
+    limit = 100.0 * TOLERANCES["third_party_relative"]
+    worst = max(rows, key=lambda r: abs(r[3]))
+    assert abs(worst[3]) <= limit, f"{tool}: {worst[0]} differs by {worst[3]:.3f} % from the host (limit {limit} %)"
+    assert ours["loss_of_contact_pct"] == pytest.approx(host["loss_of_contact_pct"], abs=TOLERANCES["loss_of_contact_points"])
