@@ -242,7 +242,7 @@ fn package_without_an_fmu_is_refused_naming_it() {
     let stderr = refused(|entries| entries.retain(|(n, _)| n != "resources/PantographLumped.fmu"));
     assert!(
         stderr.contains(
-            "the package has no FMU of component 'leading' 'resources/PantographLumped.fmu'"
+            "the FMU of component 'leading' is not in the package: resources/PantographLumped.fmu"
         ),
         "{stderr}"
     );

@@ -298,7 +298,7 @@ pub fn import(path: &Path, options: &ImportOptions) -> Result<Imported, SspError
     let ssd = root.join(SSD_FILE);
     if !ssd.is_file() {
         return Err(SspError::Missing {
-            what: "system structure".into(),
+            what: "the system structure".into(),
             name: SSD_FILE.into(),
         });
     }
@@ -306,7 +306,7 @@ pub fn import(path: &Path, options: &ImportOptions) -> Result<Imported, SspError
         let file = inside(&root, source, "ssd:ParameterBinding")?;
         if !file.is_file() {
             return Err(SspError::Missing {
-                what: "parameter set".into(),
+                what: "the parameter set".into(),
                 name: source.into(),
             });
         }
@@ -325,7 +325,7 @@ pub fn import(path: &Path, options: &ImportOptions) -> Result<Imported, SspError
         )?;
         if !fmu.is_file() {
             return Err(SspError::Missing {
-                what: format!("FMU of component '{}'", component.name),
+                what: format!("the FMU of component '{}'", component.name),
                 name: component.source.clone(),
             });
         }

@@ -79,9 +79,9 @@ pub enum SspError {
         source: crate::fmi::archive::ArchiveError,
     },
     /// A file the package needs is not in it.
-    #[error("the package has no {what} '{name}'")]
+    #[error("{what} is not in the package: {name}")]
     Missing {
-        /// What it is ("SystemStructure.ssd", "FMU of component 'x'", ...).
+        /// What it is ("the FMU of component 'x'", ...).
         what: String,
         /// Its path inside the package.
         name: String,

@@ -10,7 +10,7 @@ use super::write;
 
 fn no_ssv(source: &str) -> Result<String, SspError> {
     Err(SspError::Missing {
-        what: "parameter set".into(),
+        what: "the parameter set".into(),
         name: source.into(),
     })
 }
