@@ -292,7 +292,7 @@ pub fn import(path: &Path, options: &ImportOptions) -> Result<Imported, SspError
     archive::extract(File::open(path).map_err(io)?, &root, MAX_PACKAGE_BYTES).map_err(
         |source| SspError::Archive {
             path: path.to_path_buf(),
-            source,
+            source: Box::new(source),
         },
     )?;
     let ssd = root.join(SSD_FILE);

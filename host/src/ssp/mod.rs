@@ -76,7 +76,7 @@ pub enum SspError {
         /// The package.
         path: PathBuf,
         /// What is wrong.
-        source: crate::fmi::archive::ArchiveError,
+        source: Box<crate::fmi::archive::ArchiveError>,
     },
     /// A file the package needs is not in it.
     #[error("{what} is not in the package: {name}")]
@@ -122,10 +122,22 @@ pub enum SspError {
     Unspecified(String),
     /// Loading the scenario's FMUs for the export failed.
     #[error(transparent)]
-    Run(#[from] crate::cosim::RunError),
+    Run(Box<crate::cosim::RunError>),
     /// The resulting scenario is inconsistent.
     #[error(transparent)]
-    Scenario(#[from] crate::scenario::ScenarioError),
+    Scenario(Box<crate::scenario::ScenarioError>),
+}
+
+impl From<crate::cosim::RunError> for SspError {
+    fn from(e: crate::cosim::RunError) -> Self {
+        SspError::Run(Box::new(e))
+    }
+}
+
+impl From<crate::scenario::ScenarioError> for SspError {
+    fn from(e: crate::scenario::ScenarioError) -> Self {
+        SspError::Scenario(Box::new(e))
+    }
 }
 
 /// Name of a filter as in scenario files.
