@@ -306,3 +306,169 @@ fn connection_outside_the_coupling_is_refused() {
         "{stderr}"
     );
 }
+
+/// Our package rewritten the way another tool might write it: other namespace prefixes, the
+/// leading pantograph's parameters inline in the .ssd, no contactline annotation (so the step
+/// comes from the OSP annotation and the section from the command line).
+fn foreign(entries: &mut Vec<(String, Vec<u8>)>) {
+    let ssd = text_of(entries, "SystemStructure.ssd");
+    let ours = ssd
+        .find("  <ssd:Annotations>\n    <ssc:Annotation type=\"org.contactline.run\">")
+        .expect("our annotation");
+    let end = ssd[ours..].find("  </ssd:Annotations>\n").unwrap() + ours;
+    let mut ssd = format!(
+        "{}{}",
+        &ssd[..ours],
+        &ssd[end + "  </ssd:Annotations>\n".len()..]
+    );
+    let ssv = text_of(entries, "resources/leading.ssv");
+    let inline = ssv.split_once("?>\n").unwrap().1;
+    ssd = ssd.replace(
+        "<ssd:ParameterBinding type=\"application/x-ssp-parameter-set\" source=\"resources/leading.ssv\"/>",
+        &format!("<ssd:ParameterBinding><ssd:ParameterValues>{inline}</ssd:ParameterValues></ssd:ParameterBinding>"),
+    );
+    let ssd = ssd
+        .replace("<ssd:", "<d:")
+        .replace("</ssd:", "</d:")
+        .replace("xmlns:ssd=", "xmlns:d=");
+    assert!(!ssd.contains("org.contactline.run") && ssd.contains("<d:ParameterValues>"));
+    entries.retain(|(n, _)| n != "resources/leading.ssv" && n != "SystemStructure.ssd");
+    entries.insert(0, ("SystemStructure.ssd".into(), ssd.into_bytes()));
+}
+
+#[test]
+fn package_written_by_another_tool_runs_like_the_scenario() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut entries = entries(&export(dir.path()));
+    foreign(&mut entries);
+    let package = dir.path().join("foreign.ssp");
+    write_zip(&package, &entries);
+    let run = |args: &[&str], out: &Path| {
+        let mut all = vec!["run"];
+        all.extend_from_slice(args);
+        all.extend_from_slice(&["--out", out.to_str().unwrap(), "--quiet"]);
+        let (ok, stdout, stderr) = contactline(dir.path(), &all);
+        (ok, format!("{stdout}\n{stderr}"))
+    };
+    // Without our annotation the package does not say which section to analyse.
+    let (ok, output) = run(&[package.to_str().unwrap()], &dir.path().join("unsaid"));
+    assert!(
+        !ok && output.contains("does not give the analysis section"),
+        "{output}"
+    );
+    let from_package = dir.path().join("from-package");
+    let (ok, output) = run(
+        &[
+            package.to_str().unwrap(),
+            "--master",
+            "jacobi",
+            "--hold",
+            "sample",
+            "--analysis-start",
+            "10",
+            "--analysis-end",
+            "50",
+        ],
+        &from_package,
+    );
+    assert!(ok, "{output}");
+    let from_scenario = dir.path().join("from-scenario");
+    let (ok, output) = run(&[scenario().to_str().unwrap()], &from_scenario);
+    assert!(ok, "{output}");
+    assert_eq!(
+        stats(&from_package)["pantographs"],
+        stats(&from_scenario)["pantographs"]
+    );
+    assert_eq!(
+        std::fs::read(from_package.join("timeseries.csv")).unwrap(),
+        std::fs::read(from_scenario.join("timeseries.csv")).unwrap()
+    );
+}
+
+#[test]
+fn two_pantographs_of_two_fmi_versions_come_back_in_their_places() {
+    use contactline::cosim::RunOptions;
+    use contactline::scenario::Scenario;
+    use contactline::ssp::{ImportOptions, export as export_ssp, import};
+    let dir = tempfile::tempdir().unwrap();
+    let text = format!(
+        r#"title = "two pantographs"
+[simulation]
+speed_kmh = 250.0
+stop_time_s = 0.3
+step_s = 0.001
+[catenary]
+fmu = "{catenary}"
+[catenary.parameters]
+line = "{line}"
+contact_stiffness = 50000
+[[pantograph]]
+name = "front"
+fmu = "{fmi3}"
+[[pantograph]]
+name = "rear"
+fmu = "{fmi2}"
+[pantograph.parameters]
+static_force = 150.0
+[train]
+pantograph_spacing_m = 20.0
+leading_start_m = 30.0
+[analysis]
+start_m = 35.0
+end_m = 45.0
+[output]
+dir = "unused"
+"#,
+        catenary = packaged_fmu("fmi3", "Catenary").display(),
+        fmi3 = packaged_fmu("fmi3", "PantographLumped").display(),
+        fmi2 = packaged_fmu("fmi2", "PantographLumped").display(),
+        line = workspace()
+            .join("examples/lines/short-3span.toml")
+            .display(),
+    );
+    let original = Scenario::from_toml(&text, Path::new("two.toml"), dir.path()).unwrap();
+    let package = dir.path().join("two.ssp");
+    let exported = export_ssp(&original, &package, &RunOptions::default()).unwrap();
+    // One file per distinct FMU, named apart.
+    assert!(
+        exported
+            .files
+            .contains(&"resources/PantographLumped.fmu".to_string())
+    );
+    assert!(
+        exported
+            .files
+            .contains(&"resources/PantographLumped-2.fmu".to_string())
+    );
+    let imported = import(&package, &ImportOptions::default()).unwrap();
+    let back = &imported.scenario;
+    assert_eq!(back.start_positions_m(), [30.0, 10.0]);
+    assert_eq!(back.start_positions_m(), original.start_positions_m());
+    let names: Vec<&str> = back.pantographs.iter().map(|p| p.name.as_str()).collect();
+    assert_eq!(names, ["front", "rear"]);
+    assert_eq!(back.simulation, original.simulation);
+    assert_eq!(back.analysis, original.analysis);
+    // The integer stiffness is written as the real its variable is.
+    assert_eq!(
+        back.catenary.parameters.get("contact_stiffness"),
+        Some(&Value::Real(50000.0))
+    );
+    assert_eq!(
+        back.catenary.parameters.get("pantograph[2].static_force"),
+        Some(&Value::Real(150.0))
+    );
+    assert_eq!(
+        back.catenary.parameters.get("pantograph_count"),
+        Some(&Value::Integer(2))
+    );
+    assert_eq!(
+        back.pantographs[1].parameters.get("static_force"),
+        Some(&Value::Real(150.0))
+    );
+    // The FMUs run from the unpacked package.
+    assert!(back.catenary.fmu.starts_with(imported.directory()));
+    assert_eq!(
+        std::fs::read(&back.pantographs[1].fmu).unwrap(),
+        std::fs::read(packaged_fmu("fmi2", "PantographLumped")).unwrap()
+    );
+}
