@@ -406,7 +406,7 @@ contact_stiffness = 50000
 name = "front"
 fmu = "{fmi3}"
 [[pantograph]]
-name = "rear"
+name = "rear/../1"
 fmu = "{fmi2}"
 [pantograph.parameters]
 static_force = 150.0
@@ -445,7 +445,13 @@ dir = "unused"
     assert_eq!(back.start_positions_m(), [30.0, 10.0]);
     assert_eq!(back.start_positions_m(), original.start_positions_m());
     let names: Vec<&str> = back.pantographs.iter().map(|p| p.name.as_str()).collect();
-    assert_eq!(names, ["front", "rear"]);
+    assert_eq!(names, ["front", "rear/../1"]);
+    // A component name is not a path: its parameter set is a plain file name.
+    assert!(
+        exported
+            .files
+            .contains(&"resources/rear____1.ssv".to_string())
+    );
     assert_eq!(back.simulation, original.simulation);
     assert_eq!(back.analysis, original.analysis);
     // The integer stiffness is written as the real its variable is.

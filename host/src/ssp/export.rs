@@ -256,7 +256,18 @@ pub fn export(scenario: &Scenario, out: &Path, options: &RunOptions) -> Result<E
             .iter()
             .map(|n| connector_for(descriptions[i], name, n))
             .collect::<Result<Vec<_>, _>>()?;
-        let ssv = format!("{RESOURCES}/{name}.ssv");
+        // A file name from the component name, whatever characters the scenario gave it.
+        let file: String = name
+            .chars()
+            .map(|c| {
+                if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
+                    c
+                } else {
+                    '_'
+                }
+            })
+            .collect();
+        let ssv = format!("{RESOURCES}/{file}.ssv");
         let ssv = if taken.contains(&ssv) {
             resource_name(Path::new(&ssv), &mut taken)
         } else {
