@@ -2,7 +2,7 @@
 
 The short case examples/scenarios/short-3span-ssp.toml (the EN 50318 line shortened to 3 spans,
 320 km/h, 0.5 ms, 0.6 s, section 10-50 m, FMI 2.0 FMUs, Jacobi with the sample hold) is exported
-once; Ecos (ecospy, `EcosSimulation(step, ssp_path=...)`) and OSP libcosim (libcosimpy,
+(with the FMI 2.0 FMUs, and for Ecos also with the FMI 3.0 ones); Ecos (ecospy, `EcosSimulation(step, ssp_path=...)`) and OSP libcosim (libcosimpy,
 `CosimExecution.from_ssp_file`) run the package through examples/ssp_cosim.py, and their
 statistics must agree with `contactline run PACKAGE.ssp` (the same master) within the
 tolerance of tests/reference/tolerances.toml [ssp]. Run with -s to see the table of
@@ -29,36 +29,50 @@ SCENARIO = ROOT / "examples" / "scenarios" / "short-3span-ssp.toml"
 TOLERANCES = tomllib.loads((ROOT / "tests" / "reference" / "tolerances.toml").read_text())["ssp"]
 
 
-@pytest.fixture(scope="session")
-def package(host_binary, tmp_path_factory) -> Path:
-    for model in ("Catenary", "PantographLumped"):
-        if not (FMU_DIR / "fmi2" / f"{model}.fmu").is_file():
-            pytest.fail(f"fmi2/{model}.fmu is missing: run `cargo xtask fmus` first")
-    path = tmp_path_factory.mktemp("ssp") / "short-3span.ssp"
-    done = subprocess.run(
-        [str(host_binary), "export-ssp", str(SCENARIO), "--out", str(path)], capture_output=True, text=True
-    )
-    if done.returncode != 0:
-        pytest.fail(f"export-ssp failed (exit {done.returncode}):\n{done.stderr[-3000:]}")
-    with zipfile.ZipFile(path) as archive:
-        names = set(archive.namelist())
-    assert {"SystemStructure.ssd", "resources/Catenary.fmu", "resources/short-3span.toml"} <= names, names
-    return path
+class Packages:
+    """The short case exported once per FMI version, and `contactline run` of each package."""
+
+    def __init__(self, binary: Path, root: Path):
+        self.binary, self.root, self.cache = binary, root, {}
+
+    def get(self, version: int) -> tuple[Path, dict]:
+        if version not in self.cache:
+            self.cache[version] = self._export_and_run(version)
+        return self.cache[version]
+
+    def _export_and_run(self, version: int) -> tuple[Path, dict]:
+        fmus = {model: FMU_DIR / f"fmi{version}" / f"{model}.fmu" for model in ("Catenary", "PantographLumped")}
+        for path in fmus.values():
+            if not path.is_file():
+                pytest.fail(f"{path} is missing: run `cargo xtask fmus` first")
+        path = self.root / f"short-3span-fmi{version}.ssp"
+        # The scenario names the FMI 2.0 FMUs; the overrides swap in those of `version`.
+        command = [str(self.binary), "export-ssp", str(SCENARIO), "--out", str(path)]
+        command += ["--catenary", str(fmus["Catenary"]), "--pantograph", str(fmus["PantographLumped"])]
+        done = subprocess.run(command, capture_output=True, text=True)
+        if done.returncode != 0:
+            pytest.fail(f"export-ssp failed (exit {done.returncode}):\n{done.stderr[-3000:]}")
+        with zipfile.ZipFile(path) as archive:
+            names = set(archive.namelist())
+        assert {"SystemStructure.ssd", "resources/Catenary.fmu", "resources/short-3span.toml"} <= names, names
+        out = self.root / f"host-fmi{version}"
+        done = subprocess.run([str(self.binary), "run", str(path), "--out", str(out), "--quiet"], capture_output=True, text=True)
+        if done.returncode != 0:
+            pytest.fail(f"contactline run {path.name} failed (exit {done.returncode}):\n{done.stderr[-3000:]}")
+        stats = json.loads((out / "stats.json").read_text())
+        assert stats["master"] == "jacobi"
+        return path, stats
 
 
 @pytest.fixture(scope="session")
-def host_stats(host_binary, package, tmp_path_factory) -> dict:
-    out = tmp_path_factory.mktemp("ssp-host") / "results"
-    done = subprocess.run([str(host_binary), "run", str(package), "--out", str(out), "--quiet"], capture_output=True, text=True)
-    if done.returncode != 0:
-        pytest.fail(f"contactline run {package.name} failed (exit {done.returncode}):\n{done.stderr[-3000:]}")
-    stats = json.loads((out / "stats.json").read_text())
-    assert stats["master"] == "jacobi"
-    return stats
+def packages(host_binary, tmp_path_factory) -> Packages:
+    return Packages(host_binary, tmp_path_factory.mktemp("ssp"))
 
 
-@pytest.mark.parametrize("tool", ["ecospy", "libcosimpy"])
-def test_third_party_tool_runs_the_package_like_the_host(tool, package, host_stats, tmp_path):
+# libcosim (libcosimpy 0.0.6) loads no FMI 3.0 FMU; Ecos runs both versions.
+@pytest.mark.parametrize("tool, version", [("ecospy", 2), ("ecospy", 3), ("libcosimpy", 2)])
+def test_third_party_tool_runs_the_package_like_the_host(tool, version, packages, tmp_path):
+    package, host_stats = packages.get(version)
     out = tmp_path / tool
     # A subprocess: a crash in a third-party library must not take pytest down.
     done = subprocess.run(
@@ -75,7 +89,7 @@ def test_third_party_tool_runs_the_package_like_the_host(tool, package, host_sta
     assert host["std_N"] > 5.0 and host["max_N"] - host["min_N"] > 30.0, host
     rows = cosim_common.compare(ours, host)
     cells = " | ".join(f"{percent:+.0e}" for _, _, _, percent in rows)
-    print(f"\n| {tool} vs contactline run, Jacobi | {cells} |  ({', '.join(r[0] for r in rows)}; %)")
+    print(f"\n| {tool} vs contactline run, Jacobi, FMI {version}.0 | {cells} |  ({', '.join(r[0] for r in rows)}; %)")
     limit = 100.0 * TOLERANCES["third_party_relative"]
     worst = max(rows, key=lambda r: abs(r[3]))
     assert abs(worst[3]) <= limit, f"{tool}: {worst[0]} differs by {worst[3]:.3f} % from the host (limit {limit} %)"
