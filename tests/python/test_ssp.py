@@ -1,8 +1,9 @@
 """The SSP package of `contactline export-ssp` opened whole by third-party system simulators.
 
 The short case examples/scenarios/short-3span-ssp.toml (the EN 50318 line shortened to 3 spans,
-320 km/h, 0.5 ms, 0.6 s, section 10-50 m, FMI 2.0 FMUs, Jacobi with the sample hold) is exported
-(with the FMI 2.0 FMUs, and for Ecos also with the FMI 3.0 ones); Ecos (ecospy, `EcosSimulation(step, ssp_path=...)`) and OSP libcosim (libcosimpy,
+320 km/h, 0.5 ms, 0.6 s, section 10-50 m, Jacobi with the sample hold) is exported with the
+FMI 2.0 FMUs, and for Ecos also with the FMI 3.0 ones; Ecos (ecospy,
+`EcosSimulation(step, ssp_path=...)`) and OSP libcosim (libcosimpy,
 `CosimExecution.from_ssp_file`) run the package through examples/ssp_cosim.py, and their
 statistics must agree with `contactline run PACKAGE.ssp` (the same master) within the
 tolerance of tests/reference/tolerances.toml [ssp]. Run with -s to see the table of
