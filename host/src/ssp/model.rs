@@ -9,7 +9,7 @@ use crate::fmi::Value;
 use super::xml::Element;
 use super::{NS_OSP, NS_SSC, NS_SSD, NS_SSV, OSP_ANNOTATION, RUN_ANNOTATION, SspError};
 
-/// Connector kind (SSP 1.0 `ssd:Connector/@kind`).
+/// Connector kind (SSP 1.0 `ssd:Connector/@kind`: these five).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum ConnectorKind {
     /// Input.
@@ -22,8 +22,6 @@ pub enum ConnectorKind {
     CalculatedParameter,
     /// Input and output.
     Inout,
-    /// Not specified.
-    Unspecified,
 }
 
 impl ConnectorKind {
@@ -35,7 +33,6 @@ impl ConnectorKind {
             ConnectorKind::Parameter => "parameter",
             ConnectorKind::CalculatedParameter => "calculatedParameter",
             ConnectorKind::Inout => "inout",
-            ConnectorKind::Unspecified => "unspecified",
         }
     }
 
@@ -46,7 +43,6 @@ impl ConnectorKind {
             ConnectorKind::Parameter,
             ConnectorKind::CalculatedParameter,
             ConnectorKind::Inout,
-            ConnectorKind::Unspecified,
         ]
         .into_iter()
         .find(|k| k.as_str() == text)
@@ -536,7 +532,7 @@ fn connectors(e: &Element, place: &str) -> Result<Vec<Connector>, SspError> {
                 &here,
                 format!(
                     "kind '{kind_text}' is not one of input, output, parameter, \
-                     calculatedParameter, inout, unspecified"
+                     calculatedParameter, inout (SSP 1.0)"
                 ),
             )
         })?;
