@@ -48,14 +48,14 @@ pub struct Imported {
     pub scenario: Scenario,
     /// The system structure as read.
     pub package: Package,
-    _unpacked: TempDir,
+    unpacked: TempDir,
     _lock: File,
 }
 
 impl Imported {
     /// Where the package is unpacked.
     pub fn directory(&self) -> PathBuf {
-        self._unpacked.path().join(unpack_dir::CONTENT)
+        self.unpacked.path().join(unpack_dir::CONTENT)
     }
 }
 
@@ -429,7 +429,7 @@ pub fn import(path: &Path, options: &ImportOptions) -> Result<Imported, SspError
     Ok(Imported {
         scenario,
         package,
-        _unpacked: unpacked,
+        unpacked,
         _lock: lock,
     })
 }
