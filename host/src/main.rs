@@ -70,6 +70,9 @@ struct ExportArgs {
     /// Pantograph FMU replacing the scenario's (repeat for more pantographs).
     #[arg(long = "pantograph", value_name = "FMU")]
     pantographs: Vec<PathBuf>,
+    /// Distance between consecutive pantographs, m (default: the scenario's, else 200).
+    #[arg(long, value_name = "M")]
+    pantograph_spacing: Option<f64>,
     /// Train speed, km/h.
     #[arg(long, value_name = "KMH")]
     speed: Option<f64>,
@@ -318,6 +321,7 @@ fn export_ssp(args: &ExportArgs) -> Result<()> {
     scenario.apply(&Overrides {
         catenary: args.catenary.clone(),
         pantographs: args.pantographs.clone(),
+        pantograph_spacing_m: args.pantograph_spacing,
         speed_kmh: args.speed,
         master: args.master,
         hold: args.hold,

@@ -60,7 +60,7 @@ impl Imported {
 }
 
 /// A relative path inside the package (no scheme, no absolute path, no `..`).
-fn inside(root: &Path, source: &str, what: &str) -> Result<PathBuf, SspError> {
+pub(super) fn inside(root: &Path, source: &str, what: &str) -> Result<PathBuf, SspError> {
     let relative = source.strip_prefix("./").unwrap_or(source);
     let path = Path::new(relative);
     let has_scheme = relative

@@ -202,3 +202,33 @@ fn the_coupling_table_names_every_slot() {
     assert_eq!(list[5].role, Role::Velocity { position: 4 });
     assert_eq!(Unit::Pantograph(1).slave(), 2);
 }
+
+#[test]
+fn sources_outside_the_package_are_refused() {
+    use std::path::Path;
+    let root = Path::new("/unpacked");
+    for source in ["resources/a.fmu", "./resources/a.fmu", "a.fmu"] {
+        assert!(
+            super::import::inside(root, source, "c")
+                .unwrap()
+                .starts_with(root),
+            "{source}"
+        );
+    }
+    for source in [
+        "../a.fmu",
+        "resources/../../a.fmu",
+        "/etc/a.fmu",
+        "file:///tmp/a.fmu",
+        "https://example.org/a.fmu",
+        "",
+    ] {
+        let message = super::import::inside(root, source, "c")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            message.contains("is not a relative path inside the package"),
+            "{source}: {message}"
+        );
+    }
+}
