@@ -82,6 +82,13 @@ struct ExportArgs {
     /// Hold recorded for `contactline run FILE.ssp`.
     #[arg(long, value_enum)]
     hold: Option<Hold>,
+    /// Catenary model (as `run`): sets the catenary parameter `model` in the package.
+    #[arg(long, value_name = "MODEL", value_parser = ["linearised", "nonlinear"])]
+    catenary_model: Option<String>,
+    /// Relative Newton tolerance of the nonlinear catenary model (as `run`): sets the catenary
+    /// parameter `newton_relative_tolerance` in the package.
+    #[arg(long, value_name = "TOL")]
+    newton_relative_tolerance: Option<f64>,
     /// Communication step, s.
     #[arg(long, value_name = "S")]
     step: Option<f64>,
@@ -326,6 +333,8 @@ fn export_ssp(args: &ExportArgs) -> Result<()> {
         master: args.master,
         hold: args.hold,
         step_s: args.step,
+        catenary_model: args.catenary_model.clone(),
+        newton_relative_tolerance: args.newton_relative_tolerance,
         ..Overrides::default()
     })?;
     contactline::scenario::track::check_section(&scenario)?;

@@ -402,6 +402,7 @@ fmu = "{catenary}"
 [catenary.parameters]
 line = "{line}"
 contact_stiffness = 50000
+model = "linearised"
 [[pantograph]]
 name = "front"
 fmu = "{fmi3}"
@@ -462,6 +463,10 @@ dir = "unused"
     assert_eq!(
         back.catenary.parameters.get("pantograph[2].static_force"),
         Some(&Value::Real(150.0))
+    );
+    assert_eq!(
+        back.catenary.parameters.get("model"),
+        Some(&Value::Text("linearised".into()))
     );
     assert_eq!(
         back.catenary.parameters.get("pantograph_count"),
