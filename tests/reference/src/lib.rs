@@ -213,12 +213,24 @@ pub struct ModelAccuracy {
     pub ci_bound: StatisticTolerances,
 }
 
+/// Third-party masters running the exported SSP package against the host (read by
+/// tests/python/test_ssp.py; here so the file's every section is parsed and typed once).
+#[derive(Debug, Clone, Deserialize)]
+pub struct SspTolerances {
+    pub source: String,
+    /// Relative, on Fm, sigma, the band sigmas, max and min.
+    pub third_party_relative: f64,
+    /// Loss of contact, percentage points.
+    pub loss_of_contact_points: f64,
+}
+
 /// `tolerances.toml`.
 #[derive(Debug, Clone, Deserialize)]
 pub struct Tolerances {
     pub table_1: Table1Tolerances,
     pub table_2: Table2Tolerances,
     pub linearised_model: ModelAccuracy,
+    pub ssp: SspTolerances,
 }
 
 fn parse<T: serde::de::DeserializeOwned>(name: &str, text: &str) -> T {
@@ -265,6 +277,14 @@ mod tests {
         }
         // Elasticities of a 55 m reference span lie between 0.1 and 0.5 mm/N.
         assert!(points.iter().all(|p| (1e-4..5e-4).contains(&p.elasticity)));
+    }
+
+    #[test]
+    fn ssp_tolerances_are_fractions_with_a_source() {
+        let ssp = &tolerances().ssp;
+        assert!(ssp.third_party_relative > 0.0 && ssp.third_party_relative < 0.05);
+        assert!(ssp.loss_of_contact_points > 0.0 && ssp.loss_of_contact_points <= 1.0);
+        assert!(ssp.source.contains("export-ssp"));
     }
 
     #[test]
