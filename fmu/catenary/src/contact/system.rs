@@ -3,7 +3,7 @@
 use faer::sparse::SymbolicSparseColMatRef;
 use nalgebra::Vector3;
 
-use super::collector::{Collector, ContactOutput};
+use super::collector::{Collector, ContactOutput, penalty_force};
 use crate::dynamics::{DynamicSystem, StructureSystem, WirePointsAt};
 use crate::element::shape;
 use crate::mesh::WirePoint;
@@ -131,10 +131,19 @@ impl<'a> ContactSystem<'a> {
         }
         // ∂F_w/∂z_w of each touched wire (its own term; the cross terms through c are
         // left out of the tangent): −k (1 + c k (m − 1)) / (1 + c k m), −k/(1 + c k) alone.
-        let m = active as f64;
-        let derivative = -k * (1.0 + c * k * (m - 1.0)) / (1.0 + c * k * m);
-        for (slot, wire) in touched.iter_mut().zip(wires.iter().flatten().take(active)) {
-            *slot = Some((wire.0, k * (wire.2 - c * total), derivative));
+        if active == 1 {
+            // One wire (everywhere but an overlap): the single-wire law as written before the
+            // overlap existed, the same arithmetic to the last bit.
+            let wire = wires[0].expect("one wire is touched");
+            let (force, slope) = penalty_force(k, wire.2, c);
+            total = force;
+            touched[0] = Some((wire.0, force, -slope));
+        } else {
+            let m = active as f64;
+            let derivative = -k * (1.0 + c * k * (m - 1.0)) / (1.0 + c * k * m);
+            for (slot, wire) in touched.iter_mut().zip(wires.iter().flatten().take(active)) {
+                *slot = Some((wire.0, k * (wire.2 - c * total), derivative));
+            }
         }
         self.outputs[i] = ContactOutput {
             x,

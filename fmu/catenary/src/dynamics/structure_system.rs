@@ -233,29 +233,8 @@ impl<'a> StructureSystem<'a> {
         x: f64,
         height: impl Fn(WirePoint) -> f64,
     ) -> Option<WirePoint> {
-        let mesh = &self.assembly.mesh;
         let mut best: Option<(f64, WirePoint)> = None;
-        for wire in mesh.wires.iter().filter(|w| w.kind == WireKind::Contact) {
-            let (Some(first), Some(last)) = (wire.elements.first(), wire.elements.last()) else {
-                continue;
-            };
-            let x_first = mesh.nodes[mesh.beams[first.0].nodes[0].0].x;
-            let x_last = mesh.nodes[mesh.beams[last.0].nodes[1].0].x;
-            let margin = crate::mesh::CONTACT_WIRE_END_TOLERANCE;
-            if x < x_first - margin || x > x_last + margin {
-                continue;
-            }
-            let k = wire
-                .elements
-                .partition_point(|e| mesh.nodes[mesh.beams[e.0].nodes[1].0].x < x)
-                .min(wire.elements.len() - 1);
-            let element = wire.elements[k];
-            let [a, b] = mesh.beams[element.0].nodes;
-            let (xa, xb) = (mesh.nodes[a.0].x, mesh.nodes[b.0].x);
-            let point = WirePoint {
-                element,
-                xi: ((x - xa) / (xb - xa)).clamp(0.0, 1.0),
-            };
+        for point in self.contact_wire_points(x).iter() {
             let z = height(point);
             if best.is_none_or(|(z_best, _)| z < z_best) {
                 best = Some((z, point));
