@@ -18,6 +18,40 @@ pub struct DynamicState {
 }
 
 impl DynamicState {
+    /// Checks a state before a step of a stepper with `n` unknowns: q, v, a (and the force
+    /// history when `with_force`) of length `n`, every value and t finite.
+    ///
+    /// # Errors
+    /// [`super::StepError::Size`] or [`super::StepError::NonFiniteInput`].
+    pub(crate) fn check_step_input(
+        &self,
+        n: usize,
+        with_force: bool,
+    ) -> Result<(), super::StepError> {
+        if self.q.len() != n
+            || self.v.len() != n
+            || self.a.len() != n
+            || (with_force && self.force.len() != n)
+        {
+            return Err(super::StepError::Size(format!(
+                "state sizes differ from the {n} unknowns of the stepper"
+            )));
+        }
+        match self.first_non_finite() {
+            Some((field, index)) => Err(super::StepError::NonFiniteInput {
+                field,
+                index,
+                t: self.t,
+            }),
+            None if !self.t.is_finite() => Err(super::StepError::NonFiniteInput {
+                field: "t",
+                index: 0,
+                t: self.t,
+            }),
+            None => Ok(()),
+        }
+    }
+
     /// A state at rest at `q` (zero velocity and acceleration) at time `t`.
     pub fn at_rest(t: f64, q: Vec<f64>) -> Self {
         let n = q.len();

@@ -317,26 +317,7 @@ impl Stepper {
     }
 
     fn check_input(&self, state: &DynamicState) -> Result<(), StepError> {
-        let n = self.q.len();
-        if state.q.len() != n || state.v.len() != n || state.a.len() != n || state.force.len() != n
-        {
-            return Err(StepError::Size(format!(
-                "state sizes differ from the {n} unknowns of the stepper"
-            )));
-        }
-        match state.first_non_finite() {
-            Some((field, index)) => Err(StepError::NonFiniteInput {
-                field,
-                index,
-                t: state.t,
-            }),
-            None if !state.t.is_finite() => Err(StepError::NonFiniteInput {
-                field: "t",
-                index: 0,
-                t: state.t,
-            }),
-            None => Ok(()),
-        }
+        state.check_step_input(self.q.len(), true)
     }
 
     fn predict(&mut self, state: &DynamicState) {

@@ -367,25 +367,7 @@ impl LinearisedStepper {
         timers: &mut StageTimers,
     ) -> Result<StepReport, StepError> {
         let n = self.q0.len();
-        if state.q.len() != n || state.v.len() != n || state.a.len() != n {
-            return Err(StepError::Size(format!(
-                "state sizes differ from the {n} unknowns of the stepper"
-            )));
-        }
-        if let Some((field, index)) = state.first_non_finite() {
-            return Err(StepError::NonFiniteInput {
-                field,
-                index,
-                t: state.t,
-            });
-        }
-        if !state.t.is_finite() {
-            return Err(StepError::NonFiniteInput {
-                field: "t",
-                index: 0,
-                t: state.t,
-            });
-        }
+        state.check_step_input(n, false)?;
         let dt = self.params.dt;
         let t_new = state.t + dt;
         lap(&mut timers.commit, || self.dropper_bits(system, &state.q));
