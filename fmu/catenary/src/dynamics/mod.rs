@@ -69,6 +69,7 @@ pub use params::{DynamicsParams, LinearSolver, NewtonMode, Rayleigh, Scheme};
 pub use report::{StageTimers, StepError, StepReport};
 pub(crate) use sparse::{SymmetricLower, checked_pattern};
 pub use state::DynamicState;
+pub(crate) use state::all_finite;
 pub use stepper::{FactorizationOrigin, Stepper};
 pub use structure_system::{MovingLoad, StructureSystem, WirePointsAt};
 pub use system::DynamicSystem;
