@@ -45,7 +45,7 @@ use nalgebra::{DMatrix, DVector, SVector, Vector3};
 use crate::contact::{ContactSystem, penalty_force};
 use crate::dynamics::{
     DynamicState, DynamicSystem, DynamicsParams, StageTimers, StepError, StepReport,
-    SymmetricLower, checked_pattern,
+    SymmetricLower, all_finite, checked_pattern,
 };
 use crate::element::shape;
 use crate::linalg::EnvelopeCholesky;
@@ -144,6 +144,8 @@ pub struct LinearisedStepper {
     rhs: Vec<f64>,
     free: Vec<f64>,
     a: Vec<f64>,
+    /// Scratch in factor numbering for the columns' sum in `solve_events`.
+    segment: Vec<f64>,
     timers: StageTimers,
 }
 
@@ -321,6 +323,7 @@ impl LinearisedStepper {
             rhs: vec![0.0; n],
             free: vec![0.0; n],
             a: vec![0.0; n],
+            segment: vec![0.0; n],
             timers: StageTimers::default(),
         })
     }
@@ -375,14 +378,18 @@ impl LinearisedStepper {
         let rayleigh = self.params.rayleigh;
         let (jm, jk) = (self.jm, self.jk);
         lap(&mut timers.predict, || {
+            // Slices of length n: the bounds checks go and the loop vectorises.
+            let (q, v, a, q0) = (&state.q[..n], &state.v[..n], &state.a[..n], &self.q0[..n]);
+            let (qp, vp) = (&mut self.q_predicted[..n], &mut self.v_predicted[..n]);
+            let (pp, w) = (&mut self.p[..n], &mut self.w[..n]);
             for i in 0..n {
-                let qt = state.q[i] + dt * state.v[i] + dt * dt * (0.5 - beta) * state.a[i];
-                let vt = state.v[i] + dt * (1.0 - gamma) * state.a[i];
-                self.q_predicted[i] = qt;
-                self.v_predicted[i] = vt;
-                let p = rayleigh.beta * vt + qt - self.q0[i];
-                self.p[i] = p;
-                self.w[i] = rayleigh.alpha * vt - (jm / jk) * p;
+                let qt = q[i] + dt * v[i] + dt * dt * (0.5 - beta) * a[i];
+                let vt = v[i] + dt * (1.0 - gamma) * a[i];
+                qp[i] = qt;
+                vp[i] = vt;
+                let p = rayleigh.beta * vt + qt - q0[i];
+                pp[i] = p;
+                w[i] = rayleigh.alpha * vt - (jm / jk) * p;
             }
         });
         lap(&mut timers.assemble, || {
@@ -397,38 +404,42 @@ impl LinearisedStepper {
             }
         });
         lap(&mut timers.solve, || self.llt.solve_in_place(&mut self.rhs));
+        let (free, rhs, p) = (&mut self.free[..n], &self.rhs[..n], &self.p[..n]);
         for i in 0..n {
-            self.free[i] = -(self.rhs[i] + self.p[i] / jk);
+            free[i] = -(rhs[i] + p[i] / jk);
         }
         let (passes, changes) = lap(&mut timers.force, || self.events(system, t_new));
         lap(&mut timers.commit, || {
+            // The new q and v in the predictor's storage (rewritten by the next step), checked
+            // in passes without early exit, then swapped into the state: no copies, and the
+            // state stays unchanged on an error.
+            let (bdt2, gdt) = (beta * dt * dt, gamma * dt);
+            let a = &self.a[..n];
+            let (qp, vp) = (&mut self.q_predicted[..n], &mut self.v_predicted[..n]);
             for i in 0..n {
-                let a = self.a[i];
-                let (q, v) = (
-                    self.q_predicted[i] + beta * dt * dt * a,
-                    self.v_predicted[i] + gamma * dt * a,
-                );
-                if !(q.is_finite() && v.is_finite() && a.is_finite()) {
-                    let field = if !q.is_finite() {
-                        "q"
-                    } else if !v.is_finite() {
-                        "v"
-                    } else {
-                        "a"
-                    };
-                    return Err(StepError::NonFiniteState {
-                        field,
-                        index: i,
-                        t: t_new,
-                    });
-                }
+                qp[i] += bdt2 * a[i];
+                vp[i] += gdt * a[i];
             }
-            for i in 0..n {
-                let a = self.a[i];
-                state.q[i] = self.q_predicted[i] + beta * dt * dt * a;
-                state.v[i] = self.v_predicted[i] + gamma * dt * a;
-                state.a[i] = a;
+            if !(all_finite(qp) && all_finite(vp) && all_finite(a)) {
+                let index = (0..n)
+                    .find(|&i| !(qp[i].is_finite() && vp[i].is_finite() && a[i].is_finite()))
+                    .expect("a non-finite value");
+                let field = if !qp[index].is_finite() {
+                    "q"
+                } else if !vp[index].is_finite() {
+                    "v"
+                } else {
+                    "a"
+                };
+                return Err(StepError::NonFiniteState {
+                    field,
+                    index,
+                    t: t_new,
+                });
             }
+            std::mem::swap(&mut state.q, &mut self.q_predicted);
+            std::mem::swap(&mut state.v, &mut self.v_predicted);
+            std::mem::swap(&mut state.a, &mut self.a);
             state.t = t_new;
             Ok(())
         })?;
@@ -638,13 +649,31 @@ impl LinearisedStepper {
                 break;
             }
         }
+        // a += Σ_j y_j J⁻¹e_j, summed in factor numbering over the columns' union segment
+        // (contiguous, vectorised) and scattered once: the same additions in the same order
+        // as adding each column into `a` through the ordering.
         let order = self.llt.layout().order();
+        let (lo, hi) = set.iter().fold((usize::MAX, 0), |(lo, hi), &d| {
+            let column = self.columns.get(d);
+            (
+                lo.min(column.start),
+                hi.max(column.start + column.values.len()),
+            )
+        });
+        let sum = &mut self.segment[lo..hi];
+        for (s, &old) in sum.iter_mut().zip(&order[lo..hi]) {
+            *s = self.a[old];
+        }
         for (j, &dj) in set.iter().enumerate() {
             let column = self.columns.get(dj);
             let yj = y[j];
-            for (k, value) in column.values.iter().enumerate() {
-                self.a[order[column.start + k]] += value * yj;
+            let part = &mut sum[column.start - lo..column.start - lo + column.values.len()];
+            for (s, value) in part.iter_mut().zip(&column.values) {
+                *s += value * yj;
             }
+        }
+        for (s, &old) in sum.iter().zip(&order[lo..hi]) {
+            self.a[old] = *s;
         }
     }
 }
