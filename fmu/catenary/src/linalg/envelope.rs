@@ -273,6 +273,8 @@ pub struct EnvelopeCholesky {
     factor: Vec<f64>,
     inverse_diagonal: Vec<f64>,
     work: Vec<f64>,
+    /// The half-bandwidth (at least 1): the rows a row of the factor reaches back.
+    window: usize,
 }
 
 /// A pivot was not positive: the matrix is not positive definite.
@@ -291,6 +293,7 @@ impl EnvelopeCholesky {
             factor: vec![0.0; layout.len()],
             inverse_diagonal: vec![0.0; layout.dim()],
             work: vec![0.0; layout.dim()],
+            window: layout.half_bandwidth().max(1),
             layout,
         }
     }
@@ -375,6 +378,64 @@ impl EnvelopeCholesky {
             axpy(-x, &row[..m], &mut w[fi..i]);
         }
         layout.unpermute(w, rhs);
+    }
+
+    /// Column `k` (factor numbering) of $A^{-1}$ over the segment where it matters: returns
+    /// the segment's first position and its values (factor numbering).
+    ///
+    /// The forward substitution of $e_k$ starts at row `k` (the rows before are zero) and
+    /// stops after a full half-bandwidth of consecutive entries below `negligible` times the
+    /// largest so far (the rows after depend on that window alone, so the rest is of that
+    /// size); the backward one stops the same way below row `k`. The entries computed are
+    /// those of [`Self::solve_in_place`] of $e_k$ but for the dropped tail of the forward
+    /// pass (relative size `negligible`); the result is a function of the factor, `k` and
+    /// `negligible` alone.
+    pub fn inverse_column(&mut self, k: usize, negligible: f64) -> (usize, &[f64]) {
+        let layout = &self.layout;
+        let n = layout.dim();
+        let window = self.window;
+        let w = &mut self.work;
+        w.fill(0.0);
+        w[k] = 1.0;
+        let mut end = n;
+        let (mut largest, mut quiet) = (0.0f64, 0);
+        for i in k..n {
+            let fi = layout.first[i];
+            let row = layout.row(&self.factor, i);
+            let m = row.len() - 1;
+            w[i] = (w[i] - dot(&row[..m], &w[fi..i])) * self.inverse_diagonal[i];
+            largest = largest.max(w[i].abs());
+            if w[i].abs() < negligible * largest {
+                quiet += 1;
+                if quiet >= window {
+                    end = i + 1;
+                    break;
+                }
+            } else {
+                quiet = 0;
+            }
+        }
+        let mut begin = 0;
+        let (mut largest, mut quiet) = (0.0f64, 0);
+        for i in (0..end).rev() {
+            let fi = layout.first[i];
+            let row = layout.row(&self.factor, i);
+            let m = row.len() - 1;
+            let x = w[i] * self.inverse_diagonal[i];
+            w[i] = x;
+            axpy(-x, &row[..m], &mut w[fi..i]);
+            largest = largest.max(x.abs());
+            if i < k && x.abs() < negligible * largest {
+                quiet += 1;
+                if quiet >= window {
+                    begin = i;
+                    break;
+                }
+            } else {
+                quiet = 0;
+            }
+        }
+        (begin, &self.work[begin..end])
     }
 }
 
@@ -574,6 +635,39 @@ mod tests {
         let mut z = vec![0.0; n];
         layout.multiply(&env, &w, &mut z);
         assert_eq!(z, z1);
+    }
+
+    #[test]
+    fn a_column_of_the_inverse_is_the_solve_of_the_unit_vector() {
+        let (n, band) = (211, 5);
+        let a = scrambled_band(n, band);
+        let mut llt = EnvelopeCholesky::new(a.symbolic());
+        llt.factorize(a.val()).unwrap();
+        let order = llt.layout().order().to_vec();
+        for k in [0, 7, 105, n - 1] {
+            let mut full = vec![0.0; n];
+            full[order[k]] = 1.0;
+            llt.solve_in_place(&mut full);
+            // Nothing negligible: the whole column, bit for bit the full solve's.
+            let (begin, values) = llt.inverse_column(k, 0.0);
+            assert_eq!((begin, values.len()), (0, n));
+            for (p, v) in values.iter().enumerate() {
+                assert_eq!(v.to_bits(), full[order[p]].to_bits());
+            }
+            // Stopped where negligible: the kept entries are the solve's to that size.
+            let largest = full.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+            let (begin, values) = llt.inverse_column(k, 1e-12);
+            assert!(begin <= k && k < begin + values.len());
+            for p in 0..n {
+                let x = full[order[p]];
+                let kept = p
+                    .checked_sub(begin)
+                    .and_then(|i| values.get(i))
+                    .copied()
+                    .unwrap_or(0.0);
+                assert!((kept - x).abs() <= 1e-11 * largest, "entry {p}");
+            }
+        }
     }
 
     #[test]

@@ -1,5 +1,5 @@
 //! Columns $J^{-1}e_d$ of the inverse of the constant iteration matrix, computed on demand
-//! (one envelope solve each), truncated where they have decayed below round-off, and cached.
+//! (one local envelope solve each), truncated where they have decayed below round-off, and cached.
 //!
 //! $J$ is dominated by $M/(\beta\Delta t^2)$: its inverse is local along the line, so in the
 //! reverse Cuthill–McKee numbering of the factor (which runs along the line) a column is a
@@ -13,6 +13,10 @@ use crate::linalg::EnvelopeCholesky;
 
 /// Relative size below which a column entry is dropped (of the column's largest entry).
 pub(crate) const TRUNCATION: f64 = 1e-15;
+
+/// Relative size (of the largest entry so far) at which the local solve of a column stops:
+/// three orders below [`TRUNCATION`], so the kept entries are the full solve's to rounding.
+const NEGLIGIBLE: f64 = 1e-18;
 
 /// Columns kept at most (each a few thousand values): a pantograph passes a contact-wire
 /// node every ≈ 10 steps at 320 km/h, a dropper goes slack every ≈ 60 steps.
@@ -39,16 +43,14 @@ impl Column {
 pub(crate) struct ColumnCache {
     columns: HashMap<usize, (Column, u64)>,
     tick: u64,
-    work: Vec<f64>,
     solves: usize,
 }
 
 impl ColumnCache {
-    pub(crate) fn new(n: usize) -> Self {
+    pub(crate) fn new() -> Self {
         Self {
             columns: HashMap::new(),
             tick: 0,
-            work: vec![0.0; n],
             solves: 0,
         }
     }
@@ -74,7 +76,7 @@ impl ColumnCache {
         {
             self.columns.remove(&oldest);
         }
-        let column = compute(dof, llt, position, &mut self.work);
+        let column = compute(dof, llt, position);
         self.solves += 1;
         self.columns.insert(dof, (column, self.tick));
     }
@@ -86,33 +88,20 @@ impl ColumnCache {
 }
 
 /// $J^{-1}e_d$ in factor numbering, truncated to the segment holding every entry above
-/// [`TRUNCATION`] times the largest.
-pub(crate) fn compute(
-    dof: usize,
-    llt: &mut EnvelopeCholesky,
-    position: &[usize],
-    work: &mut [f64],
-) -> Column {
-    work.fill(0.0);
-    work[dof] = 1.0;
-    llt.solve_in_place(work);
-    let n = work.len();
-    let mut permuted = vec![0.0; n];
-    for (old, &new) in position.iter().enumerate() {
-        permuted[new] = work[old];
-    }
-    let largest = permuted.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+/// [`TRUNCATION`] times the largest; computed only over the segment where the column has not
+/// decayed to [`NEGLIGIBLE`] ([`EnvelopeCholesky::inverse_column`]), a few thousand of the
+/// line's unknowns instead of a full solve.
+pub(crate) fn compute(dof: usize, llt: &mut EnvelopeCholesky, position: &[usize]) -> Column {
+    let (begin, values) = llt.inverse_column(position[dof], NEGLIGIBLE);
+    let largest = values.iter().fold(0.0f64, |m, x| m.max(x.abs()));
     let threshold = TRUNCATION * largest;
-    let first = permuted
-        .iter()
-        .position(|x| x.abs() > threshold)
-        .unwrap_or(0);
-    let last = permuted
+    let first = values.iter().position(|x| x.abs() > threshold).unwrap_or(0);
+    let last = values
         .iter()
         .rposition(|x| x.abs() > threshold)
         .unwrap_or(0);
     Column {
-        start: first,
-        values: permuted[first..=last].to_vec(),
+        start: begin + first,
+        values: values[first..=last].to_vec(),
     }
 }

@@ -313,7 +313,7 @@ impl LinearisedStepper {
             r0,
             llt,
             position,
-            columns: ColumnCache::new(n),
+            columns: ColumnCache::new(),
             droppers,
             changed: vec![false; dropper_count],
             q_predicted: vec![0.0; n],

@@ -62,9 +62,8 @@ fn truncated_columns_of_the_inverse_are_short_and_equal_the_full_solve() {
     .filter_map(|&c| mesh.dof(c).map(|d| d.0))
     .collect();
     assert_eq!(probes.len(), 2);
-    let mut work = vec![0.0; n];
     for dof in probes {
-        let column = compute(dof, &mut stepper.llt, &stepper.position, &mut work);
+        let column = compute(dof, &mut stepper.llt, &stepper.position);
         let mut full = vec![0.0; n];
         full[dof] = 1.0;
         stepper.llt.solve_in_place(&mut full);
