@@ -87,7 +87,43 @@ impl DynamicState {
     }
 }
 
-/// Whether every value is finite, in one pass without early exit (vectorisable).
+/// Whether every value is finite, in one pass without early exit: $x - x$ is 0 for a finite
+/// $x$ and NaN otherwise, summed in eight lanes (vectorised; a fold of `is_finite` was not).
 pub(crate) fn all_finite(values: &[f64]) -> bool {
-    values.iter().fold(true, |ok, x| ok & x.is_finite())
+    let chunks = values.chunks_exact(8);
+    let tail = chunks.remainder().iter().all(|x| x.is_finite());
+    let mut sums = [0.0f64; 8];
+    for c in chunks {
+        for l in 0..8 {
+            sums[l] += c[l] - c[l];
+        }
+    }
+    tail && sums.iter().all(|&s| s == 0.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::all_finite;
+
+    #[test]
+    fn all_finite_finds_a_nan_or_an_infinity_anywhere() {
+        let values: Vec<f64> = (0..21).map(|i| i as f64 - 10.0).collect();
+        assert!(all_finite(&values));
+        assert!(all_finite(&[]));
+        for bad in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+            for i in 0..values.len() {
+                let mut v = values.clone();
+                v[i] = bad;
+                assert!(!all_finite(&v), "{bad} at {i}");
+            }
+        }
+        assert!(all_finite(&[
+            f64::MAX,
+            -f64::MAX,
+            f64::MIN_POSITIVE,
+            -0.0,
+            0.0,
+            1e-320
+        ]));
+    }
 }
