@@ -175,6 +175,22 @@ fn solver_comparison(label: &str, system: &mut StructureSystem<'_>, state: &Dyna
         x.copy_from_slice(&rhs);
         envelope.solve_in_place(&mut x);
     });
+    // The linearised stepper's columns of the inverse: a local solve against a full solve
+    // of the unit vector.
+    let k = n / 2;
+    let mut unit = vec![0.0; n];
+    let full_column = fastest_ms(20, || {
+        unit.fill(0.0);
+        unit[envelope.layout().order()[k]] = 1.0;
+        envelope.solve_in_place(&mut unit);
+    });
+    let mut kept = 0;
+    let local_column = fastest_ms(20, || {
+        kept = envelope.inverse_column(k, 1e-18).1.len();
+    });
+    println!(
+        "  {label} column of the inverse (fastest call, ms): full solve {full_column:.3}, local {local_column:.3} ({kept} entries computed)"
+    );
     let matrix = faer::sparse::SparseColMat::new(pattern.clone(), jacobian.clone());
     let symbolic =
         faer::sparse::linalg::solvers::SymbolicLlt::try_new(pattern.as_ref(), faer::Side::Lower)
