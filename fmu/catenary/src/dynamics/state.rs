@@ -87,7 +87,7 @@ impl DynamicState {
     }
 }
 
-/// Whether every value is finite, in one pass without early exit: $x - x$ is 0 for a finite
+/// Whether every value is finite, in one pass without early exit: $0 x$ is 0 for a finite
 /// $x$ and NaN otherwise, summed in eight lanes (vectorised; a fold of `is_finite` was not).
 pub(crate) fn all_finite(values: &[f64]) -> bool {
     let chunks = values.chunks_exact(8);
@@ -95,7 +95,7 @@ pub(crate) fn all_finite(values: &[f64]) -> bool {
     let mut sums = [0.0f64; 8];
     for c in chunks {
         for l in 0..8 {
-            sums[l] += c[l] - c[l];
+            sums[l] += c[l] * 0.0;
         }
     }
     tail && sums.iter().all(|&s| s == 0.0)
