@@ -3,9 +3,10 @@
 //! line, and the pinned 600 m wire of the comparison with Exudyn. Prints figures; asserts
 //! nothing about speed.
 //!
-//! Run: `taskset -c 0 cargo bench -p integration-tests --bench scaling [-- CASE ... [--steps N]]`
-//! with CASE among `5 10 20 50 two-sections wire` (default: all), N the time steps of each
-//! dynamics run (default 300). Each case runs in a child process of its own, so its peak
+//! Run: `taskset -c 0 cargo bench -p integration-tests --bench scaling [-- CASE ... [--steps N]
+//! [--model MODEL]]` with CASE among `5 10 20 50 two-sections wire` (default: all), N the time
+//! steps of each dynamics run (default 300), MODEL the catenary model `nonlinear` (default) or
+//! `linearised` (`catenary::parameters::CatenaryModel`). Each case runs in a child process of its own, so its peak
 //! resident memory (VmHWM) is its own. One core: faer runs sequentially.
 //!
 //! Per line: unknowns (and the estimate of `catenary::line::estimate_size` made before
@@ -23,10 +24,13 @@ use std::time::Instant;
 
 use catenary::analysis::StaticAnalysis;
 use catenary::assembly::{Assembly, LoadCase};
+use catenary::contact::ContactSystem;
 use catenary::dynamics::{DynamicState, DynamicsParams, Stepper, StructureSystem};
 use catenary::linalg::subspace_iteration;
 use catenary::line::{Line, estimate_size, load_line, parse_line};
+use catenary::linearised::LinearisedStepper;
 use catenary::mesh::mesh_line;
+use catenary::parameters::CatenaryModel;
 use catenary::simulation::{CatenarySimulation, HeadInput, PantographPlacement, SimulationConfig};
 use catenary::statics::{NewtonOptions, solve_equilibrium};
 use pantograph_lumped::{PantographParameters, ThreeMassPantograph};
@@ -64,7 +68,7 @@ fn thread_cpu() -> f64 {
         .map_or(f64::NAN, |ns| ns * 1e-9)
 }
 
-fn line_case(name: &str, steps: usize) {
+fn line_case(name: &str, steps: usize, model: CatenaryModel) {
     let line = match name {
         "two-sections" => example("two-sections.toml"),
         spans => en50318_with_spans(spans.parse().expect("span count")),
@@ -80,7 +84,7 @@ fn line_case(name: &str, steps: usize) {
     drop(analysis);
 
     let speed = 320.0 / 3.6;
-    let config = SimulationConfig::new(
+    let mut config = SimulationConfig::new(
         line.clone(),
         speed,
         vec![PantographPlacement {
@@ -88,6 +92,7 @@ fn line_case(name: &str, steps: usize) {
             static_force: 169.0,
         }],
     );
+    config.model = model;
     let mut sim = CatenarySimulation::try_new(&config).expect("set-up");
     let mut pantograph =
         ThreeMassPantograph::try_new(PantographParameters::default()).expect("pantograph");
@@ -111,7 +116,8 @@ fn line_case(name: &str, steps: usize) {
     let peak = peak_memory_mib();
     let mib = 1024.0 * 1024.0;
     println!(
-        "ROW {name} spans={} unknowns={unknowns} estimated_unknowns={} form_unknowns={form_unknowns} statics_cpu_s={statics_cpu:.3} statics_peak_mib={statics_peak:.1} cpu_per_simulated_s={:.2} wall_per_simulated_s={:.2} steps={steps} iterations_per_step={:.2} factorizations_per_step={:.3} peak_mib={peak:.1} estimated_mib={:.1} base_mib={base:.1} bytes_per_unknown={:.0}",
+        "ROW {name} model={} spans={} unknowns={unknowns} estimated_unknowns={} form_unknowns={form_unknowns} statics_cpu_s={statics_cpu:.3} statics_peak_mib={statics_peak:.1} cpu_per_simulated_s={:.2} wall_per_simulated_s={:.2} steps={steps} iterations_per_step={:.2} factorizations_per_step={:.3} peak_mib={peak:.1} estimated_mib={:.1} base_mib={base:.1} bytes_per_unknown={:.0}",
+        model.name(),
         line.spans.len(),
         estimate.unknowns,
         cpu / simulated,
@@ -171,10 +177,11 @@ fn free_vibration(
     length: f64,
     steps: usize,
     params: DynamicsParams,
+    model: CatenaryModel,
     label: &str,
 ) -> f64 {
     let v0 = 0.1;
-    let mut system = StructureSystem::try_new(asm, LoadCase::default(), q).expect("system");
+    let system = StructureSystem::try_new(asm, LoadCase::default(), q).expect("system");
     let mut state = DynamicState::at_rest(0.0, system.unknowns_of(q));
     let kx = std::f64::consts::PI / length;
     for (x, z, dz) in vertical_unknowns(asm) {
@@ -185,19 +192,33 @@ fn free_vibration(
             state.v[dz] = v0 * kx * (kx * x).cos();
         }
     }
-    let mut stepper = Stepper::try_new(&mut system, params, &mut state).expect("stepper");
+    // No collector: the wire vibrates freely (the linearised stepper steps a contact system).
+    let mut system = ContactSystem::new(system, Vec::new(), 0.0);
+    let mut stepper = match model {
+        CatenaryModel::Nonlinear => WireStepper::Nonlinear(Box::new(
+            Stepper::try_new(system.structure_mut(), params, &mut state).expect("stepper"),
+        )),
+        CatenaryModel::Linearised => WireStepper::Linearised(Box::new(
+            LinearisedStepper::try_new(&mut system, params, &mut state).expect("stepper"),
+        )),
+    };
     let (mut iterations, mut factorizations) = (0, 0);
     let t = thread_cpu();
     let wall = Instant::now();
     for _ in 0..steps {
-        let r = stepper.step(&mut system, &mut state).expect("step");
+        let r = match &mut stepper {
+            WireStepper::Nonlinear(s) => s.step(system.structure_mut(), &mut state),
+            WireStepper::Linearised(s) => s.step(&mut system, &mut state),
+        }
+        .expect("step");
         iterations += r.iterations;
         factorizations += r.factorizations;
     }
     let cpu = thread_cpu() - t;
     let wall = wall.elapsed().as_secs_f64();
     println!(
-        "wire ({label}): free vibration, {steps} Newmark steps of {} ms: {:.3} ms CPU/step ({:.3} ms wall/step), {:.2} Newton iterations and {:.3} factorisations per step",
+        "wire ({label}, {} model): free vibration, {steps} Newmark steps of {} ms: {:.3} ms CPU/step ({:.3} ms wall/step), {:.2} iterations and {:.3} factorisations per step",
+        model.name(),
         params.dt * 1e3,
         cpu / steps as f64 * 1e3,
         wall / steps as f64 * 1e3,
@@ -205,7 +226,10 @@ fn free_vibration(
         factorizations as f64 / steps as f64
     );
     let per_step = |d: std::time::Duration| d.as_secs_f64() / steps as f64 * 1e3;
-    let timers = stepper.timers();
+    let timers = match &stepper {
+        WireStepper::Nonlinear(s) => s.timers(),
+        WireStepper::Linearised(s) => s.timers(),
+    };
     println!(
         "wire ({label}): stages (wall ms/step): predict {:.3}, force {:.3}, residual/assembly {:.3}, factorisation {:.3}, solves {:.3}, commit {:.3}",
         per_step(timers.predict),
@@ -218,7 +242,13 @@ fn free_vibration(
     cpu / steps as f64 * 1e3
 }
 
-fn wire_case(steps: usize) {
+/// The stepper of the chosen catenary model.
+enum WireStepper {
+    Nonlinear(Box<Stepper>),
+    Linearised(Box<LinearisedStepper>),
+}
+
+fn wire_case(steps: usize, model: CatenaryModel) {
     let line = example("pinned-wire-600m.toml");
     let length = line.spans[0].length;
     let base = peak_memory_mib();
@@ -259,15 +289,27 @@ fn wire_case(steps: usize) {
         length,
         steps,
         DynamicsParams::default(),
-        "default",
+        model,
+        "default tolerances",
     );
     let tight = DynamicsParams {
         relative_tolerance: 1e-7,
         ..DynamicsParams::default()
     };
-    free_vibration(&asm, &q, length, steps, tight, "relative tolerance 1e-7");
+    if model == CatenaryModel::Nonlinear {
+        free_vibration(
+            &asm,
+            &q,
+            length,
+            steps,
+            tight,
+            model,
+            "relative tolerance 1e-7",
+        );
+    }
     println!(
-        "ROW wire unknowns={n} sag_m={sag:.5} f1_hz={:.6} f2_hz={:.6} f3_hz={:.6} ms_per_step={:.3} peak_mib={:.1} base_mib={base:.1}",
+        "ROW wire model={} unknowns={n} sag_m={sag:.5} f1_hz={:.6} f2_hz={:.6} f3_hz={:.6} ms_per_step={:.3} peak_mib={:.1} base_mib={base:.1}",
+        model.name(),
         frequencies[0],
         frequencies[1],
         frequencies[2],
@@ -284,10 +326,20 @@ fn main() {
         .position(|a| a == "--steps")
         .and_then(|i| args.get(i + 1)?.parse::<usize>().ok())
         .unwrap_or(300);
+    let model = match args.iter().position(|a| a == "--model") {
+        Some(i) => {
+            let name = args.get(i + 1).map_or("", String::as_str);
+            CatenaryModel::ALL
+                .into_iter()
+                .find(|m| m.name() == name)
+                .unwrap_or_else(|| panic!("--model {name:?}: expected linearised or nonlinear"))
+        }
+        None => CatenaryModel::Nonlinear,
+    };
     if let Some(i) = args.iter().position(|a| a == "--case") {
         match args[i + 1].as_str() {
-            "wire" => wire_case(steps),
-            name => line_case(name, steps),
+            "wire" => wire_case(steps, model),
+            name => line_case(name, steps, model),
         }
         return;
     }
@@ -311,6 +363,7 @@ fn main() {
     for case in chosen {
         let out = Command::new(&exe)
             .args(["--case", case, "--steps", &steps.to_string()])
+            .args(["--model", model.name()])
             .output()
             .expect("child");
         print!("{}", String::from_utf8_lossy(&out.stdout));
