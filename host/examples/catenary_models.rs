@@ -1,5 +1,6 @@
-//! The linearised catenary model (an option; the nonlinear one is the default) against the full nonlinear model with a tight
-//! Newton tolerance, monolithic, on the default scenario (EN 50318, 10 spans, section
+//! The linearised catenary model (an option) and the nonlinear model at its default Newton
+//! tolerance (the default mode) against the full nonlinear model with a tight Newton tolerance
+//! (issue 11 target 2), monolithic, on the default scenario (EN 50318, 10 spans, section
 //! 220–330 m): at 320 km/h, at 250 km/h and with two pantographs 100 m apart at 320 km/h
 //! (200 m would take the leading one past the 550 m line).
 //! Prints a Markdown table (the one in docs/performance.md) and each run's wall and CPU time.
@@ -8,6 +9,7 @@
 
 use std::time::Instant;
 
+use catenary::parameters::NEWTON_RELATIVE_TOLERANCE;
 use contactline::analysis::analyse;
 use contactline::fmi::Value;
 use contactline::monolithic;
@@ -42,8 +44,20 @@ const CASES: [Case; 3] = [
     },
 ];
 
-/// Statistics of the last pantograph (the trailing one of two) and (wall s, simulated s).
-fn run(case: &Case, model: &str, tolerance: f64) -> (Vec<f64>, f64, f64) {
+/// The runs of every case: (label, catenary model, Newton relative tolerance or the default).
+const MODES: [(&str, &str, Option<f64>); 3] = [
+    ("linearised", "linearised", None),
+    ("nonlinear, default tolerance", "nonlinear", None),
+    (
+        "nonlinear, tight tolerance (reference)",
+        "nonlinear",
+        Some(f64::NAN),
+    ),
+];
+
+/// Statistics of the last pantograph (the trailing one of two) and (wall s, simulated s), or
+/// why the run failed.
+fn run(case: &Case, model: &str, tolerance: Option<f64>) -> Result<(Vec<f64>, f64, f64), String> {
     let mut scenario = Scenario::builtin_default().expect("built-in scenario");
     let fmu = scenario.pantographs[0].fmu.clone();
     scenario
@@ -55,25 +69,29 @@ fn run(case: &Case, model: &str, tolerance: f64) -> (Vec<f64>, f64, f64) {
             ..Overrides::default()
         })
         .expect("overrides");
-    scenario
-        .catenary
-        .parameters
-        .insert("newton_relative_tolerance".into(), Value::Real(tolerance));
+    if let Some(tolerance) = tolerance {
+        scenario.catenary.parameters.insert(
+            NEWTON_RELATIVE_TOLERANCE.name.into(),
+            Value::Real(tolerance),
+        );
+    }
     let started = Instant::now();
-    let outcome =
-        monolithic::run(&scenario, &mut |_: usize, _: usize, _: f64| {}).expect("monolithic run");
+    let outcome = monolithic::run(&scenario, &mut |_: usize, _: usize, _: f64| {})
+        .map_err(|e| e.to_string())?;
     let wall = started.elapsed().as_secs_f64();
-    assert_eq!(outcome.failure, None, "{} {model}", case.name);
+    if let Some(failure) = &outcome.failure {
+        return Err(format!("{failure:?}"));
+    }
     let simulated = outcome.completed_steps as f64 * scenario.simulation.step_s;
-    let results = analyse(&scenario, &outcome).expect("analysis");
+    let results = analyse(&scenario, &outcome).map_err(|e| e.to_string())?;
     let s = &results.last().expect("a pantograph").stats;
-    (
+    Ok((
         vec![
             s.mean, s.std, s.std_0_2, s.std_0_5, s.std_5_20, s.max, s.min,
         ],
         wall,
         simulated,
-    )
+    ))
 }
 
 fn main() {
@@ -86,8 +104,9 @@ fn main() {
     };
     let tolerance = value("--tolerance").unwrap_or(1e-8);
     let jobs = value("--jobs").unwrap_or(2.0).max(1.0) as usize;
-    let runs: Vec<(usize, &str)> = (0..CASES.len())
-        .flat_map(|c| [(c, "linearised"), (c, "nonlinear")])
+    let modes = MODES.map(|(label, model, t)| (label, model, t.map(|_| tolerance)));
+    let runs: Vec<(usize, usize)> = (0..CASES.len())
+        .flat_map(|c| (0..modes.len()).map(move |m| (c, m)))
         .collect();
     let next = std::sync::atomic::AtomicUsize::new(0);
     let results = std::sync::Mutex::new(vec![None; runs.len()]);
@@ -96,14 +115,18 @@ fn main() {
             threads.spawn(|| {
                 loop {
                     let k = next.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
-                    let Some(&(case, model)) = runs.get(k) else {
+                    let Some(&(case, mode)) = runs.get(k) else {
                         break;
                     };
+                    let (label, model, tolerance) = modes[mode];
                     let out = run(&CASES[case], model, tolerance);
-                    eprintln!(
-                        "{} {model}: {:.1} s wall for {:.2} s simulated; Fm σ σ0-2 σ0-5 σ5-20 max min {:.2?}",
-                        CASES[case].name, out.1, out.2, out.0
-                    );
+                    match &out {
+                        Ok(out) => eprintln!(
+                            "{} {label}: {:.1} s wall for {:.2} s simulated; Fm σ σ0-2 σ0-5 σ5-20 max min {:.2?}",
+                            CASES[case].name, out.1, out.2, out.0
+                        ),
+                        Err(e) => eprintln!("{} {label}: failed: {e}", CASES[case].name),
+                    }
                     results.lock().expect("lock")[k] = Some(out);
                 }
             });
@@ -116,30 +139,44 @@ fn main() {
         .map(|r| r.expect("every run done"))
         .collect();
     println!(
-        "Linearised model against the nonlinear model (Newton relative tolerance {tolerance:e}), \
-         monolithic, EN 50318 line (10 spans), section 220–330 m, 0.5 ms:\n"
+        "The linearised model and the nonlinear model at its default Newton relative tolerance \
+         ({:e}) against the nonlinear model at {tolerance:e}, monolithic, EN 50318 line \
+         (10 spans), section 220–330 m, 0.5 ms:\n",
+        NEWTON_RELATIVE_TOLERANCE.default
     );
     println!(
         "| case | model | Fm N | σ N | σ0–2 N | σ0–5 N | σ5–20 N | max N | min N |\n\
          |---|---|---|---|---|---|---|---|---|"
     );
-    for (c, case) in CASES.iter().enumerate() {
-        let (linear, reference) = (&results[2 * c].0, &results[2 * c + 1].0);
-        let row = |values: &[f64]| {
-            values
-                .iter()
-                .map(|v| format!("{v:.2}"))
-                .collect::<Vec<_>>()
-                .join(" | ")
-        };
-        println!("| {} | linearised | {} |", case.name, row(linear));
-        println!("| | nonlinear | {} |", row(reference));
-        let differences = linear
+    let row = |values: &[f64]| {
+        values
             .iter()
-            .zip(reference)
-            .map(|(l, r)| format!("{:+.3} %", 100.0 * (l - r) / r))
+            .map(|v| format!("{v:.2}"))
             .collect::<Vec<_>>()
-            .join(" | ");
-        println!("| | difference | {differences} |");
+            .join(" | ")
+    };
+    for (c, case) in CASES.iter().enumerate() {
+        let of_case = &results[c * modes.len()..(c + 1) * modes.len()];
+        for (m, result) in of_case.iter().enumerate() {
+            let name = if m == 0 { case.name } else { "" };
+            match result {
+                Ok(out) => println!("| {name} | {} | {} |", modes[m].0, row(&out.0)),
+                Err(e) => println!("| {name} | {} | failed: {e} |||||||", modes[m].0),
+            }
+        }
+        let Ok(reference) = &of_case[modes.len() - 1] else {
+            continue;
+        };
+        for (m, result) in of_case[..modes.len() - 1].iter().enumerate() {
+            let Ok(out) = result else { continue };
+            let differences = out
+                .0
+                .iter()
+                .zip(&reference.0)
+                .map(|(l, r)| format!("{:+.3} %", 100.0 * (l - r) / r))
+                .collect::<Vec<_>>()
+                .join(" | ");
+            println!("| | {} − reference | {differences} |", modes[m].0);
+        }
     }
 }
