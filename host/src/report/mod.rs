@@ -4,6 +4,7 @@
 //!
 //! The entry point is [`write_results`].
 
+mod decimate;
 mod json;
 mod markdown;
 mod plots;

@@ -10,6 +10,7 @@ use crate::analysis::{PantographResult, support_positions};
 use crate::cosim::RunOutcome;
 use crate::stats::spectrum::amplitude_spectrum;
 
+use super::decimate::{BUCKETS, decimate};
 use super::{ReportError, RunInfo};
 
 const SIZE: (u32, u32) = (1000, 480);
@@ -122,7 +123,10 @@ fn force_vs_position(
         let colour = COLOURS[i % COLOURS.len()];
         chart
             .draw_series(LineSeries::new(
-                window.clone().map(|n| (x[n], raw[n])),
+                decimate(
+                    &window.clone().map(|n| (x[n], raw[n])).collect::<Vec<_>>(),
+                    BUCKETS,
+                ),
                 colour.mix(0.25),
             ))
             .map_err(|e| plot_error(path, e))?
@@ -131,7 +135,13 @@ fn force_vs_position(
         if let Some(filtered) = filtered {
             chart
                 .draw_series(LineSeries::new(
-                    window.clone().map(|n| (x[n], filtered[n])),
+                    decimate(
+                        &window
+                            .clone()
+                            .map(|n| (x[n], filtered[n]))
+                            .collect::<Vec<_>>(),
+                        BUCKETS,
+                    ),
                     colour.stroke_width(2),
                 ))
                 .map_err(|e| plot_error(path, e))?
@@ -252,9 +262,14 @@ fn support_uplift(path: &Path, outcome: &RunOutcome) -> Result<(), ReportError> 
         let colour = Palette99::pick(j);
         chart
             .draw_series(LineSeries::new(
-                time.iter()
-                    .zip(&outcome.series.columns[*column])
-                    .map(|(t, u)| (*t, u * 1e3)),
+                decimate(
+                    &time
+                        .iter()
+                        .zip(&outcome.series.columns[*column])
+                        .map(|(t, u)| (*t, u * 1e3))
+                        .collect::<Vec<_>>(),
+                    BUCKETS,
+                ),
                 colour.stroke_width(1),
             ))
             .map_err(|e| plot_error(path, e))?;
