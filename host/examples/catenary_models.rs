@@ -5,7 +5,8 @@
 //! (200 m would take the leading one past the 550 m line).
 //! Prints a Markdown table (the one in docs/performance.md) and each run's wall and CPU time.
 //!
-//! `cargo run --release -p contactline --example catenary_models -- [--tolerance 1e-8] [--jobs 2]`
+//! `cargo run --release -p contactline --example catenary_models -- [--tolerance 1e-8] [--jobs 2] [--case K]`
+//! (`--case K`: only case K, 0-based, of the three).
 
 use std::time::Instant;
 
@@ -105,7 +106,9 @@ fn main() {
     let tolerance = value("--tolerance").unwrap_or(1e-8);
     let jobs = value("--jobs").unwrap_or(2.0).max(1.0) as usize;
     let modes = MODES.map(|(label, model, t)| (label, model, t.map(|_| tolerance)));
+    let only = value("--case").map(|k| k as usize);
     let runs: Vec<(usize, usize)> = (0..CASES.len())
+        .filter(|c| only.is_none_or(|k| k == *c))
         .flat_map(|c| (0..modes.len()).map(move |m| (c, m)))
         .collect();
     let next = std::sync::atomic::AtomicUsize::new(0);
@@ -155,8 +158,8 @@ fn main() {
             .collect::<Vec<_>>()
             .join(" | ")
     };
-    for (c, case) in CASES.iter().enumerate() {
-        let of_case = &results[c * modes.len()..(c + 1) * modes.len()];
+    for (k, of_case) in results.chunks(modes.len()).enumerate() {
+        let case = &CASES[runs[k * modes.len()].0];
         for (m, result) in of_case.iter().enumerate() {
             let name = if m == 0 { case.name } else { "" };
             match result {

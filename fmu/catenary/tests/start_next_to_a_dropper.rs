@@ -29,3 +29,25 @@ fn pantographs_starting_next_to_a_dropper_start_in_equilibrium() {
     eprintln!("largest contact-force change with the heads held: {worst:.4} N");
     assert!(worst < 0.05, "{worst} N");
 }
+
+/// The tight reference (a relative Newton tolerance of 1e-8, docs/performance.md) starts where
+/// the default does: the switch stalls the static iteration at the same residual whatever the
+/// dynamics' tolerance. Two pantographs 100 m apart from x = 0 on the built-in line used to be
+/// refused with "residual 1.067e-1 N after 40 iterations" at 1e-8.
+#[test]
+fn a_tight_newton_tolerance_starts_two_pantographs_where_the_default_does() {
+    let line = builtin_line("en50318").unwrap();
+    let placements = [100.0, 0.0]
+        .map(|x0| PantographPlacement {
+            x0,
+            static_force: 169.0,
+        })
+        .to_vec();
+    for tolerance in [1e-3, 1e-8] {
+        let mut config = SimulationConfig::new(line.clone(), 320.0 / 3.6, placements.clone());
+        config.dynamics.relative_tolerance = tolerance;
+        let mut sim = CatenarySimulation::try_new(&config)
+            .unwrap_or_else(|e| panic!("relative tolerance {tolerance:e}: {e}"));
+        sim.step_extrapolated(&[HeadInput::default(); 2]).unwrap();
+    }
+}

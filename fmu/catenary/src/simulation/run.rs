@@ -93,11 +93,17 @@ impl CatenarySimulation {
         // A static force next to a dropper can leave that dropper at its slack/taut switch,
         // where Newton stalls at a few 1e-2 N (NewtonOptions::stalled_residual_tolerance).
         // Accept what the first dynamic step accepts anyway: its absolute tolerance plus its
-        // relative one times the static forces.
+        // relative one times the static forces. The stall does not depend on the dynamics'
+        // tolerance, so a tighter one (the tight reference) accepts at least what the default
+        // does; its first steps then converge to the tight tolerance from there.
         let total_static_force: f64 = config.pantographs.iter().map(|p| p.static_force).sum();
+        let relative = config
+            .dynamics
+            .relative_tolerance
+            .max(crate::parameters::NEWTON_RELATIVE_TOLERANCE.default);
         let options = NewtonOptions {
             stalled_residual_tolerance: config.dynamics.residual_tolerance
-                + config.dynamics.relative_tolerance * total_static_force,
+                + relative * total_static_force,
             ..NewtonOptions::default()
         };
         solve_equilibrium(
