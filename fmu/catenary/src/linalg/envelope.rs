@@ -364,18 +364,10 @@ impl EnvelopeCholesky {
         let w = &mut self.work;
         layout.permute(rhs, w);
         for i in 0..layout.dim() {
-            let fi = layout.first[i];
-            let row = layout.row(&self.factor, i);
-            let m = row.len() - 1;
-            w[i] = (w[i] - dot(&row[..m], &w[fi..i])) * self.inverse_diagonal[i];
+            forward_row(layout, &self.factor, &self.inverse_diagonal, w, i);
         }
         for i in (0..layout.dim()).rev() {
-            let fi = layout.first[i];
-            let row = layout.row(&self.factor, i);
-            let m = row.len() - 1;
-            let x = w[i] * self.inverse_diagonal[i];
-            w[i] = x;
-            axpy(-x, &row[..m], &mut w[fi..i]);
+            backward_row(layout, &self.factor, &self.inverse_diagonal, w, i);
         }
         layout.unpermute(w, rhs);
     }
@@ -400,10 +392,7 @@ impl EnvelopeCholesky {
         let mut end = n;
         let (mut largest, mut quiet) = (0.0f64, 0);
         for i in k..n {
-            let fi = layout.first[i];
-            let row = layout.row(&self.factor, i);
-            let m = row.len() - 1;
-            w[i] = (w[i] - dot(&row[..m], &w[fi..i])) * self.inverse_diagonal[i];
+            forward_row(layout, &self.factor, &self.inverse_diagonal, w, i);
             largest = largest.max(w[i].abs());
             if w[i].abs() < negligible * largest {
                 quiet += 1;
@@ -418,12 +407,7 @@ impl EnvelopeCholesky {
         let mut begin = 0;
         let (mut largest, mut quiet) = (0.0f64, 0);
         for i in (0..end).rev() {
-            let fi = layout.first[i];
-            let row = layout.row(&self.factor, i);
-            let m = row.len() - 1;
-            let x = w[i] * self.inverse_diagonal[i];
-            w[i] = x;
-            axpy(-x, &row[..m], &mut w[fi..i]);
+            let x = backward_row(layout, &self.factor, &self.inverse_diagonal, w, i);
             largest = largest.max(x.abs());
             if i < k && x.abs() < negligible * largest {
                 quiet += 1;
@@ -437,6 +421,40 @@ impl EnvelopeCholesky {
         }
         (begin, &self.work[begin..end])
     }
+}
+
+/// Row `i` of the forward substitution $L y = b$ in place (`w` holds $b$, rows `..i` of $y$).
+#[inline(always)]
+fn forward_row(
+    layout: &EnvelopeLayout,
+    factor: &[f64],
+    inverse_diagonal: &[f64],
+    w: &mut [f64],
+    i: usize,
+) {
+    let fi = layout.first[i];
+    let row = layout.row(factor, i);
+    let m = row.len() - 1;
+    w[i] = (w[i] - dot(&row[..m], &w[fi..i])) * inverse_diagonal[i];
+}
+
+/// Row `i` of the backward substitution $L^\top x = y$ in place (rows `i + 1..` of $x$ done,
+/// their contributions already subtracted); returns $x_i$.
+#[inline(always)]
+fn backward_row(
+    layout: &EnvelopeLayout,
+    factor: &[f64],
+    inverse_diagonal: &[f64],
+    w: &mut [f64],
+    i: usize,
+) -> f64 {
+    let fi = layout.first[i];
+    let row = layout.row(factor, i);
+    let m = row.len() - 1;
+    let x = w[i] * inverse_diagonal[i];
+    w[i] = x;
+    axpy(-x, &row[..m], &mut w[fi..i]);
+    x
 }
 
 /// $\sum a_k b_k$ with four partial sums (vectorisable).
