@@ -434,15 +434,15 @@ fn the_seed_study_and_its_scenarios_are_valid_before_anything_runs() {
     // Every case fits the line (the leading pantograph 230 m ahead stays on it) and its line
     // passes the line checks.
     study.check_all().unwrap();
-    // The coarse 3 x 3 grid of the same study on the linearised catenary model.
-    let coarse = contactline::sweep::Study::from_file(
-        &root.join("examples/studies/chengdu-chongqing-378-coarse.toml"),
+    // The same 54 cases on the linearised catenary model.
+    let linearised = contactline::sweep::Study::from_file(
+        &root.join("examples/studies/chengdu-chongqing-378-linearised.toml"),
     )
     .unwrap();
-    assert_eq!(coarse.axes[0].values, [190.0, 205.0, 230.0]);
-    assert_eq!(coarse.axes[1].values, [21e3, 27e3, 29e3]);
-    assert_eq!(coarse.fixed[0].key, "catenary.parameters.model");
-    coarse.check_all().unwrap();
+    assert_eq!(linearised.axes[0].values, study.axes[0].values);
+    assert_eq!(linearised.axes[1].values, study.axes[1].values);
+    assert_eq!(linearised.fixed[0].key, "catenary.parameters.model");
+    linearised.check_all().unwrap();
 }
 
 #[cfg(unix)]
