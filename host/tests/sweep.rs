@@ -434,6 +434,20 @@ fn the_seed_study_and_its_scenarios_are_valid_before_anything_runs() {
     // Every case fits the line (the leading pantograph 230 m ahead stays on it) and its line
     // passes the line checks.
     study.check_all().unwrap();
+    // A case's report names the case, not the base scenario's 210 m.
+    let (scenario, _) = study
+        .case_inputs(
+            &study.cases[0],
+            std::path::Path::new("line.toml"),
+            std::path::Path::new("out"),
+        )
+        .unwrap();
+    let scenario: toml::Table = toml::from_str(&scenario).unwrap();
+    assert_eq!(
+        scenario["title"].as_str().unwrap(),
+        "Chengdu-Chongqing 378 km/h: pantograph interval x messenger tension (seed section 4.3): \
+         case-000, pantograph interval 190 m, messenger tension 19 kN"
+    );
     // The same 54 cases on the linearised catenary model.
     let linearised = contactline::sweep::Study::from_file(
         &root.join("examples/studies/chengdu-chongqing-378-linearised.toml"),

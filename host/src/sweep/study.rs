@@ -470,6 +470,20 @@ impl Study {
             .join(", ")
     }
 
+    /// "STUDY TITLE: case-NNN, label value unit, …": the title of a case's scenario, so its
+    /// report names the case and not the base scenario it was made from.
+    pub fn case_title(&self, case: &Case) -> String {
+        let values = self
+            .axes
+            .iter()
+            .zip(&case.values)
+            .map(|(a, &v)| format!("{} {} {}", a.label(), short(a.display(v)), a.display_unit()))
+            .map(|text| text.trim_end().to_string())
+            .collect::<Vec<_>>()
+            .join(", ");
+        format!("{}: {}, {values}", self.title, case.id)
+    }
+
     /// The case's input files (scenario, and line when the study varies it) as text, with
     /// every path absolute and the output directory `out`. Deterministic: the fingerprint
     /// of a sweep folder is computed from these.
@@ -545,6 +559,7 @@ impl Study {
                 }
             }
         }
+        table.insert("title".into(), toml::Value::String(self.case_title(case)));
         let mut output = toml::Table::new();
         output.insert("dir".into(), toml::Value::String(out.display().to_string()));
         table.insert("output".into(), toml::Value::Table(output));
