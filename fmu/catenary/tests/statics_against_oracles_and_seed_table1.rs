@@ -1,4 +1,4 @@
-//! Issue 3: catenary statics validated against the oracle wire and the EN 50318 reference
+//! Catenary statics validated against the oracle wire and the EN 50318 reference
 //! catenary (seed Table 1). Reference numbers, tolerances and their sources:
 //! tests/reference/{seed,oracles,tolerances}.toml.
 

@@ -1,4 +1,4 @@
-//! Issue 6: on a catenary the mean contact force is the static force plus the aerodynamic
+//! On a catenary the mean contact force is the static force plus the aerodynamic
 //! uplift, and contact is kept. The catenary here is the classic massless spring whose
 //! stiffness varies along the span, $k(x) = k_0(1 + \varepsilon\cos 2\pi x/L)$, coupled like
 //! the co-simulation (contact force from the head position at the start of each step, held).

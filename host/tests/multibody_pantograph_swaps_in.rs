@@ -1,4 +1,4 @@
-//! Issue 6: the multibody pantograph FMU replaces the lumped one in a `contactline run` with
+//! The multibody pantograph FMU replaces the lumped one in a `contactline run` with
 //! nothing recompiled, and the result is physically sane.
 //!
 //! The run uses the real Catenary FMU on the EN 50318 line shortened to six spans (made from

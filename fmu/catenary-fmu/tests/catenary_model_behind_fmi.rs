@@ -1,4 +1,4 @@
-//! Issue 4: the Catenary FMU model behind the FMI glue (the glue itself is tested in `tests/`):
+//! The Catenary FMU model behind the FMI glue (the glue itself is tested in `tests/`):
 //! set-up from parameters, outputs at the static start, steps, rollback, and bad input as
 //! errors naming the variable.
 
