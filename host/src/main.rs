@@ -2,6 +2,23 @@
 //! results (`contactline run`), or analyse a line statically (`contactline statics`), or
 //! validate the catenary against EN 50318 (`contactline validate`).
 
+/// `print!` that does not panic when stdout is gone (`contactline sweep --list | head`): a
+/// closed pipe or full disk on stdout stops the printing, never the run, whose results are files.
+macro_rules! out {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = write!(std::io::stdout(), $($arg)*);
+    }};
+}
+
+/// `println!` with the same tolerance as [`out!`].
+macro_rules! outln {
+    ($($arg:tt)*) => {{
+        use std::io::Write as _;
+        let _ = writeln!(std::io::stdout(), $($arg)*);
+    }};
+}
+
 mod interrupt;
 mod statics_cmd;
 mod sweep_cmd;
@@ -226,7 +243,7 @@ fn progress_bar(total: usize, quiet: bool) -> ProgressBar {
 }
 
 fn print_table(results: &[PantographResult]) {
-    println!(
+    outln!(
         "{:<14} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>7} {:>9} {:>8}",
         "pantograph",
         "Fm N",
@@ -242,7 +259,7 @@ fn print_table(results: &[PantographResult]) {
     );
     for r in results {
         let s = &r.stats;
-        println!(
+        outln!(
             "{:<14} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>7.3} {:>9} {:>8}",
             r.name,
             s.mean,
@@ -341,7 +358,7 @@ fn export_ssp(args: &ExportArgs) -> Result<()> {
     let exported = contactline::ssp::export(&scenario, &args.out, &RunOptions::default())
         .with_context(|| format!("exporting '{}' to {}", scenario.title, args.out.display()))?;
     let p = &exported.package;
-    println!(
+    outln!(
         "wrote {}: SSP 1.0, {} components ({}), {} connections, {} s to {} s at {} s steps; \
          files: {}",
         args.out.display(),
@@ -483,21 +500,21 @@ fn run(args: &RunArgs) -> Result<ExitCode> {
         if !results.is_empty() {
             print_table(&results);
             if let Some(kind) = scenario.compare {
-                print!(
+                out!(
                     "\n{}",
                     contactline::seed378::comparison_markdown(kind, &results)
                 );
             }
         }
         let simulated = outcome.completed_steps as f64 * step_s;
-        println!(
+        outln!(
             "catenary model {}; filter {:?}; results in {} ({} files)",
             outcome.catenary_model,
             scenario.analysis.filter,
             dir.display(),
             files.len()
         );
-        println!(
+        outln!(
             "{} steps: {:.2} s wall time for {simulated:.3} s simulated, {}",
             outcome.completed_steps,
             outcome.wall_time_s,
@@ -612,7 +629,7 @@ fn study(args: &StudyArgs) -> Result<ExitCode> {
         }
         Err(error) => return Err(error.into()),
     };
-    print!("{table}");
+    out!("{table}");
     if let Some(path) = &args.out {
         std::fs::write(path, &table).with_context(|| format!("writing {}", path.display()))?;
     }

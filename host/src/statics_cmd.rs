@@ -86,29 +86,30 @@ pub fn run(args: &StaticsArgs) -> anyhow::Result<ExitCode> {
         plot_elasticity(&along, &table, path)
     })?;
     if args.json {
-        println!("{}", json(&table));
+        outln!("{}", json(&table));
     } else {
-        println!("{} — span {span} ({x0:.2} .. {x1:.2} m)", line.name);
+        outln!("{} — span {span} ({x0:.2} .. {x1:.2} m)", line.name);
         match (&analysis.form_finding, &analysis.newton) {
-            (Some(ff), _) => println!(
+            (Some(ff), _) => outln!(
                 "form-finding: {} iterations, height error {:.1e} m, residual {:.1e} N, {:.2} s",
                 ff.iterations,
                 ff.height_error,
                 ff.residual,
                 solve_time.as_secs_f64()
             ),
-            (None, Some(n)) => println!(
+            (None, Some(n)) => outln!(
                 "static solve: {} Newton iterations, residual {:.1e} N",
-                n.iterations, n.residual
+                n.iterations,
+                n.residual
             ),
             _ => {}
         }
-        println!(
+        outln!(
             "elasticity: tangent stiffness at the static equilibrium (limit of a small static force)"
         );
-        print!("{}", table.render());
+        out!("{}", table.render());
         if let Some(w) = table.worst_elasticity_error() {
-            println!(
+            outln!(
                 "largest elasticity error {:.2} % (seed Table 1, benchmark column)",
                 w * 100.0
             );
@@ -117,7 +118,7 @@ pub fn run(args: &StaticsArgs) -> anyhow::Result<ExitCode> {
         if !forces.is_empty() {
             let min = forces.iter().cloned().fold(f64::INFINITY, f64::min);
             let max = forces.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
-            println!(
+            outln!(
                 "dropper forces at rest {min:.1} .. {max:.1} N ({})",
                 if min > 0.0 {
                     "all tensile"
@@ -127,7 +128,7 @@ pub fn run(args: &StaticsArgs) -> anyhow::Result<ExitCode> {
             );
         }
         print_span_kinds(&line, &analysis, span)?;
-        println!(
+        outln!(
             "plots: {}, {}",
             shape_path.display(),
             elasticity_path.display()
@@ -226,7 +227,7 @@ fn print_span_kinds(
         let central = members[members.len() / 2];
         let (lo, hi) = along_range(central)?;
         let s = &line.spans[central];
-        println!(
+        outln!(
             "span kind: {} m, {} droppers, {} spans outside overlaps; central span {central}: \
              elasticity {:.4} .. {:.4} mm/N along the contact wire, uniformity {:.1} %",
             s.length,
@@ -237,12 +238,12 @@ fn print_span_kinds(
             100.0 * (hi - lo) / (hi + lo)
         );
         if central != tabulated {
-            print!("{}", analysis.table(central, &[])?.render());
+            out!("{}", analysis.table(central, &[])?.render());
         }
     }
     for (span, names) in &overlaps {
         let (lo, hi) = along_range(*span)?;
-        println!(
+        outln!(
             "overlap span {span} ({:.1} .. {:.1} m, sections {}): running contact wire \
              elasticity {:.4} .. {:.4} mm/N, uniformity {:.1} %",
             line.supports[*span].x,
@@ -252,7 +253,7 @@ fn print_span_kinds(
             hi * 1e3,
             100.0 * (hi - lo) / (hi + lo)
         );
-        print!("{}", analysis.table(*span, &[])?.render());
+        out!("{}", analysis.table(*span, &[])?.render());
     }
     Ok(())
 }

@@ -88,7 +88,7 @@ pub fn run(args: &SweepArgs) -> Result<ExitCode> {
     if args.collect {
         claim(&study, &args.out, false, true)?;
         let files = write_outputs(&study, &args.out).map_err(anyhow::Error::msg)?;
-        println!("{} files in {}", files.len(), args.out.display());
+        outln!("{} files in {}", files.len(), args.out.display());
         return Ok(ExitCode::SUCCESS);
     }
     // Every case is checked before the folder is touched or any case runs.
@@ -101,7 +101,7 @@ pub fn run(args: &SweepArgs) -> Result<ExitCode> {
                 CaseState::Failed(_) => "failed",
                 CaseState::Pending => "pending",
             };
-            println!(
+            outln!(
                 "{}",
                 serde_json::json!({"index": case.index, "id": case.id, "values": case.values, "state": state})
             );
@@ -122,7 +122,7 @@ pub fn run(args: &SweepArgs) -> Result<ExitCode> {
     );
     let files = write_outputs(&study, &args.out).map_err(anyhow::Error::msg)?;
     if !args.quiet {
-        println!(
+        outln!(
             "{} cases: {} run now, {} kept from before, {} failed, in {:.1} s wall; {} files in {}",
             study.cases.len(),
             summary.ran,

@@ -1,4 +1,4 @@
-//! `contactline run` failures: clear message, non-zero exit, nothing written.
+//! `contactline` command-line failures: clear message, non-zero exit, nothing written.
 
 use std::path::{Path, PathBuf};
 
@@ -195,4 +195,23 @@ fn a_communication_step_above_the_catenary_time_step_maximum_names_the_step() {
         "{stderr}"
     );
     assert!(entries(cwd.path()).is_empty(), "{:?}", entries(cwd.path()));
+}
+
+#[test]
+fn printing_into_a_closed_pipe_neither_panics_nor_fails() {
+    // The reading end is closed before the program starts, so every write to stdout gets
+    // EPIPE (Rust ignores SIGPIPE): what `contactline sweep --list | head -1` meets after one line.
+    let (reader, writer) = std::io::pipe().unwrap();
+    drop(reader);
+    let cwd = tempfile::tempdir().unwrap();
+    let study = support::workspace().join("examples/studies/chengdu-chongqing-378.toml");
+    let output = std::process::Command::new(env!("CARGO_BIN_EXE_contactline"))
+        .current_dir(cwd.path())
+        .args(["sweep", study.to_str().unwrap(), "--out", "study", "--list"])
+        .stdout(writer)
+        .output()
+        .unwrap();
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(!stderr.contains("panicked"), "{stderr}");
+    assert!(output.status.success(), "{:?}: {stderr}", output.status);
 }

@@ -28,14 +28,14 @@ fn print_single(o: &RunOptions) -> Result<()> {
         std::fs::write(path, serde_json::to_string_pretty(&result)?)?;
     }
     let (start, end) = o.section();
-    println!(
+    outln!(
         "EN 50318 reference case, monolithic, {} km/h; section {start}–{end} m ({} samples at {} Hz); filter: {}; σ population",
         o.speed_kmh,
         result.section_samples,
         1.0 / result.dt,
         o.filter.describe()
     );
-    println!(
+    outln!(
         "line {}; catenary {}; k_c = {} N/m, pantograph c = {:?} N s/m, F0 = {} N, Rayleigh α = {} 1/s, β = {} s\n",
         o.line,
         result.catenary_model,
@@ -45,11 +45,11 @@ fn print_single(o: &RunOptions) -> Result<()> {
         o.alpha,
         o.beta
     );
-    print!(
+    out!(
         "{}",
         table::against_table2(result.stats(o.filter), Some(result.max_support_uplift))
     );
-    println!(
+    outln!(
         "\n{} unknowns; set-up {:.1} s; {} steps of {} s in {:.1} s wall: wall/simulated = {:.1}",
         result.unknowns,
         result.setup_s,
@@ -79,10 +79,10 @@ pub fn run(args: &ValidateArgs) -> Result<()> {
         FilterKind::Butterworth => butterworth,
     };
     let (start, end) = o.section();
-    println!(
+    outln!(
         "record {path}; section {start}–{end} m ({samples} samples); filter: {}",
         o.filter.describe()
     );
-    print!("{}", table::against_table2(&stats, None));
+    out!("{}", table::against_table2(&stats, None));
     Ok(())
 }
