@@ -1,0 +1,137 @@
+#!/usr/bin/env python3
+"""Compare two sweeps of the same study grid (two `cases.csv` files written by `contactline
+sweep`), case by case, for one pantograph: its statistical minimum, actual minimum and actual
+maximum in both, the verdict of both, and whether the verdicts agree; then a summary of the
+cases finished in both.
+
+    python3 examples/compare_sweeps.py SWEEP/cases.csv REFERENCE/cases.csv \
+        [--pantograph trailing] [--verdict minima_positive] [--labels A B]
+
+Used in docs/study-378.md for the 54 cases on the linearised catenary against the same cases on
+the nonlinear one. The sweeps must vary the same parameters; a case id with other parameter
+values in the two files is refused. Standard library only.
+"""
+
+import argparse
+import csv
+import sys
+
+# (column suffix in cases.csv, label)
+QUANTITIES = [("stat_min_N", "Fm−3σ"), ("min_N", "min"), ("max_N", "max")]
+VERDICTS = ("minima_positive", "seed_criteria_pass", "en50367_pass")
+FIXED = {"case", "status", "error"}
+
+
+def load(path, pantograph):
+    try:
+        with open(path, encoding="utf-8", newline="") as f:
+            rows = list(csv.DictReader(f))
+    except (OSError, csv.Error, UnicodeDecodeError) as e:
+        sys.exit(f"{path}: {e}")
+    if not rows or "case" not in rows[0] or "status" not in rows[0]:
+        sys.exit(f"{path}: no 'case' and 'status' columns (not a cases.csv of contactline sweep?)")
+    columns = list(rows[0])
+    if not any(c.startswith(pantograph + ".") for c in columns):
+        names = sorted(pantograph_names(columns))
+        sys.exit(f"{path}: no pantograph '{pantograph}' (it has {', '.join(names) or 'none'})")
+    parameters = [
+        c for c in columns
+        if c not in FIXED and not any(c.startswith(p + ".") for p in pantograph_names(columns))
+    ]
+    return parameters, {row["case"]: row for row in rows}
+
+
+def pantograph_names(columns):
+    return {c.split(".")[0] for c in columns if c.endswith(".mean_N")}
+
+
+def number(row, column):
+    try:
+        return float(row[column])
+    except (KeyError, TypeError, ValueError):
+        return None
+
+
+def compare(path_a, path_b, pantograph, verdict, labels):
+    params_a, cases_a = load(path_a, pantograph)
+    params_b, cases_b = load(path_b, pantograph)
+    if params_a != params_b:
+        sys.exit(f"the sweeps vary different parameters: {params_a} and {params_b}")
+    a, b = labels
+    done = []
+    for case, row_b in cases_b.items():
+        row_a = cases_a.get(case)
+        if row_a is None:
+            continue
+        for p in params_a:
+            if number(row_a, p) != number(row_b, p):
+                sys.exit(f"{case}: {p} is {row_a[p]} in {path_a} but {row_b[p]} in {path_b}")
+        if row_a["status"] == "done" and row_b["status"] == "done":
+            done.append((case, row_a, row_b))
+    if not done:
+        sys.exit(f"no case is finished in both {path_a} and {path_b}")
+
+    head = [f"| case | {' | '.join(params_a)} |"]
+    rule = ["|---|" + "---:|" * len(params_a)]
+    for _, label in QUANTITIES:
+        head.append(f" {a} {label} | {b} {label} |")
+        rule.append("---:|---:|")
+    head.append(f" {a} {verdict} | {b} {verdict} | agree |")
+    rule.append("---|---|---|")
+    lines = ["".join(head), "".join(rule)]
+    agree = 0
+    lower, higher = [], []
+    for case, row_a, row_b in done:
+        cells = [case] + [f"{number(row_a, p):g}" for p in params_a]
+        for suffix, _ in QUANTITIES:
+            for row in (row_a, row_b):
+                x = number(row, f"{pantograph}.{suffix}")
+                cells.append("–" if x is None else f"{x:.1f}")
+        va = row_a.get(f"{pantograph}.{verdict}") == "true"
+        vb = row_b.get(f"{pantograph}.{verdict}") == "true"
+        agree += va == vb
+        cells += ["yes" if va else "**no**", "yes" if vb else "**no**",
+                  "yes" if va == vb else "**no**"]
+        lines.append("| " + " | ".join(cells) + " |")
+        sa, sb = (number(r, f"{pantograph}.stat_min_N") for r in (row_a, row_b))
+        ma, mb = (number(r, f"{pantograph}.max_N") for r in (row_a, row_b))
+        if sa is not None and sb is not None:
+            lower.append(sa - sb)
+        if ma is not None and mb is not None:
+            higher.append(ma - mb)
+    n = len(done)
+    lines.append("")
+    lines.append(
+        f"{n} cases finished in both (of {len(cases_b)} in {b}); the {pantograph} pantograph's "
+        f"{verdict} verdicts agree in {agree} of {n}."
+    )
+    if lower:
+        below = sum(d < 0 for d in lower)
+        lines.append(
+            f"{a} Fm−3σ minus {b} Fm−3σ: {min(lower):+.1f} to {max(lower):+.1f} N "
+            f"(mean {sum(lower) / len(lower):+.1f} N), lower in {below} of {len(lower)} cases."
+        )
+    if higher:
+        above = sum(d > 0 for d in higher)
+        lines.append(
+            f"{a} max minus {b} max: {min(higher):+.1f} to {max(higher):+.1f} N "
+            f"(mean {sum(higher) / len(higher):+.1f} N), higher in {above} of {len(higher)} cases."
+        )
+    return "\n".join(lines)
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("sweep", help="cases.csv of the sweep to compare")
+    parser.add_argument("reference", help="cases.csv of the reference sweep")
+    parser.add_argument("--pantograph", default="trailing", help="pantograph name (default: trailing)")
+    parser.add_argument("--verdict", default="minima_positive", choices=VERDICTS,
+                        help="verdict column to compare (default: minima_positive)")
+    parser.add_argument("--labels", nargs=2, metavar=("SWEEP", "REFERENCE"),
+                        default=("sweep", "reference"), help="column names")
+    args = parser.parse_args()
+    print(compare(args.sweep, args.reference, args.pantograph, args.verdict, args.labels))
+
+
+if __name__ == "__main__":
+    main()
