@@ -1,7 +1,7 @@
 //! [`catenary::coupling::MonolithicPantograph`] for the EN 50318 three-mass pantograph of the
 //! `pantograph-lumped` crate: the one adapter behind the host's monolithic reference run and the
-//! catenary crate's tests, benches and examples (physics crates do not depend on each other, so
-//! it lives in a crate of its own).
+//! cross-model tests and benches in `tests/` (physics crates do not depend on each other, so it
+//! lives in a crate of its own).
 //!
 //! The lumped model integrates exactly for a force held over a step. Holding the step's mean
 //! force $(F_n + F_{n+1})/2$ makes it second-order accurate, like the catenary's trapezoidal
