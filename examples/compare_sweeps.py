@@ -80,43 +80,34 @@ def compare(path_a, path_b, pantograph, verdict, labels):
     rule.append("---|---|---|")
     lines = ["".join(head), "".join(rule)]
     agree = 0
-    lower, higher = [], []
+    differences = {suffix: [] for suffix, _ in QUANTITIES}
     for case, row_a, row_b in done:
         cells = [case] + [f"{number(row_a, p):g}" for p in params_a]
         for suffix, _ in QUANTITIES:
-            for row in (row_a, row_b):
-                x = number(row, f"{pantograph}.{suffix}")
-                cells.append("–" if x is None else f"{x:.1f}")
+            x, y = (number(row, f"{pantograph}.{suffix}") for row in (row_a, row_b))
+            cells += ["–" if v is None else f"{v:.1f}" for v in (x, y)]
+            if x is not None and y is not None:
+                differences[suffix].append(x - y)
         va = row_a.get(f"{pantograph}.{verdict}") == "true"
         vb = row_b.get(f"{pantograph}.{verdict}") == "true"
         agree += va == vb
         cells += ["yes" if va else "**no**", "yes" if vb else "**no**",
                   "yes" if va == vb else "**no**"]
         lines.append("| " + " | ".join(cells) + " |")
-        sa, sb = (number(r, f"{pantograph}.stat_min_N") for r in (row_a, row_b))
-        ma, mb = (number(r, f"{pantograph}.max_N") for r in (row_a, row_b))
-        if sa is not None and sb is not None:
-            lower.append(sa - sb)
-        if ma is not None and mb is not None:
-            higher.append(ma - mb)
     n = len(done)
     lines.append("")
     lines.append(
         f"{n} cases finished in both (of {len(cases_b)} in {b}); the {pantograph} pantograph's "
         f"{verdict} verdicts agree in {agree} of {n}."
     )
-    if lower:
-        below = sum(d < 0 for d in lower)
-        lines.append(
-            f"{a} Fm−3σ minus {b} Fm−3σ: {min(lower):+.1f} to {max(lower):+.1f} N "
-            f"(mean {sum(lower) / len(lower):+.1f} N), lower in {below} of {len(lower)} cases."
-        )
-    if higher:
-        above = sum(d > 0 for d in higher)
-        lines.append(
-            f"{a} max minus {b} max: {min(higher):+.1f} to {max(higher):+.1f} N "
-            f"(mean {sum(higher) / len(higher):+.1f} N), higher in {above} of {len(higher)} cases."
-        )
+    for suffix, label in QUANTITIES:
+        d = differences[suffix]
+        if d:
+            lines.append(
+                f"{a} {label} minus {b} {label}: {min(d):+.1f} to {max(d):+.1f} N "
+                f"(mean {sum(d) / len(d):+.1f} N), higher in {sum(x > 0 for x in d)} and "
+                f"lower in {sum(x < 0 for x in d)} of {len(d)} cases."
+            )
     return "\n".join(lines)
 
 

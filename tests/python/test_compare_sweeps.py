@@ -46,10 +46,12 @@ def test_cases_finished_in_both_are_compared_and_summarised(tmp_path):
     assert not any(line.startswith("| case-002") for line in lines)
     assert ("2 cases finished in both (of 3 in nl); the trailing pantograph's minima_positive "
             "verdicts agree in 1 of 2.") in lines
-    assert "lin Fm−3σ minus nl Fm−3σ: -25.0 to -10.0 N (mean -17.5 N), lower in 2 of 2 cases." \
-        in lines
-    assert "lin max minus nl max: +20.0 to +100.0 N (mean +60.0 N), higher in 2 of 2 cases." \
-        in lines
+    assert ("lin Fm−3σ minus nl Fm−3σ: -25.0 to -10.0 N (mean -17.5 N), higher in 0 and lower "
+            "in 2 of 2 cases.") in lines
+    assert ("lin min minus nl min: -10.0 to -2.0 N (mean -6.0 N), higher in 0 and lower in 2 "
+            "of 2 cases.") in lines
+    assert ("lin max minus nl max: +20.0 to +100.0 N (mean +60.0 N), higher in 2 and lower in 0 "
+            "of 2 cases.") in lines
 
 
 def test_a_case_with_other_parameter_values_is_refused(tmp_path):
