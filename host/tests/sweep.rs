@@ -532,3 +532,33 @@ fn sigterm_to_the_sweep_stops_its_running_case_starts_no_other_and_keeps_the_fol
         "{stdout}"
     );
 }
+
+#[test]
+fn a_moved_checkout_keeps_its_fingerprint_and_another_line_does_not() {
+    // The same study, base scenario and line in two folders, paths relative as in examples/:
+    // the case scenarios name different absolute paths but are the same study.
+    let write = |dir: &Path, tension: &str| {
+        let line =
+            std::fs::read_to_string(support::workspace().join("examples/lines/short-3span.toml"))
+                .unwrap()
+                .replacen("tension = 16000.0", tension, 1);
+        std::fs::create_dir_all(dir.join("scenarios")).unwrap();
+        std::fs::write(dir.join("scenarios/line.toml"), line).unwrap();
+        let base = std::fs::read_to_string(base_scenario(dir, Path::new("line.toml"))).unwrap();
+        std::fs::write(dir.join("scenarios/base.toml"), base).unwrap();
+        std::fs::write(
+            dir.join("study.toml"),
+            "title = \"moved\"\nscenario = \"scenarios/base.toml\"\n[[axis]]\nparameter = \"train.pantograph_spacing_m\"\nvalues = [20.0, 30.0]\n",
+        )
+        .unwrap();
+        contactline::sweep::Study::from_file(&dir.join("study.toml")).unwrap()
+    };
+    let here = tempfile::tempdir().unwrap();
+    let there = tempfile::tempdir().unwrap();
+    let a = write(here.path(), "tension = 16000.0");
+    let b = write(&there.path().join("deeper"), "tension = 16000.0");
+    assert_eq!(a.fingerprint(), b.fingerprint());
+    let other = tempfile::tempdir().unwrap();
+    let c = write(other.path(), "tension = 17000.0");
+    assert_ne!(a.fingerprint(), c.fingerprint());
+}

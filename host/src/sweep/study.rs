@@ -632,19 +632,32 @@ impl Study {
     }
 
     /// Fingerprint of everything that defines the cases' results (their input files, with a
-    /// placeholder for the output folder so a moved folder is still recognised): a folder
-    /// started by one study is never continued by another.
+    /// placeholder for the output folder and for the base scenario's folder, which the case
+    /// scenarios' relative paths are resolved against, so a moved output folder or a moved
+    /// checkout is still recognised): a folder started by one study is never continued by
+    /// another. The base line file is part of it whether an axis varies it or not; the FMU
+    /// binaries are not (docs/study-378.md, section 5).
     pub fn fingerprint(&self) -> String {
         let mut hash = Fnv1a::default();
+        let scenario_dir = self
+            .scenario_path
+            .parent()
+            .map(|d| d.display().to_string())
+            .unwrap_or_default();
         for case in &self.cases {
             let case_dir = Path::new("OUT").join("cases").join(&case.id);
-            let (scenario, line) = self
+            let (mut scenario, line) = self
                 .case_inputs(case, &case_dir.join("line.toml"), &case_dir)
                 .unwrap_or_default();
+            if !scenario_dir.is_empty() {
+                scenario = scenario.replace(&scenario_dir, "SCENARIO_DIR");
+            }
             hash.update(case.id.as_bytes());
             hash.update(scenario.as_bytes());
             hash.update(line.unwrap_or_default().as_bytes());
         }
+        // The base line file's text: the case scenarios only name it when no axis varies it.
+        hash.update(self.line_text.as_deref().unwrap_or_default().as_bytes());
         for p in self.parameter_files() {
             hash.update(std::fs::read(p).unwrap_or_default());
         }
