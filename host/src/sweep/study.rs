@@ -496,6 +496,19 @@ impl Study {
         line_file: &Path,
         out: &Path,
     ) -> Result<(String, Option<String>), String> {
+        let dir = self.scenario_path.parent().unwrap_or(Path::new("."));
+        self.inputs_resolved_against(case, line_file, out, dir)
+    }
+
+    /// [`Study::case_inputs`] with the base scenario's relative paths resolved against `dir`
+    /// (the fingerprint passes a placeholder, so a moved checkout keeps its fingerprint).
+    fn inputs_resolved_against(
+        &self,
+        case: &Case,
+        line_file: &Path,
+        out: &Path,
+        dir: &Path,
+    ) -> Result<(String, Option<String>), String> {
         let mut scenario = parse_toml(&self.scenario_path, &self.scenario_text)?;
         let mut line = match (&self.line_path, &self.line_text) {
             (Some(p), Some(t)) => Some(parse_toml(p, t)?),
@@ -515,11 +528,6 @@ impl Study {
             set_number(root, &axis.path, value)
                 .map_err(|e| format!("{}: {e}", axis.spec.parameter))?;
         }
-        let dir = self
-            .scenario_path
-            .parent()
-            .unwrap_or(Path::new("."))
-            .to_path_buf();
         let absolute = |p: &str| -> String {
             let path = Path::new(p);
             if path.is_relative() {
@@ -639,19 +647,16 @@ impl Study {
     /// binaries are not (docs/study-378.md, section 5).
     pub fn fingerprint(&self) -> String {
         let mut hash = Fnv1a::default();
-        let scenario_dir = self
-            .scenario_path
-            .parent()
-            .map(|d| d.display().to_string())
-            .unwrap_or_default();
         for case in &self.cases {
             let case_dir = Path::new("OUT").join("cases").join(&case.id);
-            let (mut scenario, line) = self
-                .case_inputs(case, &case_dir.join("line.toml"), &case_dir)
+            let (scenario, line) = self
+                .inputs_resolved_against(
+                    case,
+                    &case_dir.join("line.toml"),
+                    &case_dir,
+                    Path::new("SCENARIO_DIR"),
+                )
                 .unwrap_or_default();
-            if !scenario_dir.is_empty() {
-                scenario = scenario.replace(&scenario_dir, "SCENARIO_DIR");
-            }
             hash.update(case.id.as_bytes());
             hash.update(scenario.as_bytes());
             hash.update(line.unwrap_or_default().as_bytes());
