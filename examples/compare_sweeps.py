@@ -31,18 +31,12 @@ def load(path, pantograph):
     if not rows or "case" not in rows[0] or "status" not in rows[0]:
         sys.exit(f"{path}: no 'case' and 'status' columns (not a cases.csv of contactline sweep?)")
     columns = list(rows[0])
-    if not any(c.startswith(pantograph + ".") for c in columns):
-        names = sorted(pantograph_names(columns))
-        sys.exit(f"{path}: no pantograph '{pantograph}' (it has {', '.join(names) or 'none'})")
-    parameters = [
-        c for c in columns
-        if c not in FIXED and not any(c.startswith(p + ".") for p in pantograph_names(columns))
-    ]
+    names = {c.split(".")[0] for c in columns if c.endswith(".mean_N")}
+    if pantograph not in names:
+        known = ", ".join(sorted(names)) or "none"
+        sys.exit(f"{path}: no pantograph '{pantograph}' (it has {known})")
+    parameters = [c for c in columns if c not in FIXED and c.split(".")[0] not in names]
     return parameters, {row["case"]: row for row in rows}
-
-
-def pantograph_names(columns):
-    return {c.split(".")[0] for c in columns if c.endswith(".mean_N")}
 
 
 def number(row, column):
@@ -115,7 +109,8 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("sweep", help="cases.csv of the sweep to compare")
     parser.add_argument("reference", help="cases.csv of the reference sweep")
-    parser.add_argument("--pantograph", default="trailing", help="pantograph name (default: trailing)")
+    parser.add_argument("--pantograph", default="trailing",
+                        help="pantograph name (default: trailing)")
     parser.add_argument("--verdict", default="minima_positive", choices=VERDICTS,
                         help="verdict column to compare (default: minima_positive)")
     parser.add_argument("--labels", nargs=2, metavar=("SWEEP", "REFERENCE"),
