@@ -181,6 +181,11 @@ pub enum CatenaryModel {
     /// ([`crate::dynamics::Stepper`], tolerance `dynamics.relative_tolerance`): the reference
     /// and the default ([`DEFAULT_MODEL`]).
     Nonlinear,
+    /// The same nonlinear model split into its linearisation about the static state (solved
+    /// with the linearised model's one factorisation and low-rank events) and the nonlinear
+    /// remainder, iterated every step to the nonlinear model's residual tolerance
+    /// ([`crate::linearised::LinearisedStepper::try_new_with`]).
+    Split,
 }
 
 impl Default for CatenaryModel {
@@ -191,13 +196,14 @@ impl Default for CatenaryModel {
 
 impl CatenaryModel {
     /// Every model, in the order of [`Self::name`]'s list.
-    pub const ALL: [Self; 2] = [Self::Linearised, Self::Nonlinear];
+    pub const ALL: [Self; 3] = [Self::Linearised, Self::Nonlinear, Self::Split];
 
     /// The name used by the FMU parameter `model` and `contactline run --catenary-model`.
     pub const fn name(self) -> &'static str {
         match self {
             Self::Linearised => "linearised",
             Self::Nonlinear => "nonlinear",
+            Self::Split => "split",
         }
     }
 
@@ -210,7 +216,7 @@ impl CatenaryModel {
             .into_iter()
             .find(|m| m.name() == name)
             .ok_or_else(|| {
-                format!("unknown catenary model '{name}': expected linearised or nonlinear")
+                format!("unknown catenary model '{name}': expected linearised, nonlinear or split")
             })
     }
 }

@@ -212,6 +212,11 @@ impl Assembly {
         Ok(out)
     }
 
+    /// Wire-element kernels (index as [`Mesh::beams`]).
+    pub fn beam_kernels(&self) -> &[AncfBeam] {
+        &self.beams
+    }
+
     /// Dropper kernels (index as [`Mesh::droppers`]).
     pub fn dropper_kernels(&self) -> &[AncfCable] {
         &self.droppers

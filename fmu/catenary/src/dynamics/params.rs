@@ -107,6 +107,22 @@ pub struct DynamicsParams {
     /// solve the same system, to round-off.
     #[serde(default)]
     pub linear_solver: LinearSolver,
+    /// Linear solves a step of the split model may take
+    /// ([`crate::linearised::LinearisedStepper::try_new_with`]; default
+    /// [`DEFAULT_REMAINDER_PASSES`], ≥ 2): after each but the last the nonlinear residual is
+    /// evaluated and the step accepted once it meets the tolerances above; the last is
+    /// accepted without that evaluation.
+    #[serde(default = "default_remainder_passes")]
+    pub remainder_passes: usize,
+}
+
+/// Default [`DynamicsParams::remainder_passes`]: a predictor and one corrector, one force
+/// evaluation a step (Newton takes three on the EN 50318 line); every contact-force statistic
+/// of the EN 50318 run within 0.4 % of Newton's (docs/performance.md, "The split model").
+pub const DEFAULT_REMAINDER_PASSES: usize = 2;
+
+fn default_remainder_passes() -> usize {
+    DEFAULT_REMAINDER_PASSES
 }
 
 impl Default for DynamicsParams {
@@ -123,6 +139,7 @@ impl Default for DynamicsParams {
             refactor_on_active_set_change: false,
             consistent_initial_acceleration: true,
             linear_solver: LinearSolver::Envelope,
+            remainder_passes: DEFAULT_REMAINDER_PASSES,
         }
     }
 }
@@ -169,6 +186,9 @@ impl DynamicsParams {
         }
         if self.max_iterations == 0 {
             return Err(bad("max_iterations", 0.0));
+        }
+        if self.remainder_passes < 2 {
+            return Err(bad("remainder_passes", self.remainder_passes as f64));
         }
         Ok(())
     }

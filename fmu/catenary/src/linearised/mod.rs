@@ -35,6 +35,8 @@
 //! so a step is a function of the state alone: restoring a state continues bit for bit.
 
 mod columns;
+mod local;
+mod remainder;
 
 #[cfg(test)]
 mod tests;
@@ -50,6 +52,8 @@ use crate::dynamics::{
 use crate::element::shape;
 use crate::linalg::EnvelopeCholesky;
 use columns::ColumnCache;
+use local::LocalMembers;
+use remainder::{Remainder, Which};
 
 /// Active-set passes per step at most; the last one is kept if they do not settle.
 const MAX_ACTIVE_SET_PASSES: usize = 16;
@@ -146,6 +150,11 @@ pub struct LinearisedStepper {
     a: Vec<f64>,
     /// Scratch in factor numbering for the columns' sum in `solve_events`.
     segment: Vec<f64>,
+    /// The nonlinear remainder, iterated every step (`model = split`); `None`: the
+    /// linearised model.
+    remainder: Option<Remainder>,
+    /// The split model's members solved exactly in the small system ([`local`]).
+    local: LocalMembers,
     timers: StageTimers,
 }
 
@@ -169,6 +178,23 @@ impl LinearisedStepper {
         system: &mut ContactSystem<'_>,
         params: DynamicsParams,
         state: &mut DynamicState,
+    ) -> Result<Self, StepError> {
+        Self::try_new_with(system, params, state, false)
+    }
+
+    /// As [`Self::try_new`], with the nonlinear remainder iterated every step when
+    /// `nonlinear` is set ([`remainder`]; the split model): the full nonlinear force, solved
+    /// with the linearised model's one factorisation, each step until the remainder meets
+    /// `params`' Newton tolerances or after [`DynamicsParams::remainder_passes`] solves,
+    /// whichever comes first (the default 2 stops at the second, unverified).
+    ///
+    /// # Errors
+    /// As [`Self::try_new`].
+    pub fn try_new_with(
+        system: &mut ContactSystem<'_>,
+        params: DynamicsParams,
+        state: &mut DynamicState,
+        nonlinear: bool,
     ) -> Result<Self, StepError> {
         params.validate()?;
         let coefficients = params.coefficients();
@@ -223,13 +249,17 @@ impl LinearisedStepper {
             }
         }
         let mesh = &system.structure().assembly().mesh;
+        let mut springs = Vec::new();
         for spring in &mesh.springs {
             if let Some(d) = mesh.dof(spring.coordinate)
                 && spring.damping != 0.0
             {
                 extra_damping.push((d.0 as u32, d.0 as u32, spring.damping));
+                springs.push((d.0, spring.damping));
             }
         }
+        let remainder = nonlinear
+            .then(|| Remainder::new(SymmetricLower::new(pattern.as_ref(), &k0), springs, n));
         let jm = 1.0 + gamma * dt * rayleigh.alpha;
         let jk = gamma * dt * rayleigh.beta + beta_newmark * dt * dt;
         let mut jacobian: Vec<f64> = mass.iter().zip(&k0).map(|(m, k)| jm * m + jk * k).collect();
@@ -301,6 +331,7 @@ impl LinearisedStepper {
             });
         }
         let dropper_count = droppers.len();
+        let local = LocalMembers::new(system, &state.q);
         Ok(Self {
             params,
             beta_newmark,
@@ -324,8 +355,39 @@ impl LinearisedStepper {
             free: vec![0.0; n],
             a: vec![0.0; n],
             segment: vec![0.0; n],
+            remainder,
+            local,
             timers: StageTimers::default(),
         })
+    }
+
+    /// Remainder passes (linear solves of the nonlinear model) over all steps so far; 0 for
+    /// the linearised model.
+    pub fn remainder_passes(&self) -> usize {
+        self.remainder.as_ref().map_or(0, |r| r.passes)
+    }
+
+    /// The split model's remainder the next step starts from (part of the state it
+    /// continues from); `None` for the linearised model or before the first step.
+    pub fn remainder_start(&self) -> Option<&[f64]> {
+        self.remainder
+            .as_ref()
+            .filter(|r| r.current)
+            .map(|r| &r.at_start[..])
+    }
+
+    /// Sets the remainder the next step starts from ([`Self::remainder_start`] of a saved
+    /// state); `None` evaluates it afresh at the state.
+    pub fn set_remainder_start(&mut self, start: Option<&[f64]>) {
+        if let Some(r) = &mut self.remainder {
+            match start {
+                Some(g) if g.len() == r.at_start.len() => {
+                    r.at_start.copy_from_slice(g);
+                    r.current = true;
+                }
+                _ => r.current = false,
+            }
+        }
     }
 
     /// The parameters in use.
@@ -374,6 +436,29 @@ impl LinearisedStepper {
         let dt = self.params.dt;
         let t_new = state.t + dt;
         lap(&mut timers.commit, || self.dropper_bits(system, &state.q));
+        if let Some(r) = &mut self.remainder {
+            lap(&mut timers.force, || {
+                self.local.choose(system, &self.q0, t_new);
+                if !r.current {
+                    r.evaluate(
+                        system,
+                        state.t,
+                        (&state.q, &state.v),
+                        (&self.q0, &self.r0),
+                        Which::AtStart,
+                    );
+                    r.current = true;
+                }
+                Remainder::without_exact(
+                    &r.at_start,
+                    &mut r.held,
+                    &state.q,
+                    &self.droppers,
+                    &self.changed,
+                    &self.local,
+                );
+            });
+        }
         let (beta, gamma) = (self.beta_newmark, self.gamma);
         let rayleigh = self.params.rayleigh;
         let (jm, jk) = (self.jm, self.jk);
@@ -397,6 +482,11 @@ impl LinearisedStepper {
             for (r, r0) in self.rhs.iter_mut().zip(&self.r0) {
                 *r += r0;
             }
+            if let Some(g) = &self.remainder {
+                for (r, held) in self.rhs.iter_mut().zip(&g.held) {
+                    *r += held;
+                }
+            }
             let scale = gamma * dt / jk;
             for &(i, j, c) in &self.extra_damping {
                 let (i, j) = (i as usize, j as usize);
@@ -408,7 +498,15 @@ impl LinearisedStepper {
         for i in 0..n {
             free[i] = -(rhs[i] + p[i] / jk);
         }
-        let (passes, changes) = lap(&mut timers.force, || self.events(system, t_new));
+        let (mut passes, mut changes) = lap(&mut timers.force, || self.events(system, t_new));
+        let mut residual = 0.0;
+        if self.remainder.is_some() {
+            let (more_passes, more_changes, norm) =
+                self.iterate_remainder(system, t_new, timers)?;
+            passes += more_passes;
+            changes += more_changes;
+            residual = norm;
+        }
         lap(&mut timers.commit, || {
             // The new q and v in the predictor's storage (rewritten by the next step), checked
             // in passes without early exit, then swapped into the state: no copies, and the
@@ -443,13 +541,99 @@ impl LinearisedStepper {
             state.t = t_new;
             Ok(())
         })?;
+        if let Some(g) = &mut self.remainder {
+            // g at the accepted iterate is g at the new state: the next step's first guess.
+            std::mem::swap(&mut g.at_start, &mut g.trial_full);
+            g.current = true;
+        }
         Ok(StepReport {
             iterations: passes,
             factorizations: 0,
             active_set_changes: changes,
-            residual: 0.0,
+            residual,
             timers: StageTimers::default(),
         })
+    }
+
+    /// The remainder's passes after the first linear solve (in `self.a`): evaluate $g$ at the
+    /// iterate; accept when the nonlinear residual $g - g_\text{held}$ meets the tolerance,
+    /// else solve again with the new $g$; the last of
+    /// [`DynamicsParams::remainder_passes`] solves is accepted without an evaluation. Returns
+    /// (extra active-set passes, changes, the last evaluated residual's norm).
+    fn iterate_remainder(
+        &mut self,
+        system: &mut ContactSystem<'_>,
+        t_new: f64,
+        timers: &mut StageTimers,
+    ) -> Result<(usize, usize, f64), StepError> {
+        let n = self.q0.len();
+        let dt = self.params.dt;
+        let (bdt2, gdt) = (self.beta_newmark * dt * dt, self.gamma * dt);
+        let (mut passes, mut changes) = (0, 0);
+        let mut solves = 1;
+        loop {
+            let g = self.remainder.as_mut().expect("the split model");
+            let scale = lap(&mut timers.force, || {
+                let (a, qp, vp) = (&self.a[..n], &self.q_predicted[..n], &self.v_predicted[..n]);
+                let (q, v) = (&mut g.q[..n], &mut g.v[..n]);
+                for i in 0..n {
+                    q[i] = qp[i] + bdt2 * a[i];
+                    v[i] = vp[i] + gdt * a[i];
+                }
+                let (q, v) = (std::mem::take(&mut g.q), std::mem::take(&mut g.v));
+                let scale = g.evaluate(system, t_new, (&q, &v), (&self.q0, &self.r0), Which::Trial);
+                Remainder::without_exact(
+                    &g.trial_full,
+                    &mut g.trial,
+                    &q,
+                    &self.droppers,
+                    &self.changed,
+                    &self.local,
+                );
+                (g.q, g.v) = (q, v);
+                scale
+            });
+            let (trial, held) = (&g.trial[..n], &mut g.held[..n]);
+            let mut norm: f64 = 0.0;
+            for i in 0..n {
+                norm = norm.max((trial[i] - held[i]).abs());
+            }
+            if !norm.is_finite() {
+                return Err(StepError::NoConvergence {
+                    iterations: solves,
+                    residual: norm,
+                    tolerance: self.params.residual_tolerance,
+                    t: t_new,
+                });
+            }
+            let tolerance = self.params.residual_tolerance + self.params.relative_tolerance * scale;
+            if norm <= tolerance {
+                g.passes += solves;
+                return Ok((passes, changes, norm));
+            }
+            // Solve again with the new g: the free acceleration moves by −J⁻¹(g − g_held).
+            let rhs = &mut self.rhs[..n];
+            for i in 0..n {
+                rhs[i] = trial[i] - held[i];
+                held[i] = trial[i];
+            }
+            lap(&mut timers.solve, || self.llt.solve_in_place(&mut self.rhs));
+            for (f, r) in self.free.iter_mut().zip(&self.rhs) {
+                *f -= r;
+            }
+            let (p, c) = lap(&mut timers.force, || self.events(system, t_new));
+            passes += p;
+            changes += c;
+            solves += 1;
+            if solves >= self.params.remainder_passes {
+                // Accepted unevaluated: the next step starts from g at the last evaluated
+                // iterate (in `trial_full`), which the saved state carries.
+                if let Some(g) = &mut self.remainder {
+                    g.passes += solves;
+                }
+                return Ok((passes, changes, norm));
+            }
+        }
     }
 
     /// Whether each dropper's bit at unknowns `q` differs from the static state.
@@ -577,6 +761,11 @@ impl LinearisedStepper {
                 }
             }
         }
+        for &id in &self.local.chosen {
+            for dof in self.local.get(id).dofs.iter().flatten() {
+                local(&mut set, *dof);
+            }
+        }
         if set.is_empty() {
             return;
         }
@@ -616,6 +805,20 @@ impl LinearisedStepper {
             .filter(|(_, (_, on))| **on)
             .map(|(k, (d, _))| (k, d.dofs.map(|o| o.map(|dof| local(&mut set, dof)))))
             .collect();
+        let members: Vec<(usize, Vec<Option<usize>>)> = self
+            .local
+            .chosen
+            .iter()
+            .map(|&id| {
+                let dofs = &self.local.get(id).dofs;
+                (
+                    id,
+                    dofs.iter()
+                        .map(|o| o.map(|dof| local(&mut set, dof)))
+                        .collect(),
+                )
+            })
+            .collect();
         let mut y = DVector::<f64>::zeros(m);
         for _ in 0..MAX_DROPPER_NEWTON {
             let a_s = &free_s + &g * &y;
@@ -638,6 +841,25 @@ impl LinearisedStepper {
                     }
                 }
             }
+            for (id, idx) in &members {
+                let member = self.local.get(*id);
+                let mut e = member.e0.clone();
+                for (i, (dof, l)) in member.dofs.iter().zip(idx).enumerate() {
+                    if let (Some(dof), Some(l)) = (dof, l) {
+                        e[i] = qt[*dof] + bdt2 * a_s[*l];
+                    }
+                }
+                let (change, derivative) = member.change(&e);
+                for j in 0..idx.len() {
+                    let Some(lj) = idx[j] else { continue };
+                    target[lj] -= change[j];
+                    for (mcol, lm) in idx.iter().enumerate() {
+                        if let Some(lm) = lm {
+                            slope[(lj, *lm)] -= bdt2 * derivative[(j, mcol)];
+                        }
+                    }
+                }
+            }
             let residual = &y - &target;
             let jacobian = DMatrix::<f64>::identity(m, m) - &slope * &g;
             let Some(step) = jacobian.lu().solve(&(-residual)) else {
@@ -645,7 +867,7 @@ impl LinearisedStepper {
             };
             y += &step;
             let size = y.amax().max(f64::MIN_POSITIVE);
-            if changed.is_empty() || step.amax() <= 1e-13 * size {
+            if (changed.is_empty() && members.is_empty()) || step.amax() <= 1e-13 * size {
                 break;
             }
         }

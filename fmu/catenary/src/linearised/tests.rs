@@ -233,3 +233,89 @@ fn restoring_a_state_continues_bit_for_bit_with_a_warm_or_a_cold_column_cache() 
     cold.restore_state(&saved).unwrap();
     assert_eq!(run(&mut cold), first, "cold cache");
 }
+
+#[test]
+fn the_split_model_converged_is_newton_and_two_passes_stay_within_two_percent() {
+    // Newton converged tightly is the reference. The split model solves the same equations
+    // with the linearised matrices and the nonlinear remainder iterated: converged, it must
+    // be Newton to round-off; with its default two passes (the last accepted unevaluated) it
+    // is an approximation, judged here where the nonlinearity is strongest: the head pressed
+    // 4 cm up, contact forces from 2 kN down to 80 N, droppers going slack and taut.
+    let run = |model, tolerance, passes| {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../examples/lines/short-3span.toml"
+        );
+        let mut config = SimulationConfig::new(
+            resolve_line(path).unwrap(),
+            300.0 / 3.6,
+            vec![PantographPlacement {
+                x0: 50.0,
+                static_force: 170.0,
+            }],
+        );
+        config.model = model;
+        config.dynamics.relative_tolerance = tolerance;
+        config.dynamics.remainder_passes = passes;
+        let mut sim = CatenarySimulation::try_new(&config).unwrap();
+        let head = [HeadInput {
+            position: 0.04,
+            velocity: 0.0,
+        }];
+        (0..160)
+            .map(|_| {
+                sim.step_extrapolated(&head).unwrap();
+                sim.contacts()[0].force
+            })
+            .collect::<Vec<f64>>()
+    };
+    let reference = run(CatenaryModel::Nonlinear, 1e-9, 2);
+    let largest = reference.iter().fold(0.0f64, |m, f| m.max(f.abs()));
+    let distance = |forces: &[f64]| {
+        forces
+            .iter()
+            .zip(&reference)
+            .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
+    };
+    assert!(largest > 1000.0, "the head did not press: {largest} N");
+    let converged = distance(&run(CatenaryModel::Split, 1e-9, 25));
+    // Measured 7.5e-6 N of 2 151 N: the remainder and the exact members are the whole model.
+    assert!(
+        converged <= 1e-7 * largest,
+        "converged split against Newton: {converged:e} N of {largest} N"
+    );
+    let two_passes = distance(&run(CatenaryModel::Split, 1e-3, 2));
+    // Measured 24.4 N (1.1 %), at 130-320 N while droppers change state; the linearised
+    // model is 26.7 N off here.
+    assert!(
+        two_passes <= 0.02 * largest,
+        "two-pass split against Newton: {two_passes} N of {largest} N"
+    );
+}
+
+#[test]
+fn the_split_model_restores_a_state_bit_for_bit() {
+    let mut sim = short_line_simulation(CatenaryModel::Split);
+    let head = [HeadInput {
+        position: 0.03,
+        velocity: 0.0,
+    }];
+    for _ in 0..40 {
+        sim.step_extrapolated(&head).unwrap();
+    }
+    let saved = sim.save_state();
+    let run = |sim: &mut CatenarySimulation| {
+        (0..60)
+            .map(|_| {
+                sim.step_extrapolated(&head).unwrap();
+                sim.contacts()[0].force.to_bits()
+            })
+            .collect::<Vec<_>>()
+    };
+    let first = run(&mut sim);
+    sim.restore_state(&saved).unwrap();
+    assert_eq!(run(&mut sim), first, "the same simulation");
+    let mut fresh = short_line_simulation(CatenaryModel::Split);
+    fresh.restore_state(&saved).unwrap();
+    assert_eq!(run(&mut fresh), first, "a fresh simulation");
+}

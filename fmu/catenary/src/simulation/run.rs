@@ -38,6 +38,10 @@ pub struct SimulationState {
     /// under (`None`: none to reuse, or the linearised model, whose factorisation is fixed).
     #[serde(default)]
     pub factorization: Option<(FactorizationOrigin, Vec<CollectorLaw>)>,
+    /// The split model's nonlinear remainder the next step starts from (`None`: another
+    /// model, or evaluated afresh at the state).
+    #[serde(default)]
+    pub remainder: Option<Vec<f64>>,
 }
 
 /// The integrator of the chosen [`CatenaryModel`].
@@ -146,9 +150,14 @@ impl CatenarySimulation {
                 config.dynamics,
                 &mut state,
             )?)),
-            CatenaryModel::Linearised => Integrator::Linearised(Box::new(
-                LinearisedStepper::try_new(&mut system, config.dynamics, &mut state)?,
-            )),
+            CatenaryModel::Linearised | CatenaryModel::Split => {
+                Integrator::Linearised(Box::new(LinearisedStepper::try_new_with(
+                    &mut system,
+                    config.dynamics,
+                    &mut state,
+                    config.model == CatenaryModel::Split,
+                )?))
+            }
         };
         system.evaluate_contacts(0.0, &state.q);
         Ok(Self {
@@ -417,6 +426,10 @@ impl CatenarySimulation {
                     .map(|o| (o.clone(), self.factor_laws.clone())),
                 Integrator::Linearised(_) => None,
             },
+            remainder: match &self.integrator {
+                Integrator::Linearised(s) => s.remainder_start().map(<[f64]>::to_vec),
+                Integrator::Nonlinear(_) => None,
+            },
         }
     }
 
@@ -446,6 +459,9 @@ impl CatenarySimulation {
             )));
         }
         self.state = saved.dynamic.clone();
+        if let Integrator::Linearised(stepper) = &mut self.integrator {
+            stepper.set_remainder_start(saved.remainder.as_deref());
+        }
         if let Integrator::Nonlinear(stepper) = &mut self.integrator {
             // The factorisation the original run would reuse, rebuilt under the laws it was
             // taken with: modified Newton then continues bit for bit.
