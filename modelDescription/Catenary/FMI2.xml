@@ -95,7 +95,7 @@
       <Integer/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="model" valueReference="11" description="catenary model: nonlinear (default: the full ANCF model, Newton every step, the reference) or linearised (constant matrices about the static equilibrium, contacts and slack droppers as local corrections; its accuracy against nonlinear is in the readme)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="model" valueReference="11" description="catenary model: nonlinear (default: the full ANCF model, Newton every step, the reference), linearised (constant matrices about the static equilibrium, contacts and slack droppers as local corrections) or split (the nonlinear model through the linearised matrices: the nonlinear remainder as a predictor and one corrector a step, the contact-wire elements at a collector and the nearby steady arms exact); their accuracy against nonlinear is in the readme" causality="parameter" variability="fixed" initial="exact">
       <String start="nonlinear"/>
     </ScalarVariable>
     <!-- index 13 -->

@@ -7,7 +7,7 @@
 //! `pantograph_count`, `pantograph[i].offset` (absolute track x of the contact point at the
 //! start time; pantograph[1] leads, so the offsets decrease), `pantograph[i].static_force`,
 //! `contact_stiffness`, tension overrides, Rayleigh damping, the internal `time_step`, the catenary
-//! `model` (`nonlinear`, the default, or `linearised`) and the nonlinear model's
+//! `model` (`nonlinear`, the default, `linearised` or `split`) and the nonlinear model's
 //! `newton_relative_tolerance`.
 //!
 //! `exit_initialization` builds the line and its static equilibrium under the static contact
@@ -62,7 +62,7 @@ pub mod vr {
     pub const TIME_STEP: u32 = 9;
     /// Number of supports of the line (Int32 output).
     pub const SUPPORT_COUNT: u32 = 10;
-    /// Catenary model (String): `nonlinear` or `linearised`.
+    /// Catenary model (String): `nonlinear`, `linearised` or `split`.
     pub const MODEL: u32 = 11;
     /// Relative Newton tolerance of the nonlinear model (dimensionless).
     pub const NEWTON_RELATIVE_TOLERANCE: u32 = 12;
@@ -205,7 +205,7 @@ const GLOBAL_VARIABLES: [Variable; 12] = [
     Variable::string(
         vr::MODEL,
         parameters::MODEL,
-        "catenary model: nonlinear (default: the full ANCF model, Newton every step, the reference) or linearised (constant matrices about the static equilibrium, contacts and slack droppers as local corrections; its accuracy against nonlinear is in the readme)",
+        "catenary model: nonlinear (default: the full ANCF model, Newton every step, the reference), linearised (constant matrices about the static equilibrium, contacts and slack droppers as local corrections) or split (the nonlinear model through the linearised matrices: the nonlinear remainder as a predictor and one corrector a step, the contact-wire elements at a collector and the nearby steady arms exact); their accuracy against nonlinear is in the readme",
     )
     .parameter()
     .start_str(parameters::DEFAULT_MODEL.name()),
