@@ -1,5 +1,5 @@
-//! The linearised catenary model (an option) and the nonlinear model at its default Newton
-//! tolerance (the default mode) against the full nonlinear model with a tight Newton tolerance
+//! The linearised catenary model and the split model (options) and the nonlinear model at its
+//! default Newton tolerance (the default mode) against the full nonlinear model with a tight Newton tolerance
 //! (issue 11 target 2), monolithic, on the default scenario (EN 50318, 10 spans, section
 //! 220–330 m): at 320 km/h, at 250 km/h and with two pantographs 100 m apart at 320 km/h
 //! (200 m would take the leading one past the 550 m line).
@@ -46,8 +46,9 @@ const CASES: [Case; 3] = [
 ];
 
 /// The runs of every case: (label, catenary model, Newton relative tolerance or the default).
-const MODES: [(&str, &str, Option<f64>); 3] = [
+const MODES: [(&str, &str, Option<f64>); 4] = [
     ("linearised", "linearised", None),
+    ("split", "split", None),
     ("nonlinear, default tolerance", "nonlinear", None),
     (
         "nonlinear, tight tolerance (reference)",
@@ -142,8 +143,8 @@ fn main() {
         .map(|r| r.expect("every run done"))
         .collect();
     println!(
-        "The linearised model and the nonlinear model at its default Newton relative tolerance \
-         ({:e}) against the nonlinear model at {tolerance:e}, monolithic, EN 50318 line \
+        "The linearised and split models and the nonlinear model at its default Newton relative \
+         tolerance ({:e}) against the nonlinear model at {tolerance:e}, monolithic, EN 50318 line \
          (10 spans), section 220–330 m, 0.5 ms:\n",
         NEWTON_RELATIVE_TOLERANCE.default
     );

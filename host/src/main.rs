@@ -100,7 +100,7 @@ struct ExportArgs {
     #[arg(long, value_enum)]
     hold: Option<Hold>,
     /// Catenary model (as `run`): sets the catenary parameter `model` in the package.
-    #[arg(long, value_name = "MODEL", value_parser = ["linearised", "nonlinear"])]
+    #[arg(long, value_name = "MODEL", value_parser = ["linearised", "nonlinear", "split"])]
     catenary_model: Option<String>,
     /// Relative Newton tolerance of the nonlinear catenary model (as `run`): sets the catenary
     /// parameter `newton_relative_tolerance` in the package.
@@ -174,7 +174,7 @@ struct RunArgs {
     /// Catenary model: nonlinear (the Catenary FMU's default: the full model, the reference)
     /// or linearised (faster, accuracy in docs/performance.md); sets the catenary parameter
     /// `model`.
-    #[arg(long, value_name = "MODEL", value_parser = ["linearised", "nonlinear"])]
+    #[arg(long, value_name = "MODEL", value_parser = ["linearised", "nonlinear", "split"])]
     catenary_model: Option<String>,
     /// Relative Newton tolerance of the nonlinear catenary model (e.g. 1e-8 for a tight
     /// reference); sets the catenary parameter `newton_relative_tolerance`.

@@ -76,7 +76,7 @@ pub struct RunOptions {
     #[arg(long, value_name = "TOL")]
     pub newton_relative_tolerance: Option<f64>,
     /// Catenary model replacing the default nonlinear one (catenary parameter `model`).
-    #[arg(long, value_name = "MODEL", value_parser = ["linearised", "nonlinear"])]
+    #[arg(long, value_name = "MODEL", value_parser = ["linearised", "nonlinear", "split"])]
     pub catenary_model: Option<String>,
     /// Start of the analysis section, pantograph position, m.
     #[arg(long, value_name = "M", default_value_t = SECTION.0)]
