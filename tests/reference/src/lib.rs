@@ -230,6 +230,7 @@ pub struct Tolerances {
     pub table_1: Table1Tolerances,
     pub table_2: Table2Tolerances,
     pub linearised_model: ModelAccuracy,
+    pub split_model: ModelAccuracy,
     pub ssp: SspTolerances,
 }
 
