@@ -160,8 +160,8 @@ fn head_step(fmu: &mut CatenaryFmu, k: usize) -> u64 {
 }
 
 #[test]
-fn a_state_restored_right_after_it_was_saved_continues_bit_for_bit_in_both_models() {
-    for model in ["linearised", "nonlinear"] {
+fn a_state_restored_right_after_it_was_saved_continues_bit_for_bit_in_every_model() {
+    for model in ["linearised", "split", "nonlinear"] {
         let mut uninterrupted = short_line_fmu(model);
         let mut restored = short_line_fmu(model);
         for k in 0..40 {
