@@ -7,11 +7,13 @@
 use std::ffi::{CString, c_void};
 use std::path::Path;
 use std::sync::Arc;
+use std::time::Instant;
 
 use super::error::FmuError;
 use super::loaded::{Functions, Loaded};
 use super::log::{LogSink, status_name};
 use super::model_description::{ModelDescription, Variable};
+use super::step_times::StepTimes;
 use super::{api2, api3};
 
 /// Where an instance is in the FMI state machine (as far as the host drives it).
@@ -50,6 +52,7 @@ pub struct FmuInstance {
     _callbacks: Option<Box<api2::CallbackFunctions>>,
     sink: Arc<LogSink>,
     loaded: Arc<Loaded>,
+    step_times: StepTimes,
 }
 
 impl std::fmt::Debug for FmuInstance {
@@ -149,6 +152,7 @@ impl FmuInstance {
             _callbacks: callbacks,
             sink,
             loaded,
+            step_times: StepTimes::default(),
         })
     }
 
@@ -396,12 +400,18 @@ impl FmuInstance {
         self.set_f64(&[reference], &[value])
     }
 
+    /// The wall time of every [`Self::do_step`] call so far.
+    pub fn step_times(&self) -> &StepTimes {
+        &self.step_times
+    }
+
     /// Advances from communication point `time` by `step`.
     ///
     /// # Errors
     /// Phase or status errors (Discard included: the masters here use fixed steps).
     pub fn do_step(&mut self, time: f64, step: f64) -> Result<(), FmuError> {
         self.require("do step", &[Phase::Stepping])?;
+        let started = Instant::now();
         let (status, function) = match &self.loaded.functions {
             // SAFETY: live handle.
             Functions::V2(api) => (
@@ -427,6 +437,7 @@ impl FmuInstance {
                 (status, "fmi3DoStep")
             }
         };
+        self.step_times.record(started.elapsed());
         self.check(function, status)
     }
 
