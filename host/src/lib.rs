@@ -10,6 +10,7 @@ pub mod analysis;
 pub mod cosim;
 pub mod coupling;
 pub mod fmi;
+pub mod input_file;
 pub mod master;
 pub mod monolithic;
 pub mod output;

@@ -375,24 +375,7 @@ impl Scenario {
             source,
         };
         // Regular files only, read with a cap: a FIFO or /dev/zero is refused, not waited on.
-        let meta = std::fs::metadata(path).map_err(read_error)?;
-        if !meta.is_file() {
-            return Err(read_error(std::io::Error::other("not a regular file")));
-        }
-        let mut text = String::new();
-        std::io::Read::read_to_string(
-            &mut std::io::Read::take(
-                std::fs::File::open(path).map_err(read_error)?,
-                MAX_SCENARIO_BYTES + 1,
-            ),
-            &mut text,
-        )
-        .map_err(read_error)?;
-        if text.len() as u64 > MAX_SCENARIO_BYTES {
-            return Err(read_error(std::io::Error::other(format!(
-                "larger than the limit of {MAX_SCENARIO_BYTES} bytes"
-            ))));
-        }
+        let text = crate::input_file::read_text(path, MAX_SCENARIO_BYTES).map_err(read_error)?;
         let base = path.parent().unwrap_or(Path::new("."));
         Self::from_toml(&text, path, base)
     }
@@ -457,10 +440,11 @@ impl Scenario {
             let Some(path) = pantograph.parameter_file.clone() else {
                 continue;
             };
-            let text = std::fs::read_to_string(&path).map_err(|source| ScenarioError::Read {
-                path: path.clone(),
-                source,
-            })?;
+            let text = crate::input_file::read_text(&path, crate::input_file::MAX_TEXT_BYTES)
+                .map_err(|source| ScenarioError::Read {
+                    path: path.clone(),
+                    source,
+                })?;
             let file: ParameterFile =
                 toml::from_str(&text).map_err(|source| ScenarioError::Parse {
                     path: path.clone(),

@@ -3,7 +3,7 @@
 use std::path::{Path, PathBuf};
 
 mod support;
-use support::{contactline, packaged_fmu};
+use support::{contactline, contactline_bounded, make_fifo, packaged_fmu};
 
 fn entries(dir: &Path) -> Vec<PathBuf> {
     let mut found: Vec<PathBuf> = std::fs::read_dir(dir)
@@ -214,4 +214,123 @@ fn printing_into_a_closed_pipe_neither_panics_nor_fails() {
     let stderr = String::from_utf8_lossy(&output.stderr);
     assert!(!stderr.contains("panicked"), "{stderr}");
     assert!(output.status.success(), "{:?}: {stderr}", output.status);
+}
+
+/// What each input that is not a regular file is: `/dev/zero` (endless), a FIFO (blocks until
+/// a writer comes) and a link to `/dev/zero`, made in `dir`; (name, path).
+fn files_that_are_not_files(dir: &Path) -> Vec<(&'static str, PathBuf)> {
+    let fifo = dir.join("fifo.toml");
+    make_fifo(&fifo);
+    let link = dir.join("zero.toml");
+    std::os::unix::fs::symlink("/dev/zero", &link).unwrap();
+    vec![
+        ("/dev/zero", PathBuf::from("/dev/zero")),
+        ("a FIFO", fifo),
+        ("a link to /dev/zero", link),
+    ]
+}
+
+/// A scenario, a study or a record that is not a regular file would fill the memory or block
+/// forever; each is refused at once, naming the file and what it is.
+#[test]
+fn every_input_file_that_is_not_a_regular_file_is_refused_at_once() {
+    let cwd = tempfile::tempdir().unwrap();
+    let limit = std::time::Duration::from_secs(20);
+    let line = support::write_short_line(cwd.path(), 3);
+    for (what, path) in files_that_are_not_files(cwd.path()) {
+        let path = path.to_str().unwrap();
+        let scenario = |name: &str, parameter_file: &str, line: &str| {
+            let file = cwd.path().join(name);
+            std::fs::write(
+                &file,
+                format!(
+                    "title = \"t\"\n[simulation]\nspeed_kmh = 320.0\nstop_time_s = 0.1\n\
+                     step_s = 0.0005\n[catenary]\nfmu = \"c.fmu\"\n[catenary.parameters]\n\
+                     line = \"{line}\"\n[[pantograph]]\nname = \"p\"\nfmu = \"p.fmu\"\n\
+                     {parameter_file}[analysis]\nstart_m = 10.0\nend_m = 20.0\n[output]\ndir = \"o\"\n"
+                ),
+            )
+            .unwrap();
+            file
+        };
+        let line = line.to_str().unwrap();
+        let with_parameter_file = scenario(
+            "parameters.toml",
+            &format!("parameter_file = \"{path}\"\n"),
+            line,
+        );
+        let with_line = scenario("line.toml", "", path);
+        let study = |name: &str, base: &str| {
+            let file = cwd.path().join(name);
+            std::fs::write(
+                &file,
+                format!(
+                    "title = \"t\"\nscenario = \"{base}\"\n[[axis]]\n\
+                     parameter = \"simulation.speed_kmh\"\nvalues = [300.0, 320.0]\n"
+                ),
+            )
+            .unwrap();
+            file.to_str().unwrap().to_string()
+        };
+        let study_of_base = study("base-study.toml", path);
+        let study_of_line = study("line-study.toml", with_line.to_str().unwrap());
+        let runs: Vec<(&str, Vec<&str>)> = vec![
+            ("run scenario", vec!["run", "--quiet", path]),
+            (
+                "parameter_file",
+                vec!["run", "--quiet", with_parameter_file.to_str().unwrap()],
+            ),
+            ("study file", vec!["sweep", path, "--out", "s", "--list"]),
+            (
+                "base scenario",
+                vec!["sweep", &study_of_base, "--out", "s", "--list"],
+            ),
+            (
+                "base line",
+                vec!["sweep", &study_of_line, "--out", "s", "--list"],
+            ),
+            ("validate --from-csv", vec!["validate", "--from-csv", path]),
+            (
+                "export-ssp scenario",
+                vec!["export-ssp", path, "--out", "x.ssp"],
+            ),
+        ];
+        for (place, args) in runs {
+            if place == "base line" && !path.ends_with(".toml") {
+                continue; // a `line` not ending in .toml is a built-in line's name
+            }
+            let (ok, _, stderr) = contactline_bounded(cwd.path(), &args, limit);
+            assert!(!ok, "{place} = {what} accepted");
+            assert!(
+                stderr.contains(path)
+                    && (stderr.contains("not a regular file but a device")
+                        || stderr.contains("not a regular file but a FIFO")),
+                "{place} = {what}: {stderr}"
+            );
+        }
+    }
+    assert!(!cwd.path().join("s").exists() && !cwd.path().join("x.ssp").exists());
+}
+
+/// A scenario or a study one byte over the 1 MiB cap is refused naming the cap, not read whole.
+#[test]
+fn input_files_above_their_size_cap_are_refused_naming_the_cap() {
+    let cwd = tempfile::tempdir().unwrap();
+    let big = cwd.path().join("big.toml");
+    let mut text = "# padding\n".repeat((1 << 20) / 10);
+    text.push_str("# a little more than 1 MiB\n");
+    std::fs::write(&big, text).unwrap();
+    let limit = std::time::Duration::from_secs(20);
+    for args in [
+        vec!["run", "--quiet", "big.toml"],
+        vec!["sweep", "big.toml", "--out", "s", "--list"],
+    ] {
+        let (ok, _, stderr) = contactline_bounded(cwd.path(), &args, limit);
+        assert!(!ok, "{args:?}");
+        assert!(
+            stderr.contains("big.toml")
+                && stderr.contains("larger than the limit of 1048576 bytes (1 MiB)"),
+            "{args:?}: {stderr}"
+        );
+    }
 }

@@ -76,7 +76,7 @@ impl Fmu {
     /// [`FmuError`] naming the file and what is wrong (not a zip, unsafe entry, invalid model
     /// description, no binary for this platform, missing function, …).
     pub fn load(path: &Path, options: &LoadOptions) -> Result<Self, FmuError> {
-        let file = fs::File::open(path).map_err(|source| FmuError::Open {
+        let file = crate::input_file::open_regular(path).map_err(|source| FmuError::Open {
             path: path.to_path_buf(),
             source,
         })?;

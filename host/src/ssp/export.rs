@@ -147,7 +147,8 @@ fn resource_name(path: &Path, taken: &mut Vec<String>) -> String {
 }
 
 fn read(path: &Path) -> Result<Vec<u8>, SspError> {
-    std::fs::read(path).map_err(|source| SspError::Io {
+    // An FMU or line file put into the package: regular files only, no larger than a package.
+    crate::input_file::read_bytes(path, super::MAX_PACKAGE_BYTES).map_err(|source| SspError::Io {
         path: path.to_path_buf(),
         source,
     })

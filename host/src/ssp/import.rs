@@ -83,22 +83,10 @@ pub(super) fn inside(root: &Path, source: &str, what: &str) -> Result<PathBuf, S
 }
 
 fn read_capped(path: &Path, limit: u64) -> Result<Vec<u8>, SspError> {
-    let io = |source| SspError::Io {
+    crate::input_file::read_bytes(path, limit).map_err(|source| SspError::Io {
         path: path.to_path_buf(),
         source,
-    };
-    let mut bytes = Vec::new();
-    File::open(path)
-        .map_err(io)?
-        .take(limit + 1)
-        .read_to_end(&mut bytes)
-        .map_err(io)?;
-    if bytes.len() as u64 > limit {
-        return Err(io(std::io::Error::other(format!(
-            "larger than the limit of {limit} bytes"
-        ))));
-    }
-    Ok(bytes)
+    })
 }
 
 fn text(path: &Path, name: &str) -> Result<String, SspError> {
@@ -114,7 +102,7 @@ fn model_description(fmu: &Path, component: &str) -> Result<ModelDescription, Ss
         component: component.into(),
         problem,
     };
-    let file = File::open(fmu).map_err(|source| SspError::Io {
+    let file = crate::input_file::open_regular(fmu).map_err(|source| SspError::Io {
         path: fmu.to_path_buf(),
         source,
     })?;
@@ -271,10 +259,7 @@ pub fn import(path: &Path, options: &ImportOptions) -> Result<Imported, SspError
         path: path.to_path_buf(),
         source,
     };
-    let meta = std::fs::metadata(path).map_err(io)?;
-    if !meta.is_file() {
-        return Err(io(std::io::Error::other("not a regular file")));
-    }
+    let package = crate::input_file::open_regular(path).map_err(io)?;
     let parent = options
         .temp_parent
         .clone()
@@ -289,12 +274,10 @@ pub fn import(path: &Path, options: &ImportOptions) -> Result<Imported, SspError
         path: root.clone(),
         source,
     })?;
-    archive::extract(File::open(path).map_err(io)?, &root, MAX_PACKAGE_BYTES).map_err(
-        |source| SspError::Archive {
-            path: path.to_path_buf(),
-            source: Box::new(source),
-        },
-    )?;
+    archive::extract(package, &root, MAX_PACKAGE_BYTES).map_err(|source| SspError::Archive {
+        path: path.to_path_buf(),
+        source: Box::new(source),
+    })?;
     let ssd = root.join(SSD_FILE);
     if !ssd.is_file() {
         return Err(SspError::Missing {

@@ -313,15 +313,15 @@ impl Study {
             path: path.to_path_buf(),
             message,
         };
-        let text =
-            std::fs::read_to_string(path).map_err(|e| file_error(format!("cannot read: {e}")))?;
+        let read = |p: &Path| crate::input_file::read_text(p, crate::input_file::MAX_TEXT_BYTES);
+        let text = read(path).map_err(|e| file_error(format!("cannot read: {e}")))?;
         let file: StudyFile = toml::from_str(&text).map_err(|e| file_error(e.to_string()))?;
         if file.axes.is_empty() {
             return Err(file_error("at least one [[axis]] is needed".into()));
         }
         let dir = path.parent().unwrap_or(Path::new("."));
         let scenario_path = dir.join(&file.scenario);
-        let scenario_text = std::fs::read_to_string(&scenario_path).map_err(|e| {
+        let scenario_text = read(&scenario_path).map_err(|e| {
             file_error(format!(
                 "base scenario {}: cannot read: {e}",
                 scenario_path.display()
@@ -337,7 +337,7 @@ impl Study {
         };
         let line_text =
             match &line_path {
-                Some(p) => Some(std::fs::read_to_string(p).map_err(|e| {
+                Some(p) => Some(read(p).map_err(|e| {
                     file_error(format!("line file {}: cannot read: {e}", p.display()))
                 })?),
                 None => None,

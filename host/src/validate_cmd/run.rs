@@ -315,7 +315,11 @@ pub fn simulate(o: &RunOptions) -> Result<RunResult> {
 /// # Errors
 /// An unreadable or malformed record.
 pub fn from_csv(o: &RunOptions, path: &str) -> Result<(Stats, Stats, usize)> {
-    let text = std::fs::read_to_string(path).with_context(|| format!("reading {path}"))?;
+    let text = contactline::input_file::read_text(
+        std::path::Path::new(path),
+        contactline::input_file::MAX_RECORD_BYTES,
+    )
+    .with_context(|| format!("reading {path}"))?;
     let rows: Vec<Vec<f64>> = text
         .lines()
         .skip(1)

@@ -93,3 +93,45 @@ pub fn wait_for_unpacked_fmu(dir: &Path, child: &mut std::process::Child) {
         std::thread::sleep(std::time::Duration::from_millis(20));
     }
 }
+
+/// Runs the `contactline` binary in `cwd` as [`contactline`] does, but with its address space
+/// capped at 4 GiB and killed after `limit`: a test of an input that would block or fill the
+/// memory fails (panics) instead of hanging the test run or the machine.
+pub fn contactline_bounded(
+    cwd: &Path,
+    args: &[&str],
+    limit: std::time::Duration,
+) -> (bool, String, String) {
+    let mut child = Command::new("sh")
+        .current_dir(cwd)
+        .arg("-c")
+        .arg("ulimit -v 4194304 && exec \"$0\" \"$@\"")
+        .arg(env!("CARGO_BIN_EXE_contactline"))
+        .args(args)
+        .stdin(std::process::Stdio::null())
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let started = std::time::Instant::now();
+    while child.try_wait().unwrap().is_none() {
+        if started.elapsed() > limit {
+            let _ = child.kill();
+            let _ = child.wait();
+            panic!("contactline {args:?}: still running after {limit:?}");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    let output = child.wait_with_output().unwrap();
+    (
+        output.status.success(),
+        String::from_utf8_lossy(&output.stdout).into_owned(),
+        String::from_utf8_lossy(&output.stderr).into_owned(),
+    )
+}
+
+/// Makes a FIFO at `path` (mkfifo(1)).
+pub fn make_fifo(path: &Path) {
+    let status = Command::new("mkfifo").arg(path).status().unwrap();
+    assert!(status.success(), "mkfifo {}", path.display());
+}
