@@ -13,6 +13,7 @@ pub mod fmi;
 pub mod input_file;
 pub mod master;
 pub mod monolithic;
+pub mod number;
 pub mod output;
 pub mod record;
 pub mod report;

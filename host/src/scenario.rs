@@ -508,6 +508,7 @@ impl Scenario {
     /// # Errors
     /// [`ScenarioError::Invalid`] naming the first problem.
     pub fn validate(&self, origin: &str) -> Result<(), ScenarioError> {
+        use crate::number::Compact;
         let invalid = |problem: String| {
             Err(ScenarioError::Invalid {
                 origin: origin.to_string(),
@@ -516,15 +517,19 @@ impl Scenario {
         };
         let s = &self.simulation;
         if !(s.speed_kmh.is_finite() && s.speed_kmh > 0.0) {
-            return invalid(format!("speed_kmh = {} must be positive", s.speed_kmh));
+            return invalid(format!(
+                "speed_kmh = {} must be positive",
+                Compact(s.speed_kmh)
+            ));
         }
         if !(s.step_s.is_finite() && s.step_s > 0.0) {
-            return invalid(format!("step_s = {} must be positive", s.step_s));
+            return invalid(format!("step_s = {} must be positive", Compact(s.step_s)));
         }
         if !is_after(s.stop_time_s, s.start_time_s) {
             return invalid(format!(
                 "stop_time_s = {} must be after start_time_s = {}",
-                s.stop_time_s, s.start_time_s
+                Compact(s.stop_time_s),
+                Compact(s.start_time_s)
             ));
         }
         let steps = (s.stop_time_s - s.start_time_s) / s.step_s;
@@ -534,7 +539,9 @@ impl Scenario {
                  the maximum of {MAX_STEPS} (the run would not end in reasonable time and its \
                  record would not fit in memory); use a larger step, a higher speed or a \
                  shorter run",
-                s.start_time_s, s.stop_time_s, s.step_s
+                Compact(s.start_time_s),
+                Compact(s.stop_time_s),
+                Compact(s.step_s)
             ));
         }
         if steps.round() < 1.0 {
@@ -567,7 +574,7 @@ impl Scenario {
         if !(t.pantograph_spacing_m.is_finite() && t.pantograph_spacing_m > 0.0) {
             return invalid(format!(
                 "train pantograph_spacing_m = {} must be positive",
-                t.pantograph_spacing_m
+                Compact(t.pantograph_spacing_m)
             ));
         }
         if let Some(x) = t.leading_start_m
@@ -598,13 +605,17 @@ impl Scenario {
         if !is_after(a.end_m, a.start_m) {
             return invalid(format!(
                 "analysis end_m = {} must be after start_m = {}",
-                a.end_m, a.start_m
+                Compact(a.end_m),
+                Compact(a.start_m)
             ));
         }
         if let Some(span) = a.span_length_m
             && !is_after(span, 0.0)
         {
-            return invalid(format!("analysis span_length_m = {span} must be positive"));
+            return invalid(format!(
+                "analysis span_length_m = {} must be positive",
+                Compact(span)
+            ));
         }
         Ok(())
     }

@@ -334,3 +334,29 @@ fn input_files_above_their_size_cap_are_refused_naming_the_cap() {
         );
     }
 }
+
+/// Rust writes 1e300 as 301 digits; a message names such a number in exponent form.
+#[test]
+fn extreme_numbers_in_scenario_messages_are_written_compactly() {
+    let cwd = tempfile::tempdir().unwrap();
+    for (args, expected) in [
+        (
+            vec!["run", "--speed=-1e300"],
+            "speed_kmh = -1e300 must be positive",
+        ),
+        (
+            vec!["run", "--step", "1e-300"],
+            "at step_s = 1e-300 s is 4.000e300 communication steps",
+        ),
+        (
+            vec!["run", "--pantograph-spacing=-1e200"],
+            "pantograph_spacing_m = -1e200 must be positive",
+        ),
+    ] {
+        let (ok, _, stderr) = contactline(cwd.path(), &args);
+        assert!(!ok, "{args:?}");
+        assert!(stderr.contains(expected), "{args:?}: {stderr}");
+        assert!(stderr.len() < 600, "{args:?}: {stderr}");
+    }
+    assert!(entries(cwd.path()).is_empty());
+}

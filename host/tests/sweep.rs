@@ -7,7 +7,7 @@ mod support;
 
 use std::path::{Path, PathBuf};
 
-use support::{contactline, packaged_fmu, write_short_line};
+use support::{contactline, contactline_bounded, packaged_fmu, write_short_line};
 
 /// Base scenario: two lumped pantographs `spacing` apart (the rear one starts at x = 0) over
 /// the 4-span line, section 40–100 m.
@@ -369,6 +369,139 @@ fn bad_studies_are_refused_before_any_case_runs() {
         );
     }
     assert_eq!(std::fs::read(out.join("sweep.json")).unwrap(), claim);
+}
+
+/// Counts and numbers nobody bounded: too many cases (one axis or the product of axes), a
+/// `max_cases` outside its range, values and display factors that are not finite or too large.
+/// Each is refused at once (20 s bound, 4 GiB address space) with its numbers written compactly
+/// (`1e15`, not 16 digits; `1e300`, not 301), before the output folder exists.
+#[test]
+fn study_sizes_and_numbers_out_of_bounds_are_refused_at_once_and_compactly() {
+    let spacing =
+        |values: &str| format!("[[axis]]\nparameter = \"train.pantograph_spacing_m\"\n{values}\n");
+    let tension = "[[axis]]\nparameter = \"line.wires.messenger.tension\"\n\
+                   from = 10000.0\nto = 19900.0\nstep = 100.0\n";
+    let cases: Vec<(&str, String, &str)> = vec![
+        (
+            "a range of 10^15 values",
+            spacing("from = 1.0\nto = 1e15\nstep = 1.0"),
+            "from = 1, to = 1e15, step = 1 gives 1e15 values, more than the limit of 1000 cases \
+             (set `max_cases = N` in the study file to raise it, up to 1000000)",
+        ),
+        (
+            "a list of 1001 values",
+            spacing(&format!(
+                "values = [{}]",
+                (0..1001)
+                    .map(|k| format!("{}.0", 20 + k))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )),
+            "1001 values, more than the limit of 1000 cases",
+        ),
+        (
+            "100 × 100 cases",
+            format!("{}{tension}", spacing("from = 10.0\nto = 49.6\nstep = 0.4")),
+            "10000 cases (100 × 100), more than the limit of 1000 (set `max_cases = N`",
+        ),
+        (
+            "max_cases = 0",
+            format!("max_cases = 0\n{}", spacing("values = [20.0]")),
+            "max_cases = 0 must be 1 to 1000000",
+        ),
+        (
+            "max_cases above the ceiling",
+            format!("max_cases = 2000000\n{}", spacing("values = [20.0]")),
+            "max_cases = 2000000 must be 1 to 1000000",
+        ),
+        (
+            "three values over max_cases = 2",
+            format!("max_cases = 2\n{}", spacing("values = [20.0, 25.0, 30.0]")),
+            "3 values, more than the limit of 2 cases",
+        ),
+        (
+            "a value of 1e300",
+            spacing("values = [20.0, 1e300]"),
+            "value 1e300 is not a finite number of magnitude at most 1e15",
+        ),
+        (
+            "an infinite bound",
+            spacing("from = 1.0\nto = inf\nstep = 1.0"),
+            "from = 1, to = inf, step = 1: step must be positive, bounds finite",
+        ),
+        (
+            "display_factor = nan",
+            spacing("values = [20.0]\ndisplay_factor = nan"),
+            "display_factor = NaN must be a finite number of magnitude 1e-15 to 1e15",
+        ),
+        (
+            "display_factor = inf",
+            spacing("values = [20.0]\ndisplay_factor = inf"),
+            "display_factor = inf must be a finite number",
+        ),
+        (
+            "display_factor = 1e308",
+            spacing("values = [20.0]\ndisplay_factor = 1e308"),
+            "display_factor = 1e308 must be a finite number",
+        ),
+        (
+            "display_factor = 0",
+            spacing("values = [20.0]\ndisplay_factor = 0.0"),
+            "display_factor = 0 must be a finite number",
+        ),
+        (
+            "a shown value above 1e15",
+            spacing("values = [20.0, 30.0]\ndisplay_factor = 1e15"),
+            "value 20 shown with display_factor = 1e15 is 2e16, above the largest shown magnitude 1e15",
+        ),
+        (
+            "a value given twice",
+            spacing("values = [20.0, 25.0, 20.0]"),
+            "value 20 is given twice",
+        ),
+    ];
+    for (what, axes, expected) in cases {
+        let dir = tempfile::tempdir().unwrap();
+        let file = study(dir.path(), "study.toml", &axes);
+        let out = dir.path().join("out");
+        let (ok, _, stderr) = contactline_bounded(
+            dir.path(),
+            &[
+                "sweep",
+                file.to_str().unwrap(),
+                "--out",
+                out.to_str().unwrap(),
+                "--list",
+            ],
+            std::time::Duration::from_secs(20),
+        );
+        assert!(!ok, "{what} accepted");
+        assert!(stderr.contains(expected), "{what}: {stderr}");
+        assert!(
+            !stderr.contains("0000000000000000"),
+            "{what}: a number printed in full: {stderr}"
+        );
+        assert!(!out.exists(), "{what}: the output folder was created");
+    }
+    // max_cases raises the limit: 3 values with max_cases = 3 are listed.
+    let dir = tempfile::tempdir().unwrap();
+    let file = study(
+        dir.path(),
+        "study.toml",
+        &format!("max_cases = 3\n{}", spacing("values = [20.0, 25.0, 30.0]")),
+    );
+    let out = dir.path().join("out");
+    let (ok, stdout, stderr) = sweep(
+        dir.path(),
+        &[
+            file.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--list",
+        ],
+    );
+    assert!(ok, "{stderr}");
+    assert_eq!(stdout.lines().count(), 3, "{stdout}");
 }
 
 #[test]

@@ -12,7 +12,21 @@ use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
 
+use crate::number::Compact;
 use crate::scenario::{LINE_PARAMETER, Scenario};
+
+/// Most cases a study may have unless its file raises the limit with `max_cases`: 1000 (the
+/// seed's grid has 54, and a case of the nonlinear catenary takes minutes of CPU). Checked
+/// before the cases are expanded, so a typo like `to = 1e15` is refused at once.
+pub const DEFAULT_MAX_CASES: usize = 1000;
+
+/// Highest `max_cases` a study file may set: 1 000 000 (each case is checked, and gets a
+/// folder, before any runs).
+pub const MAX_CASES_CEILING: usize = 1_000_000;
+
+/// Largest magnitude of an axis value and of its displayed value: 1e15 (plot ranges and
+/// tables stay finite; no physical parameter of a case comes near it in SI units).
+pub const MAX_AXIS_MAGNITUDE: f64 = 1e15;
 
 /// Why a study cannot run (all found before any case runs).
 #[derive(Debug, thiserror::Error)]
@@ -108,6 +122,9 @@ struct StudyFile {
     set: toml::Table,
     #[serde(rename = "axis")]
     axes: Vec<AxisSpec>,
+    /// Most cases (default [`DEFAULT_MAX_CASES`], at most [`MAX_CASES_CEILING`]).
+    #[serde(default)]
+    max_cases: Option<usize>,
 }
 
 /// A value every case of a study gets.
@@ -221,18 +238,38 @@ pub struct Study {
     pub pantographs: Vec<String>,
 }
 
-fn expand(spec: &AxisSpec) -> Result<Vec<f64>, String> {
+fn expand(spec: &AxisSpec, max_values: usize) -> Result<Vec<f64>, String> {
+    let too_many = |count: String| {
+        format!(
+            "{count} values, more than the limit of {max_values} cases (set `max_cases = N` in \
+             the study file to raise it, up to {MAX_CASES_CEILING})"
+        )
+    };
     let values = match (&spec.values, spec.from, spec.to, spec.step) {
-        (Some(values), None, None, None) => values.clone(),
+        (Some(values), None, None, None) => {
+            if values.len() > max_values {
+                return Err(too_many(values.len().to_string()));
+            }
+            values.clone()
+        }
         (None, Some(from), Some(to), Some(step)) => {
+            let (from_, to_, step_) = (Compact(from), Compact(to), Compact(step));
             if !(step.is_finite() && step > 0.0 && from.is_finite() && to.is_finite()) {
                 return Err(format!(
-                    "from = {from}, to = {to}, step = {step}: step must be positive, bounds finite"
+                    "from = {from_}, to = {to_}, step = {step_}: step must be positive, bounds \
+                     finite"
                 ));
             }
             let count = ((to - from) / step + 1e-9).floor();
             if count < 0.0 {
-                return Err(format!("from = {from} is after to = {to}: no values"));
+                return Err(format!("from = {from_} is after to = {to_}: no values"));
+            }
+            // Counted before anything is allocated: `to = 1e15, step = 1` is 10^15 values.
+            if count >= max_values as f64 {
+                return Err(too_many(format!(
+                    "from = {from_}, to = {to_}, step = {step_} gives {}",
+                    Compact(count + 1.0)
+                )));
             }
             (0..=count as usize)
                 .map(|k| from + k as f64 * step)
@@ -245,12 +282,45 @@ fn expand(spec: &AxisSpec) -> Result<Vec<f64>, String> {
     if values.is_empty() {
         return Err("the axis has no values".into());
     }
-    if let Some(v) = values.iter().find(|v| !v.is_finite()) {
-        return Err(format!("value {v} is not finite"));
+    if let Some(v) = values
+        .iter()
+        .find(|v| !(v.is_finite() && v.abs() <= MAX_AXIS_MAGNITUDE))
+    {
+        return Err(format!(
+            "value {} is not a finite number of magnitude at most {}",
+            Compact(*v),
+            Compact(MAX_AXIS_MAGNITUDE)
+        ));
     }
-    for (i, v) in values.iter().enumerate() {
-        if values[..i].contains(v) {
-            return Err(format!("value {v} is given twice"));
+    let mut sorted = values.clone();
+    sorted.sort_by(f64::total_cmp);
+    if let Some(pair) = sorted.windows(2).find(|p| p[0] == p[1]) {
+        return Err(format!("value {} is given twice", Compact(pair[0])));
+    }
+    if let Some(factor) = spec.display_factor {
+        if !(factor.is_finite()
+            && factor != 0.0
+            && (1.0 / MAX_AXIS_MAGNITUDE..=MAX_AXIS_MAGNITUDE).contains(&factor.abs()))
+        {
+            return Err(format!(
+                "display_factor = {} must be a finite number of magnitude {} to {}",
+                Compact(factor),
+                Compact(1.0 / MAX_AXIS_MAGNITUDE),
+                Compact(MAX_AXIS_MAGNITUDE)
+            ));
+        }
+        if let Some(v) = values
+            .iter()
+            .find(|v| (*v * factor).abs() > MAX_AXIS_MAGNITUDE)
+        {
+            return Err(format!(
+                "value {} shown with display_factor = {} is {}, above the largest shown \
+                 magnitude {}",
+                Compact(*v),
+                Compact(factor),
+                Compact(v * factor),
+                Compact(MAX_AXIS_MAGNITUDE)
+            ));
         }
     }
     Ok(values)
@@ -296,7 +366,7 @@ fn parse_toml(path: &Path, text: &str) -> Result<toml::Value, String> {
 
 /// Formats a value as short as it is exact (for ids and tables).
 pub fn short(value: f64) -> String {
-    let text = format!("{value}");
+    let text = Compact(value).to_string();
     text.strip_suffix(".0").map_or(text.clone(), str::to_string)
 }
 
@@ -318,6 +388,12 @@ impl Study {
         let file: StudyFile = toml::from_str(&text).map_err(|e| file_error(e.to_string()))?;
         if file.axes.is_empty() {
             return Err(file_error("at least one [[axis]] is needed".into()));
+        }
+        let max_cases = file.max_cases.unwrap_or(DEFAULT_MAX_CASES);
+        if !(1..=MAX_CASES_CEILING).contains(&max_cases) {
+            return Err(file_error(format!(
+                "max_cases = {max_cases} must be 1 to {MAX_CASES_CEILING}"
+            )));
         }
         let dir = path.parent().unwrap_or(Path::new("."));
         let scenario_path = dir.join(&file.scenario);
@@ -374,7 +450,7 @@ impl Study {
                 parameter: spec.parameter.clone(),
                 message,
             };
-            let values = expand(&spec).map_err(axis_error)?;
+            let values = expand(&spec, max_cases).map_err(axis_error)?;
             let (in_line, rest) = match spec.parameter.strip_prefix("line.") {
                 Some(rest) => (true, rest),
                 None => (false, spec.parameter.as_str()),
@@ -431,8 +507,24 @@ impl Study {
                 base_value,
             });
         }
-        let mut cases = Vec::new();
-        let total: usize = axes.iter().map(|a| a.values.len()).product();
+        let sizes: Vec<usize> = axes.iter().map(|a| a.values.len()).collect();
+        let total = sizes
+            .iter()
+            .try_fold(1usize, |n, &k| n.checked_mul(k).filter(|&n| n <= max_cases))
+            .ok_or_else(|| {
+                let product: f64 = sizes.iter().map(|&k| k as f64).product();
+                file_error(format!(
+                    "{} cases ({}), more than the limit of {max_cases} (set `max_cases = N` in \
+                     the study file to raise it, up to {MAX_CASES_CEILING})",
+                    Compact(product),
+                    sizes
+                        .iter()
+                        .map(usize::to_string)
+                        .collect::<Vec<_>>()
+                        .join(" × ")
+                ))
+            })?;
+        let mut cases = Vec::with_capacity(total);
         for index in 0..total {
             let mut rest = index;
             let mut values = vec![0.0; axes.len()];
@@ -664,7 +756,10 @@ impl Study {
         // The base line file's text: the case scenarios only name it when no axis varies it.
         hash.update(self.line_text.as_deref().unwrap_or_default().as_bytes());
         for p in self.parameter_files() {
-            hash.update(std::fs::read(p).unwrap_or_default());
+            hash.update(
+                crate::input_file::read_bytes(&p, crate::input_file::MAX_TEXT_BYTES)
+                    .unwrap_or_default(),
+            );
         }
         format!("fnv1a64:{:016x}", hash.0)
     }
