@@ -15,6 +15,7 @@ pub mod master;
 pub mod monolithic;
 pub mod number;
 pub mod output;
+pub mod output_file;
 pub mod record;
 pub mod report;
 pub mod scenario;

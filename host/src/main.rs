@@ -341,6 +341,9 @@ fn is_ssp(path: &std::path::Path) -> bool {
 }
 
 fn export_ssp(args: &ExportArgs) -> Result<()> {
+    // The scenario file here; the FMUs and line file it names in `ssp::export`.
+    let inputs: Vec<&std::path::Path> = args.scenario.iter().map(PathBuf::as_path).collect();
+    contactline::output_file::check_output_file(&args.out, &inputs).map_err(anyhow::Error::msg)?;
     let mut scenario = load_scenario(args.scenario.as_deref())?;
     scenario.apply(&Overrides {
         catenary: args.catenary.clone(),
@@ -544,6 +547,10 @@ fn run(args: &RunArgs) -> Result<ExitCode> {
 }
 
 fn study(args: &StudyArgs) -> Result<ExitCode> {
+    if let Some(out) = &args.out {
+        let inputs: Vec<&std::path::Path> = args.scenario.iter().map(PathBuf::as_path).collect();
+        contactline::output_file::check_output_file(out, &inputs).map_err(anyhow::Error::msg)?;
+    }
     let mut scenario = load_scenario(args.scenario.as_deref())?;
     scenario.apply(&Overrides {
         catenary: args.catenary.clone(),
@@ -609,7 +616,8 @@ fn study(args: &StudyArgs) -> Result<ExitCode> {
                 partial.references.len() + partial.rows.len()
             );
             if let Some(path) = &args.out
-                && let Err(error) = std::fs::write(path, render(partial, Some(&note)))
+                && let Err(error) =
+                    contactline::output_file::write(path, render(partial, Some(&note)))
             {
                 eprintln!("cannot write {}: {error}", path.display());
             }
@@ -631,7 +639,8 @@ fn study(args: &StudyArgs) -> Result<ExitCode> {
     };
     out!("{table}");
     if let Some(path) = &args.out {
-        std::fs::write(path, &table).with_context(|| format!("writing {}", path.display()))?;
+        contactline::output_file::write(path, &table)
+            .with_context(|| format!("writing {}", path.display()))?;
     }
     if let (Some(note), Some(signal)) = (stopped, interrupt.received()) {
         eprintln!(

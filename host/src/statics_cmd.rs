@@ -39,6 +39,7 @@ const INTERRUPT_POLL: Duration = Duration::from_millis(50);
 /// # Errors
 /// Line file, form-finding, static solve or plot errors, with context.
 pub fn run(args: &StaticsArgs) -> anyhow::Result<ExitCode> {
+    contactline::output_file::check_output_dir(&args.out).map_err(anyhow::Error::msg)?;
     let interrupt =
         Interrupt::install().context("installing the SIGINT/SIGTERM/SIGHUP handlers")?;
     let line = resolve_line(&args.line).with_context(|| format!("loading line `{}`", args.line))?;
@@ -160,6 +161,8 @@ fn write_whole(path: &Path, write: impl FnOnce(&Path) -> anyhow::Result<()>) -> 
     let mut partial = path.as_os_str().to_owned();
     partial.push(".partial");
     let partial = PathBuf::from(partial);
+    contactline::output_file::remove_link(&partial)
+        .with_context(|| format!("replacing {}", partial.display()))?;
     let result = write(&partial).and_then(|()| {
         std::fs::rename(&partial, path).with_context(|| format!("renaming {}", partial.display()))
     });

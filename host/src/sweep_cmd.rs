@@ -6,6 +6,7 @@ use std::process::ExitCode;
 use anyhow::{Context, Result, bail};
 
 use contactline::sweep::case::{CaseState, run_case, state};
+use contactline::sweep::lock::{lock_case, lock_folder};
 use contactline::sweep::run::{claim, run_pending};
 use contactline::sweep::{Study, write_outputs};
 
@@ -51,6 +52,10 @@ pub fn run(args: &SweepArgs) -> Result<ExitCode> {
     // The case scenarios are read from their own folders: the output folder must be absolute.
     let out = std::path::absolute(&args.out)
         .with_context(|| format!("output folder {}", args.out.display()))?;
+    // Links are not followed out of the folder (as `contactline run` refuses one).
+    for dir in [out.clone(), out.join("cases")] {
+        contactline::output_file::check_output_dir(&dir).map_err(anyhow::Error::msg)?;
+    }
     let args = &SweepArgs {
         out,
         ..args.clone()
@@ -65,6 +70,7 @@ pub fn run(args: &SweepArgs) -> Result<ExitCode> {
             );
         };
         claim(&study, &args.out, false, true)?;
+        let _case_lock = lock_case(&args.out, case).map_err(anyhow::Error::msg)?;
         let interrupt = crate::interrupt::Interrupt::install()
             .context("installing the SIGINT/SIGTERM/SIGHUP handlers")?;
         let stop = || {
@@ -87,6 +93,7 @@ pub fn run(args: &SweepArgs) -> Result<ExitCode> {
     }
     if args.collect {
         claim(&study, &args.out, false, true)?;
+        let _lock = lock_folder(&study, &args.out).map_err(anyhow::Error::msg)?;
         let files = write_outputs(&study, &args.out).map_err(anyhow::Error::msg)?;
         outln!("{} files in {}", files.len(), args.out.display());
         return Ok(ExitCode::SUCCESS);
@@ -94,6 +101,7 @@ pub fn run(args: &SweepArgs) -> Result<ExitCode> {
     // Every case is checked before the folder is touched or any case runs.
     study.check_all()?;
     claim(&study, &args.out, args.resume, false)?;
+    let _lock = lock_folder(&study, &args.out).map_err(anyhow::Error::msg)?;
     if args.list {
         for case in &study.cases {
             let state = match state(&args.out, case) {

@@ -360,3 +360,82 @@ fn extreme_numbers_in_scenario_messages_are_written_compactly() {
     }
     assert!(entries(cwd.path()).is_empty());
 }
+
+/// An output that is an input (the scenario, an FMU it packages), a link or a FIFO is refused
+/// before anything is written, and the file stays as it was.
+#[test]
+fn outputs_that_are_inputs_links_or_not_regular_files_are_refused() {
+    let cwd = tempfile::tempdir().unwrap();
+    let dir = cwd.path();
+    let catenary = dir.join("Catenary.fmu");
+    std::fs::copy(packaged_fmu("fmi3", "Catenary"), &catenary).unwrap();
+    let pantograph = packaged_fmu("fmi3", "PantographLumped");
+    let scenario = dir.join("scenario.toml");
+    let text = std::fs::read_to_string(support::workspace().join("host/src/scenario/default.toml"))
+        .unwrap()
+        .replace("target/fmu/fmi3/Catenary.fmu", catenary.to_str().unwrap())
+        .replace(
+            "target/fmu/fmi3/PantographLumped.fmu",
+            pantograph.to_str().unwrap(),
+        );
+    std::fs::write(&scenario, &text).unwrap();
+    let fmu_bytes = std::fs::read(&catenary).unwrap();
+    let outside = dir.join("outside.ssp");
+    std::fs::write(&outside, "keep").unwrap();
+    let link = dir.join("link.ssp");
+    std::os::unix::fs::symlink(&outside, &link).unwrap();
+    let fifo = dir.join("fifo.ssp");
+    make_fifo(&fifo);
+    let limit = std::time::Duration::from_secs(60);
+    for (out, expected) in [
+        (&scenario, "is the input"),
+        (&catenary, "is the input"),
+        (&link, "is a symbolic link"),
+        (&fifo, "is not a regular file"),
+    ] {
+        let (ok, _, stderr) = contactline_bounded(
+            dir,
+            &[
+                "export-ssp",
+                "scenario.toml",
+                "--out",
+                out.to_str().unwrap(),
+            ],
+            limit,
+        );
+        assert!(!ok, "export-ssp --out {} accepted", out.display());
+        assert!(stderr.contains(expected), "{}: {stderr}", out.display());
+    }
+    assert_eq!(std::fs::read_to_string(&scenario).unwrap(), text);
+    assert_eq!(std::fs::read(&catenary).unwrap(), fmu_bytes);
+    assert_eq!(std::fs::read_to_string(&outside).unwrap(), "keep");
+    assert!(std::fs::symlink_metadata(&link).unwrap().is_symlink());
+    // cosim-study --out: the scenario or a link; statics --out: a link to a folder.
+    for (args, expected) in [
+        (
+            vec!["cosim-study", "scenario.toml", "--out", "scenario.toml"],
+            "is the input",
+        ),
+        (
+            vec!["cosim-study", "scenario.toml", "--out", "link.ssp"],
+            "is a symbolic link",
+        ),
+    ] {
+        let (ok, _, stderr) = contactline_bounded(dir, &args, limit);
+        assert!(!ok, "{args:?}");
+        assert!(stderr.contains(expected), "{args:?}: {stderr}");
+    }
+    assert_eq!(std::fs::read_to_string(&scenario).unwrap(), text);
+    let target = dir.join("elsewhere");
+    std::fs::create_dir(&target).unwrap();
+    std::os::unix::fs::symlink(&target, dir.join("statics-link")).unwrap();
+    let line = support::write_short_line(dir, 3);
+    let (ok, _, stderr) = contactline_bounded(
+        dir,
+        &["statics", line.to_str().unwrap(), "--out", "statics-link"],
+        limit,
+    );
+    assert!(!ok);
+    assert!(stderr.contains("is a symbolic link"), "{stderr}");
+    assert!(support::entries(&target).is_empty());
+}

@@ -695,3 +695,173 @@ fn a_moved_checkout_keeps_its_fingerprint_and_another_line_does_not() {
     let c = write(other.path(), "tension = 17000.0");
     assert_ne!(a.fingerprint(), c.fingerprint());
 }
+
+const ONE_CASE: &str = "[[axis]]\nparameter = \"train.pantograph_spacing_m\"\nvalues = [20.0]\n";
+
+/// Links planted in a sweep folder (as `cases.csv`, `report.md`, a case's log, a case folder)
+/// or given as the folder are never written through: `--resume` and `--collect` replace the
+/// links with their own files and leave what the links point at as it was.
+#[test]
+fn links_in_or_as_a_sweep_folder_are_never_written_through() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = study(dir.path(), "study.toml", ONE_CASE);
+    let file = file.to_str().unwrap();
+    let outside = dir.path().join("outside");
+    std::fs::create_dir(&outside).unwrap();
+    for name in ["a", "b", "c"] {
+        std::fs::write(outside.join(name), "keep").unwrap();
+    }
+    let outside_dir = outside.join("dir");
+    std::fs::create_dir(&outside_dir).unwrap();
+    // The folder itself, and its `cases`, as links.
+    let linked = dir.path().join("linked");
+    std::os::unix::fs::symlink(&outside, &linked).unwrap();
+    let (ok, _, stderr) = sweep(
+        dir.path(),
+        &[file, "--out", linked.to_str().unwrap(), "--list"],
+    );
+    assert!(!ok);
+    assert!(
+        stderr.contains("is a symbolic link; give the real directory"),
+        "{stderr}"
+    );
+    let out = dir.path().join("out");
+    let (ok, _, stderr) = sweep(
+        dir.path(),
+        &[file, "--out", out.to_str().unwrap(), "--list"],
+    );
+    assert!(ok, "{stderr}");
+    let link = |target: &Path, name: &str| {
+        let path = out.join(name);
+        let _ = std::fs::remove_dir_all(&path);
+        let _ = std::fs::remove_file(&path);
+        std::os::unix::fs::symlink(target, &path).unwrap();
+    };
+    link(&outside.join("a"), "cases.csv");
+    link(&outside.join("b"), "report.md");
+    link(&outside.join("c"), "cases/case-000.log");
+    link(&outside_dir, "cases/case-000");
+    let (ok, _, stderr) = sweep(
+        dir.path(),
+        &[file, "--out", out.to_str().unwrap(), "--resume", "--quiet"],
+    );
+    assert!(ok, "{stderr}");
+    for name in ["a", "b", "c"] {
+        assert_eq!(
+            std::fs::read_to_string(outside.join(name)).unwrap(),
+            "keep",
+            "{name} written through a link"
+        );
+    }
+    assert!(
+        support::entries(&outside_dir).is_empty(),
+        "{:?}",
+        support::entries(&outside_dir)
+    );
+    for name in [
+        "cases.csv",
+        "report.md",
+        "cases/case-000.log",
+        "cases/case-000",
+    ] {
+        let meta = std::fs::symlink_metadata(out.join(name)).unwrap();
+        assert!(!meta.file_type().is_symlink(), "{name} is still a link");
+    }
+    assert!(out.join("cases/case-000/stats.json").is_file());
+    // --collect replaces links planted after the run, including one as a plot.
+    link(&outside.join("a"), "cases.csv");
+    link(&outside.join("b"), "leading_vs_pantograph_spacing_m.svg");
+    let (ok, _, stderr) = sweep(
+        dir.path(),
+        &[file, "--out", out.to_str().unwrap(), "--collect"],
+    );
+    assert!(ok, "{stderr}");
+    for name in ["a", "b"] {
+        assert_eq!(std::fs::read_to_string(outside.join(name)).unwrap(), "keep");
+    }
+    assert!(csv_rows(&out)[1].iter().any(|v| v == "done"));
+    // `cases` as a link is refused before anything is written.
+    std::fs::rename(out.join("cases"), dir.path().join("cases-moved")).unwrap();
+    std::os::unix::fs::symlink(&outside, out.join("cases")).unwrap();
+    let (ok, _, stderr) = sweep(
+        dir.path(),
+        &[file, "--out", out.to_str().unwrap(), "--collect"],
+    );
+    assert!(!ok);
+    assert!(stderr.contains("cases is a symbolic link"), "{stderr}");
+}
+
+/// Two sweeps on one folder, or a `--resume` after `kill -9` of the sweep while its orphaned
+/// case process still runs, would run the same case twice at once: the folder lock names the
+/// live sweep's pid, the case lock the orphan's, and once the orphan is gone its stale lock is
+/// taken over.
+#[test]
+fn a_sweep_folder_is_locked_by_its_sweep_and_its_running_cases() {
+    use support::{send_signal, wait_for_unpacked_fmu};
+    let dir = tempfile::tempdir().unwrap();
+    let file = study(dir.path(), "study.toml", ONE_CASE);
+    let file = file.to_str().unwrap();
+    let out = dir.path().join("out");
+    let tmp = dir.path().join("tmp");
+    std::fs::create_dir(&tmp).unwrap();
+    let mut first = std::process::Command::new(env!("CARGO_BIN_EXE_contactline"))
+        .current_dir(dir.path())
+        .env("TMPDIR", &tmp)
+        .args(["sweep", file, "--out"])
+        .arg(&out)
+        .args(["--jobs", "1", "--quiet"])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    wait_for_unpacked_fmu(&tmp, &mut first);
+    let resume = || {
+        sweep(
+            dir.path(),
+            &[file, "--out", out.to_str().unwrap(), "--resume", "--list"],
+        )
+    };
+    let (ok, _, stderr) = resume();
+    assert!(!ok, "a second sweep ran beside the first");
+    assert!(
+        stderr.contains(&format!(
+            "is in use by another contactline process (pid {})",
+            first.id()
+        )),
+        "{stderr}"
+    );
+    // kill -9: the sweep is gone, its case process runs on.
+    first.kill().unwrap();
+    first.wait().unwrap();
+    let case_lock = std::fs::read_to_string(out.join("cases/case-000.lock")).unwrap();
+    let orphan: u32 = case_lock
+        .trim()
+        .strip_prefix("pid ")
+        .unwrap()
+        .parse()
+        .unwrap();
+    let (ok, _, stderr) = resume();
+    assert!(!ok, "--resume ran beside the orphaned case process");
+    assert!(
+        stderr.contains(&format!(
+            "case case-000 of sweep folder {} is in use by another contactline process (pid \
+             {orphan}), probably left running by an earlier sweep",
+            out.display()
+        )),
+        "{stderr}"
+    );
+    send_signal(orphan, "KILL");
+    let started = std::time::Instant::now();
+    loop {
+        let (ok, stdout, stderr) = resume();
+        if ok {
+            assert!(stdout.contains(r#""state":"pending""#), "{stdout}");
+            break;
+        }
+        assert!(
+            started.elapsed().as_secs() < 30,
+            "the dead case process's lock was not taken over: {stderr}"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(100));
+    }
+}

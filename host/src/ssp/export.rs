@@ -161,6 +161,25 @@ fn read(path: &Path) -> Result<Vec<u8>, SspError> {
 /// Missing FMUs or interfaces (as `contactline run`), a parameter that does not fit its FMU
 /// variable, a pantograph named like the catenary component, I/O errors.
 pub fn export(scenario: &Scenario, out: &Path, options: &RunOptions) -> Result<Exported, SspError> {
+    let mut inputs: Vec<&Path> = std::iter::once(&scenario.catenary.fmu)
+        .chain(scenario.pantographs.iter().map(|p| &p.fmu))
+        .chain(
+            scenario
+                .pantographs
+                .iter()
+                .filter_map(|p| p.parameter_file.as_ref()),
+        )
+        .map(PathBuf::as_path)
+        .collect();
+    if let Some(crate::scenario::ParameterValue::Text(line)) =
+        scenario.catenary.parameters.get(LINE_PARAMETER)
+    {
+        inputs.push(Path::new(line.as_str()));
+    }
+    crate::output_file::check_output_file(out, &inputs).map_err(|problem| SspError::Io {
+        path: out.to_path_buf(),
+        source: std::io::Error::other(problem),
+    })?;
     let loaded: LoadedSystem = cosim::load_system(scenario, options)?;
     let (instances, static_forces) =
         cosim::start_pantographs(&loaded, scenario, options.echo_fmu_log)?;

@@ -37,7 +37,9 @@ pub fn case_dir(out: &Path, case: &Case) -> PathBuf {
 /// The state of `case` in `out`.
 pub fn state(out: &Path, case: &Case) -> CaseState {
     let dir = case_dir(out, case);
-    if let Ok(error) = std::fs::read_to_string(dir.join(FAILED)) {
+    if let Ok(error) =
+        crate::output_file::read_own(&dir.join(FAILED), crate::input_file::MAX_TEXT_BYTES)
+    {
         return CaseState::Failed(error.trim().to_string());
     }
     if dir.join("stats.json").is_file() && !dir.join("INCOMPLETE").exists() {
@@ -125,6 +127,8 @@ pub fn run_case(
 
 /// Writes the `FAILED` marker (best effort: the caller reports the error anyway).
 pub fn mark_failed(dir: &Path, error: &str) {
+    // A link planted as the case folder is removed, not written through.
+    let _ = crate::output_file::remove_link(dir);
     let _ = std::fs::create_dir_all(dir);
-    let _ = std::fs::write(dir.join(FAILED), format!("{error}\n"));
+    let _ = crate::output_file::write(&dir.join(FAILED), format!("{error}\n"));
 }

@@ -5,6 +5,7 @@
 //! tasks and uses the same collection step.
 
 pub mod case;
+pub mod lock;
 pub mod plots;
 pub mod report;
 pub mod run;
@@ -24,7 +25,8 @@ pub fn write_outputs(study: &Study, out: &Path) -> Result<Vec<PathBuf>, String> 
     let rows = table::collect(study, out);
     let mut written = Vec::new();
     let write = |path: PathBuf, text: &str, written: &mut Vec<PathBuf>| {
-        std::fs::write(&path, text).map_err(|e| format!("cannot write {}: {e}", path.display()))?;
+        crate::output_file::write(&path, text)
+            .map_err(|e| format!("cannot write {}: {e}", path.display()))?;
         written.push(path);
         Ok::<(), String>(())
     };
@@ -35,6 +37,11 @@ pub fn write_outputs(study: &Study, out: &Path) -> Result<Vec<PathBuf>, String> 
     )?;
     let mut plot_files = Vec::new();
     let any_done = rows.iter().any(|r| r.status == "done");
+    // The plots are drawn into the folder, never through a link planted there.
+    let unlink = |file: &str| {
+        crate::output_file::remove_link(&out.join(file))
+            .map_err(|e| format!("cannot replace {}: {e}", out.join(file).display()))
+    };
     if any_done {
         let last = study.pantographs.len().saturating_sub(1);
         let trailing = &study.pantographs[last];
@@ -43,6 +50,7 @@ pub fn write_outputs(study: &Study, out: &Path) -> Result<Vec<PathBuf>, String> 
                 ("min_N", "actual minimum", "heatmap_actual_min.svg"),
                 ("stat_min_N", "statistical minimum", "heatmap_stat_min.svg"),
             ] {
+                unlink(file)?;
                 plots::heat_map(
                     &out.join(file),
                     study,
@@ -66,6 +74,7 @@ pub fn write_outputs(study: &Study, out: &Path) -> Result<Vec<PathBuf>, String> 
                     .map(|c| if c.is_ascii_alphanumeric() { c } else { '_' })
                     .collect();
                 let file = format!("{name}_vs_{slug}.svg");
+                unlink(&file)?;
                 plots::against_axis(&out.join(&file), study, &rows, k, a)?;
                 plot_files.push(file);
             }

@@ -72,7 +72,8 @@ pub fn claim(
     let fingerprint = study.fingerprint();
     let claim_path = out.join(CLAIM);
     if claim_path.is_file() {
-        let text = std::fs::read_to_string(&claim_path).map_err(|e| io(e.to_string()))?;
+        let text = crate::output_file::read_own(&claim_path, crate::input_file::MAX_TEXT_BYTES)
+            .map_err(|e| io(format!("{}: {e}", claim_path.display())))?;
         let claimed: serde_json::Value = serde_json::from_str(&text).unwrap_or_default();
         if claimed["fingerprint"].as_str() != Some(fingerprint.as_str()) {
             return Err(ClaimError::Foreign {
@@ -119,7 +120,7 @@ pub fn claim(
         })).collect::<Vec<_>>(),
         "parameters": study.axes.iter().map(|a| a.spec.parameter.clone()).collect::<Vec<_>>(),
     });
-    std::fs::write(
+    crate::output_file::write(
         &claim_path,
         serde_json::to_string_pretty(&claim).expect("plain JSON"),
     )
@@ -280,7 +281,7 @@ fn run_child_process(
     let dir = case_dir(out, case);
     std::fs::create_dir_all(out.join("cases")).map_err(|e| e.to_string())?;
     let log_path = out.join("cases").join(format!("{}.log", case.id));
-    let log = std::fs::File::create(&log_path).map_err(|e| e.to_string())?;
+    let log = crate::output_file::create(&log_path).map_err(|e| e.to_string())?;
     let mut child = Command::new(exe)
         .arg("sweep")
         .arg(&study.path)

@@ -114,7 +114,7 @@ pub fn collect(study: &Study, out: &Path) -> Vec<CaseRow> {
             let (status, error, pantographs) = match state(out, case) {
                 CaseState::Done => {
                     let path = case_dir(out, case).join("stats.json");
-                    match std::fs::read_to_string(&path)
+                    match crate::output_file::read_own(&path, crate::input_file::MAX_TEXT_BYTES)
                         .map_err(|e| e.to_string())
                         .and_then(|t| serde_json::from_str::<Value>(&t).map_err(|e| e.to_string()))
                     {
