@@ -9,6 +9,7 @@
 pub mod analysis;
 pub mod cosim;
 pub mod coupling;
+pub mod escape;
 pub mod fmi;
 pub mod input_file;
 pub mod master;

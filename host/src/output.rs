@@ -282,7 +282,13 @@ impl OutputDir {
             rows: 0,
         };
         stream
-            .line(&names.join(","))
+            .line(
+                &names
+                    .iter()
+                    .map(|n| crate::escape::csv_field(n))
+                    .collect::<Vec<_>>()
+                    .join(","),
+            )
             .map_err(io_error(&stream.path, "write it"))?;
         Ok(stream)
     }

@@ -51,7 +51,12 @@ impl TimeSeries {
     /// I/O errors.
     pub fn write_csv(&self, path: &Path) -> std::io::Result<()> {
         let mut out = std::io::BufWriter::new(std::fs::File::create(path)?);
-        writeln!(out, "{}", self.names.join(","))?;
+        let names: Vec<String> = self
+            .names
+            .iter()
+            .map(|n| crate::escape::csv_field(n))
+            .collect();
+        writeln!(out, "{}", names.join(","))?;
         for n in 0..self.len() {
             let row: Vec<String> = self.columns.iter().map(|c| format!("{}", c[n])).collect();
             writeln!(out, "{}", row.join(","))?;

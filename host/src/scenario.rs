@@ -565,7 +565,13 @@ impl Scenario {
         if self.pantographs.is_empty() {
             return invalid("at least one [[pantograph]] is needed".into());
         }
+        if let Some(problem) = crate::escape::title_problem(&self.title) {
+            return invalid(format!("title {:?} {problem}", self.title));
+        }
         for (i, p) in self.pantographs.iter().enumerate() {
+            if let Some(problem) = crate::escape::name_problem(&p.name) {
+                return invalid(format!("pantograph name {:?} {problem}", p.name));
+            }
             if self.pantographs[..i].iter().any(|q| q.name == p.name) {
                 return invalid(format!("two pantographs are named '{}'", p.name));
             }

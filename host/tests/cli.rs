@@ -439,3 +439,49 @@ fn outputs_that_are_inputs_links_or_not_regular_files_are_refused() {
     assert!(stderr.contains("is a symbolic link"), "{stderr}");
     assert!(support::entries(&target).is_empty());
 }
+
+/// A pantograph name that would split the CSV columns or the Markdown tables it goes into
+/// (`a,b`, a quote, a newline, a backtick, `|`, `<`), or a title with a newline, is refused
+/// before anything runs, naming the name and the reason.
+#[test]
+fn names_and_titles_that_cannot_be_written_are_refused_with_the_reason() {
+    let cwd = tempfile::tempdir().unwrap();
+    let default =
+        std::fs::read_to_string(support::workspace().join("host/src/scenario/default.toml"))
+            .unwrap();
+    let title = "title = \"EN 50318 reference case, 320 km/h, one pantograph\"";
+    assert!(default.contains(title) && default.contains("name = \"leading\""));
+    for (name, reason) in [
+        ("a,b", "holds ','"),
+        ("say \\\"x\\\"", "holds '\"'"),
+        ("two\\nlines", "holds the control character '\\n'"),
+        ("tab\\there", "holds the control character '\\t'"),
+        ("`code`", "holds '`'"),
+        ("a|b", "holds '|'"),
+        ("<b>", "holds '<'"),
+    ] {
+        let text = default.replace("name = \"leading\"", &format!("name = \"{name}\""));
+        std::fs::write(cwd.path().join("s.toml"), text).unwrap();
+        for command in ["run", "export-ssp"] {
+            let mut args = vec![command, "s.toml"];
+            if command == "export-ssp" {
+                args.extend(["--out", "x.ssp"]);
+            }
+            let (ok, _, stderr) = contactline(cwd.path(), &args);
+            assert!(!ok, "{command} with pantograph name {name} accepted");
+            assert!(
+                stderr.contains("pantograph name") && stderr.contains(reason),
+                "{command} {name}: {stderr}"
+            );
+        }
+    }
+    let text = default.replace(title, "title = \"one\\n# two\"");
+    std::fs::write(cwd.path().join("s.toml"), text).unwrap();
+    let (ok, _, stderr) = contactline(cwd.path(), &["run", "s.toml"]);
+    assert!(!ok);
+    assert!(
+        stderr.contains("title \"one\\n# two\" holds the control character '\\n'"),
+        "{stderr}"
+    );
+    assert_eq!(entries(cwd.path()), [cwd.path().join("s.toml")]);
+}

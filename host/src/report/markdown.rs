@@ -46,7 +46,7 @@ pub fn report(
     let scenario = info.scenario;
     let sim = &scenario.simulation;
     let mut md = String::new();
-    let _ = writeln!(md, "# {}\n", scenario.title);
+    let _ = writeln!(md, "# {}\n", crate::escape::markdown(&scenario.title));
     if let Some(failure) = &info.failure {
         let _ = writeln!(
             md,
@@ -148,7 +148,7 @@ pub fn report(
         let mut header = String::from("| quantity |");
         let mut rule = String::from("|---|");
         for r in results {
-            let _ = write!(header, " {} |", r.name);
+            let _ = write!(header, " {} |", crate::escape::markdown(&r.name));
             rule.push_str("---:|");
         }
         let _ = writeln!(md, "{header}\n{rule}");

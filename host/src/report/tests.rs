@@ -165,3 +165,20 @@ fn failed_run_keeps_its_data_and_is_marked_incomplete() {
     let csv = std::fs::read_to_string(dir.path().join("timeseries.csv")).unwrap();
     assert_eq!(csv.lines().count(), 1002);
 }
+
+#[test]
+fn a_title_with_markdown_and_html_renders_as_written() {
+    let (mut scenario, outcome) = synthetic(8000);
+    scenario.title = "<b>x</b> & *y* | #z [l](u)".into();
+    let results = analyse(&scenario, &outcome).unwrap();
+    let info = RunInfo {
+        scenario: &scenario,
+        master: "gauss-seidel",
+        failure: None,
+    };
+    let report = super::markdown::report(&info, &outcome, &results, &[]);
+    assert_eq!(
+        report.lines().next().unwrap(),
+        "# &lt;b&gt;x&lt;/b&gt; &amp; \\*y\\* \\| \\#z \\[l\\](u)"
+    );
+}

@@ -73,7 +73,7 @@ pub fn write_outputs(study: &Study, out: &Path) -> Result<Vec<PathBuf>, String> 
                     .chars()
                     .map(|c| if c.is_ascii_alphanumeric() { c } else { '_' })
                     .collect();
-                let file = format!("{name}_vs_{slug}.svg");
+                let file = format!("{}_vs_{slug}.svg", crate::escape::file_name_part(name));
                 unlink(&file)?;
                 plots::against_axis(&out.join(&file), study, &rows, k, a)?;
                 plot_files.push(file);

@@ -14,7 +14,7 @@ fn yes(b: bool) -> &'static str {
 /// The report text; `plots` are the SVG files next to it.
 pub fn report(study: &Study, rows: &[CaseRow], plots: &[String]) -> String {
     let mut md = String::new();
-    let _ = writeln!(md, "# {}\n", study.title);
+    let _ = writeln!(md, "# {}\n", crate::escape::markdown(&study.title));
     let done = rows.iter().filter(|r| r.status == "done").count();
     let failed: Vec<&CaseRow> = rows.iter().filter(|r| r.status == "failed").collect();
     let pending = rows.len() - done - failed.len();

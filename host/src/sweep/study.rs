@@ -389,6 +389,9 @@ impl Study {
         if file.axes.is_empty() {
             return Err(file_error("at least one [[axis]] is needed".into()));
         }
+        if let Some(problem) = crate::escape::title_problem(&file.title) {
+            return Err(file_error(format!("title {:?} {problem}", file.title)));
+        }
         let max_cases = file.max_cases.unwrap_or(DEFAULT_MAX_CASES);
         if !(1..=MAX_CASES_CEILING).contains(&max_cases) {
             return Err(file_error(format!(

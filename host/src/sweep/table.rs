@@ -149,11 +149,7 @@ pub fn collect(study: &Study, out: &Path) -> Vec<CaseRow> {
 }
 
 fn csv_field(text: &str) -> String {
-    if text.contains([',', '"', '\n']) {
-        format!("\"{}\"", text.replace('"', "\"\"").replace('\n', " "))
-    } else {
-        text.to_string()
-    }
+    crate::escape::csv_field(&text.replace(['\n', '\r'], " "))
 }
 
 /// The CSV text (no wall times: the same cases give the same file on any machine).
@@ -168,6 +164,7 @@ pub fn cases_csv(study: &Study, rows: &[CaseRow]) -> String {
         header.push(format!("{p}.minima_positive"));
     }
     header.push("error".into());
+    let header: Vec<String> = header.iter().map(|h| csv_field(h)).collect();
     let _ = writeln!(csv, "{}", header.join(","));
     for row in rows {
         let mut fields = vec![row.case.id.clone(), row.status.to_string()];
