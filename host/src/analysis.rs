@@ -49,6 +49,10 @@ pub struct PantographResult {
     pub verdict: Verdict,
     /// Peak-to-peak head displacement in the section, m.
     pub panhead_range: f64,
+    /// Extremes (min, max) of the unfiltered contact force in the section, N: beside the
+    /// 0–20 Hz extremes of `stats` (a filtered force dips below 0 N where the unfiltered one,
+    /// a unilateral contact, stays at 0 N during a loss of contact).
+    pub unfiltered_extremes: (f64, f64),
     /// Sample indices of the section.
     pub window: Range<usize>,
     /// End of the part of the section analysed, m: the section end, or for an incomplete run
@@ -140,6 +144,15 @@ pub fn panhead_range(outcome: &RunOutcome, head_position: usize, window: Range<u
     hi - lo
 }
 
+/// (min, max) of `values` (infinite for none).
+fn extremes(values: &[f64]) -> (f64, f64) {
+    values
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &v| {
+            (lo.min(v), hi.max(v))
+        })
+}
+
 /// Computes the statistics and verdicts of every pantograph.
 ///
 /// # Errors
@@ -185,6 +198,9 @@ pub fn analyse(
             Ok(PantographResult {
                 name: p.name.clone(),
                 panhead_range: panhead_range(outcome, p.head_position, window.clone()),
+                unfiltered_extremes: extremes(
+                    &outcome.series.columns[p.contact_force][window.clone()],
+                ),
                 stats,
                 verdict,
                 window,

@@ -244,7 +244,7 @@ fn progress_bar(total: usize, quiet: bool) -> ProgressBar {
 
 fn print_table(results: &[PantographResult]) {
     outln!(
-        "{:<14} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>7} {:>9} {:>8}",
+        "{:<14} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>9} {:>7} {:>9} {:>8}",
         "pantograph",
         "Fm N",
         "σ N",
@@ -253,6 +253,7 @@ fn print_table(results: &[PantographResult]) {
         "σ5-20",
         "max N",
         "min N",
+        "raw min N",
         "loss %",
         "uplift mm",
         "EN50367"
@@ -260,7 +261,7 @@ fn print_table(results: &[PantographResult]) {
     for r in results {
         let s = &r.stats;
         outln!(
-            "{:<14} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>7.3} {:>9} {:>8}",
+            "{:<14} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>9.2} {:>7.3} {:>9} {:>8}",
             r.name,
             s.mean,
             s.std,
@@ -269,6 +270,7 @@ fn print_table(results: &[PantographResult]) {
             s.std_5_20,
             s.max,
             s.min,
+            r.unfiltered_extremes.0,
             s.loss_of_contact * 100.0,
             s.max_support_uplift
                 .map_or("n/a".into(), |u| format!("{:.1}", u * 1e3)),

@@ -125,7 +125,9 @@ pub fn report(
     );
     let _ = writeln!(
         md,
-        "- statistical max/min: Fm ± 3σ; actual max/min: extremes of the 0–20 Hz force"
+        "- statistical max/min: Fm ± 3σ; actual max/min: extremes of the 0–20 Hz force (\"filtered\"; \
+         what EN 50367 judges), beside the extremes of the unfiltered force (\"unfiltered\"; 0 N \
+         during a loss of contact, where the filtered force may dip below 0 N)"
     );
     let _ = writeln!(
         md,
@@ -152,7 +154,7 @@ pub fn report(
             rule.push_str("---:|");
         }
         let _ = writeln!(md, "{header}\n{rule}");
-        let rows: [(&str, RowFormat); 13] = [
+        let rows: [(&str, RowFormat); 15] = [
             ("Fm (N)", |r| format!("{:.2}", r.stats.mean)),
             ("σ 0–20 Hz (N)", |r| format!("{:.2}", r.stats.std)),
             ("σ 0–2 Hz (N)", |r| format!("{:.2}", r.stats.std_0_2)),
@@ -160,8 +162,18 @@ pub fn report(
             ("σ 5–20 Hz (N)", |r| format!("{:.2}", r.stats.std_5_20)),
             ("Fm + 3σ (N)", |r| format!("{:.2}", r.stats.stat_max)),
             ("Fm − 3σ (N)", |r| format!("{:.2}", r.stats.stat_min)),
-            ("max (N)", |r| format!("{:.2}", r.stats.max)),
-            ("min (N)", |r| format!("{:.2}", r.stats.min)),
+            ("max, 0–20 Hz filtered (N)", |r| {
+                format!("{:.2}", r.stats.max)
+            }),
+            ("min, 0–20 Hz filtered (N)", |r| {
+                format!("{:.2}", r.stats.min)
+            }),
+            ("max, unfiltered (N)", |r| {
+                format!("{:.2}", r.unfiltered_extremes.1)
+            }),
+            ("min, unfiltered (N)", |r| {
+                format!("{:.2}", r.unfiltered_extremes.0)
+            }),
             ("loss of contact (%)", |r| {
                 format!("{:.3}", r.stats.loss_of_contact * 100.0)
             }),

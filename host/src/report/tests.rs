@@ -182,3 +182,42 @@ fn a_title_with_markdown_and_html_renders_as_written() {
         "# &lt;b&gt;x&lt;/b&gt; &amp; \\*y\\* \\| \\#z \\[l\\](u)"
     );
 }
+
+#[test]
+fn the_filtered_and_the_unfiltered_minimum_are_both_reported_and_named() {
+    // A loss of contact: the force is clamped at 0 N (unilateral contact) for a while; the
+    // 0–20 Hz filter rings below 0 N there, the unfiltered minimum is exactly 0 N.
+    let (scenario, mut outcome) = synthetic(8000);
+    let h = scenario.simulation.step_s;
+    for (n, f) in outcome.series.columns[1].iter_mut().enumerate() {
+        let t = n as f64 * h;
+        *f = (169.0 + 250.0 * (2.0 * PI * 3.0 * t).sin()).max(0.0);
+    }
+    let results = analyse(&scenario, &outcome).unwrap();
+    let r = &results[0];
+    assert_eq!(r.unfiltered_extremes.0, 0.0);
+    assert!(
+        (r.unfiltered_extremes.1 - 419.0).abs() < 0.1,
+        "{:?}",
+        r.unfiltered_extremes
+    );
+    assert!(r.stats.min < -1.0, "filtered min {}", r.stats.min);
+    let info = RunInfo {
+        scenario: &scenario,
+        master: "gauss-seidel",
+        failure: None,
+    };
+    let report = super::markdown::report(&info, &outcome, &results, &[]);
+    assert!(
+        report.contains(&format!(
+            "| min, 0–20 Hz filtered (N) | {:.2} |",
+            r.stats.min
+        )),
+        "{report}"
+    );
+    assert!(
+        report.contains("| min, unfiltered (N) | 0.00 |"),
+        "{report}"
+    );
+    assert!(report.contains("| max, unfiltered (N) | 419.0"), "{report}");
+}
