@@ -398,6 +398,16 @@ fn run(args: &RunArgs) -> Result<ExitCode> {
             )
             .with_context(|| format!("reading the SSP package {}", path.display()))?;
             let scenario = imported.scenario.clone();
+            // The import leaves the speed to the host unless the FMU's speed is not in m/s;
+            // then an override would change the report but not what runs.
+            let speed = &scenario.catenary.variables.speed;
+            if args.speed.is_some() && scenario.catenary.parameters.contains_key(speed) {
+                bail!(
+                    "--speed cannot change the SSP package {}: its catenary parameter '{speed}' \
+                     fixes the speed the FMU runs at; export the package again with --speed",
+                    path.display()
+                );
+            }
             _package = Some(imported);
             scenario
         }

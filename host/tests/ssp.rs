@@ -301,8 +301,12 @@ fn connection_outside_the_coupling_is_refused() {
             "startConnector=\"head_velocity\" endElement=\"catenary\" endConnector=\"pantograph[1].head_position\"",
         )
     });
+    // Its connectors' units (m/s into m) refuse it before the coupling is compared.
     assert!(
-        stderr.contains("is not coupled the way contactline couples"),
+        stderr.contains(
+            "leading.head_velocity -> catenary.pantograph[1].head_position: connects unit 'm/s' \
+             to unit 'm'"
+        ),
         "{stderr}"
     );
 }
@@ -481,5 +485,226 @@ dir = "unused"
     assert_eq!(
         std::fs::read(&back.pantographs[1].fmu).unwrap(),
         std::fs::read(packaged_fmu("fmi2", "PantographLumped")).unwrap()
+    );
+}
+
+const POSITION_CONNECTION: &str = "startConnector=\"head_position\" endElement=\"catenary\" endConnector=\"pantograph[1].head_position\"";
+const VELOCITY_CONNECTION: &str = "startConnector=\"head_velocity\" endElement=\"catenary\" endConnector=\"pantograph[1].head_velocity\"";
+
+/// The head position and velocity crossed onto the catenary's inputs has the coupling's shape
+/// (it ran, σ 2.2 N instead of 28 N); the roles' units tell them apart.
+#[test]
+fn head_position_and_velocity_crossed_onto_the_catenary_are_refused() {
+    let cross = |entries: &mut Vec<(String, Vec<u8>)>| {
+        edit(
+            entries,
+            "SystemStructure.ssd",
+            POSITION_CONNECTION,
+            "startConnector=\"HEAD_VELOCITY\" endElement=\"catenary\" endConnector=\"pantograph[1].head_position\"",
+        );
+        edit(
+            entries,
+            "SystemStructure.ssd",
+            VELOCITY_CONNECTION,
+            "startConnector=\"head_position\" endElement=\"catenary\" endConnector=\"pantograph[1].head_velocity\"",
+        );
+        edit(
+            entries,
+            "SystemStructure.ssd",
+            "HEAD_VELOCITY",
+            "head_velocity",
+        );
+    };
+    let stderr = refused(cross);
+    assert!(
+        stderr.contains(
+            "leading.head_velocity -> catenary.pantograph[1].head_position: connects unit 'm/s' \
+             to unit 'm'"
+        ),
+        "{stderr}"
+    );
+    // Without units on the connectors, the FMUs' variables tell the roles apart.
+    let stderr = refused(|entries| {
+        cross(entries);
+        let entry = entries
+            .iter_mut()
+            .find(|(n, _)| n == "SystemStructure.ssd")
+            .unwrap();
+        let text = String::from_utf8(entry.1.clone()).unwrap();
+        entry.1 = text
+            .replace("<ssc:Real unit=\"m\"/>", "<ssc:Real/>")
+            .replace("<ssc:Real unit=\"m/s\"/>", "<ssc:Real/>")
+            .into_bytes();
+    });
+    assert!(
+        stderr.contains(
+            "connection leading.head_velocity -> catenary.pantograph[1].head_position (head \
+             position of pantograph 1): leading.head_velocity has unit 'm/s', a head position is \
+             in m"
+        ),
+        "{stderr}"
+    );
+}
+
+/// Every transformation SSP 1.0 defines on a connection is refused, not dropped; so is a unit
+/// conversion implied by different connector units.
+#[test]
+fn connection_transformations_and_unit_conversions_are_refused_not_dropped() {
+    for transformation in [
+        "<ssc:LinearTransformation factor=\"2.0\" offset=\"0.0\"/>",
+        "<ssc:BooleanMappingTransformation><ssc:MapEntry source=\"true\" target=\"false\"/></ssc:BooleanMappingTransformation>",
+        "<ssc:IntegerMappingTransformation><ssc:MapEntry source=\"1\" target=\"2\"/></ssc:IntegerMappingTransformation>",
+        "<ssc:EnumerationMappingTransformation><ssc:MapEntry source=\"a\" target=\"b\"/></ssc:EnumerationMappingTransformation>",
+    ] {
+        let name = transformation[1..]
+            .split([' ', '>'])
+            .next()
+            .unwrap()
+            .to_string();
+        let stderr = refused(|entries| {
+            edit(
+                entries,
+                "SystemStructure.ssd",
+                &format!("{POSITION_CONNECTION}/>"),
+                &format!("{POSITION_CONNECTION}>{transformation}</ssd:Connection>"),
+            )
+        });
+        assert!(
+            stderr.contains(&format!(
+                "leading.head_position -> catenary.pantograph[1].head_position: <{name}> is not \
+                 applied by contactline"
+            )),
+            "{name}: {stderr}"
+        );
+    }
+    let stderr = refused(|entries| {
+        edit(
+            entries,
+            "SystemStructure.ssd",
+            "<ssd:Connector name=\"pantograph[1].head_velocity\" kind=\"input\"><ssc:Real unit=\"m/s\"/>",
+            "<ssd:Connector name=\"pantograph[1].head_velocity\" kind=\"input\"><ssc:Real unit=\"km/h\"/>",
+        )
+    });
+    assert!(
+        stderr.contains("connects unit 'm/s' to unit 'km/h'") || stderr.contains("km/h"),
+        "{stderr}"
+    );
+}
+
+/// One speed: a parameter set whose speed disagrees with the annotation is refused (the .ssv
+/// drove the FMUs while the report, the band and the track check used the annotation); two
+/// run annotations are refused rather than the second silently used.
+#[test]
+fn disagreeing_speeds_and_two_run_annotations_are_refused() {
+    let stderr = refused(|entries| {
+        edit(
+            entries,
+            "resources/catenary.ssv",
+            "<ssv:Parameter name=\"speed\"><ssv:Real value=\"88.88888888888889\"/>",
+            "<ssv:Parameter name=\"speed\"><ssv:Real value=\"44.44444444444444\"/>",
+        )
+    });
+    assert!(
+        stderr.contains(
+            "speedKmh = 320 disagrees with the catenary parameter 'speed' = 44.44444444444444 m/s"
+        ),
+        "{stderr}"
+    );
+    let stderr = refused(|entries| {
+        edit(
+            entries,
+            "resources/leading.ssv",
+            "<ssv:Real value=\"88.88888888888889\"/>",
+            "<ssv:Real value=\"50\"/>",
+        )
+    });
+    assert!(
+        stderr.contains(
+            "the pantograph 'leading''s parameter 'speed' = 50 m/s (180 km/h) disagrees with the \
+             package's speed 320 km/h"
+        ),
+        "{stderr}"
+    );
+    let stderr = refused(|entries| {
+        let ssd = text_of(entries, "SystemStructure.ssd");
+        let start = ssd
+            .find("    <ssc:Annotation type=\"org.contactline.run\">")
+            .unwrap();
+        let end =
+            ssd[start..].find("</ssc:Annotation>\n").unwrap() + start + "</ssc:Annotation>\n".len();
+        let second = ssd[start..end].replace("speedKmh=\"320.0\"", "speedKmh=\"160.0\"");
+        let twice = format!("{}{second}{}", &ssd[..end], &ssd[end..]);
+        let entry = entries
+            .iter_mut()
+            .find(|(n, _)| n == "SystemStructure.ssd")
+            .unwrap();
+        entry.1 = twice.into_bytes();
+    });
+    assert!(
+        stderr.contains("two ssc:Annotation type=\"org.contactline.run\""),
+        "{stderr}"
+    );
+}
+
+/// `run FILE.ssp --speed 160` runs the FMUs at 160 km/h (it changed only the report and the
+/// stop time): the same as the scenario run with `--speed 160`, to the bit. A package whose
+/// parameter set fixes the speed (no annotation) refuses `--speed`.
+#[test]
+fn a_speed_override_changes_what_runs_or_is_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let package = export(dir.path());
+    let run = |input: &Path, out: &Path, extra: &[&str]| {
+        let mut args = vec![
+            "run",
+            input.to_str().unwrap(),
+            "--speed",
+            "160",
+            "--out",
+            out.to_str().unwrap(),
+            "--quiet",
+        ];
+        args.extend_from_slice(extra);
+        contactline(dir.path(), &args)
+    };
+    let (from_package, from_scenario) = (dir.path().join("p"), dir.path().join("s"));
+    let (ok, _, stderr) = run(&package, &from_package, &[]);
+    assert!(ok, "{stderr}");
+    let (ok, _, stderr) = run(&scenario(), &from_scenario, &[]);
+    assert!(ok, "{stderr}");
+    assert_eq!(stats(&from_package)["speed_kmh"], 160.0);
+    assert_eq!(
+        std::fs::read(from_package.join("timeseries.csv")).unwrap(),
+        std::fs::read(from_scenario.join("timeseries.csv")).unwrap(),
+        "the package did not run at the overridden speed"
+    );
+    let mut entries = entries(&package);
+    foreign(&mut entries);
+    let foreign_package = dir.path().join("foreign.ssp");
+    write_zip(&foreign_package, &entries);
+    let (ok, _, stderr) = run(
+        &foreign_package,
+        &dir.path().join("f"),
+        &["--analysis-start", "10", "--analysis-end", "50"],
+    );
+    assert!(!ok);
+    assert!(
+        stderr.contains("--speed cannot change the SSP package")
+            && stderr.contains("its catenary parameter 'speed' fixes the speed"),
+        "{stderr}"
+    );
+}
+
+/// A small package that inflates far beyond its size is refused at 32 times its size (at
+/// least 64 MiB), not at the absolute 4 GiB.
+#[test]
+fn a_package_unpacking_to_far_more_than_its_size_is_refused() {
+    assert_eq!(contactline::ssp::unpacked_cap(9_000_000), 288_000_000);
+    assert_eq!(contactline::ssp::unpacked_cap(1000), 64 << 20);
+    assert_eq!(contactline::ssp::unpacked_cap(1 << 40), 4 << 30);
+    let stderr =
+        refused(|entries| entries.push(("resources/zeros.bin".into(), vec![0; 300 << 20])));
+    assert!(
+        stderr.contains("unpacked size exceeds the limit of"),
+        "{stderr}"
     );
 }

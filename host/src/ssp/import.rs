@@ -28,7 +28,7 @@ use crate::stats::band::FilterKind;
 
 use super::export::connector_for;
 use super::model::{self, Component, Connection, Package, TypeKind};
-use super::{MAX_PACKAGE_BYTES, MAX_XML_BYTES, SSD_FILE, SspError};
+use super::{MAX_XML_BYTES, SSD_FILE, SspError};
 
 /// What the command line adds for packages that do not say it (ours always do).
 #[derive(Debug, Clone, Default)]
@@ -274,9 +274,12 @@ pub fn import(path: &Path, options: &ImportOptions) -> Result<Imported, SspError
         path: root.clone(),
         source,
     })?;
-    archive::extract(package, &root, MAX_PACKAGE_BYTES).map_err(|source| SspError::Archive {
-        path: path.to_path_buf(),
-        source: Box::new(source),
+    let package_bytes = package.metadata().map_err(io)?.len();
+    archive::extract(package, &root, super::unpacked_cap(package_bytes)).map_err(|source| {
+        SspError::Archive {
+            path: path.to_path_buf(),
+            source: Box::new(source),
+        }
     })?;
     let ssd = root.join(SSD_FILE);
     if !ssd.is_file() {
@@ -355,7 +358,7 @@ pub fn import(path: &Path, options: &ImportOptions) -> Result<Imported, SspError
         }
     }
 
-    let scenario = scenario(path, &package, catenary, &found, &fmu_of, &root, options)?;
+    let mut scenario = scenario(path, &package, catenary, &found, &fmu_of, &root, options)?;
 
     // The FMUs have the interfaces they are coupled through (as `cosim::run` checks them).
     let md_of = |name: &str| {
@@ -380,6 +383,21 @@ pub fn import(path: &Path, options: &ImportOptions) -> Result<Imported, SspError
         if let Some(md) = md_of(name) {
             crate::coupling::interface::resolve_pantograph(md, name, names).map_err(interface)?;
         }
+    }
+    if let Some(catenary_md) = md_of(&catenary.name) {
+        let pantographs: Vec<_> = found
+            .iter()
+            .filter_map(|(name, names)| md_of(name).map(|md| (name.as_str(), md, names)))
+            .collect();
+        super::roles::check((&catenary.name, catenary_md), &pantographs)?;
+        let mut units: Vec<(Option<usize>, &ModelDescription)> = vec![(None, catenary_md)];
+        units.extend(
+            found
+                .iter()
+                .enumerate()
+                .filter_map(|(i, (name, _))| md_of(name).map(|md| (Some(i), md))),
+        );
+        take_over_speeds(&mut scenario, &units, package.run.is_some())?;
     }
 
     // The connections are exactly the host's coupling of these units.
@@ -415,6 +433,56 @@ pub fn import(path: &Path, options: &ImportOptions) -> Result<Imported, SspError
         unpacked,
         _lock: lock,
     })
+}
+
+/// One speed runs: every speed parameter (m/s) of the package's parameter sets must be the
+/// scenario's speed (the annotation's), and is then left to the host, which sets it from the
+/// scenario's speed as for a TOML scenario, so `--speed` changes what runs, not only the
+/// report. `units`: (pantograph index or None for the catenary, its model description).
+/// Without our annotation (`stated` false) the speed was read from the catenary's parameter
+/// itself; the parameters are then kept, so the run is the package's to the last bit, and
+/// `run --speed` is refused.
+fn take_over_speeds(
+    scenario: &mut Scenario,
+    units: &[(Option<usize>, &ModelDescription)],
+    stated: bool,
+) -> Result<(), SspError> {
+    let v = scenario.speed_m_s();
+    for &(index, md) in units {
+        let (component, name, parameters) = match index {
+            None => (
+                "catenary".to_string(),
+                scenario.catenary.variables.speed.clone(),
+                &mut scenario.catenary.parameters,
+            ),
+            Some(i) => (
+                format!("pantograph '{}'", scenario.pantographs[i].name),
+                plan::PANTOGRAPH_SPEED.to_string(),
+                &mut scenario.pantographs[i].parameters,
+            ),
+        };
+        let in_m_s = md
+            .variable(&name)
+            .is_some_and(|var| var.unit.as_deref().is_none_or(|u| u == "m/s"));
+        if !in_m_s {
+            continue;
+        }
+        if let Some(Value::Real(given)) = parameters.get(&name) {
+            if (given - v).abs() > 1e-9 * v.abs().max(1.0) {
+                return Err(SspError::Coupling(format!(
+                    "the {component}'s parameter '{name}' = {} m/s ({} km/h) disagrees with the \
+                     package's speed {} km/h; a package states one speed",
+                    crate::number::Compact(*given),
+                    crate::number::Compact(given * 3.6),
+                    crate::number::Compact(scenario.simulation.speed_kmh)
+                )));
+            }
+            if stated {
+                parameters.remove(&name);
+            }
+        }
+    }
+    Ok(())
 }
 
 fn unspecified(what: &str, flag: &str) -> SspError {
@@ -458,6 +526,23 @@ fn scenario(
                 ))
             })?,
     };
+    // One speed: a parameter set and the annotation that disagree are refused.
+    if let (Some(run), Some(v)) = (run, real_parameter(&catenary_parameters, &names.speed))
+        && (v * 3.6 - run.speed_kmh).abs() > 1e-9 * run.speed_kmh.abs().max(1.0)
+    {
+        return Err(SspError::Invalid {
+            file: SSD_FILE.into(),
+            place: format!("ssc:Annotation type=\"{}\"", super::RUN_ANNOTATION),
+            problem: format!(
+                "speedKmh = {} disagrees with the catenary parameter '{}' = {} m/s ({} km/h) \
+                 of its parameter set; a package states one speed",
+                crate::number::Compact(run.speed_kmh),
+                names.speed,
+                crate::number::Compact(v),
+                crate::number::Compact(v * 3.6)
+            ),
+        });
+    }
     let step_s = package
         .step_size
         .or(options.step_s)

@@ -21,6 +21,7 @@
 pub mod export;
 pub mod import;
 pub mod model;
+mod roles;
 mod write;
 pub mod xml;
 
@@ -58,6 +59,19 @@ pub const RESOURCES: &str = "resources";
 pub const MAX_XML_BYTES: u64 = 4 << 20;
 /// Largest package unpacked, bytes (4 GiB: a handful of FMUs).
 pub const MAX_PACKAGE_BYTES: u64 = 4 << 30;
+/// Most bytes a package may unpack to per byte of the package: 32 (its FMUs are stored, its
+/// XML compresses about tenfold), with a floor of [`MIN_UNPACKED_CAP_BYTES`]: a 9 MB package
+/// may write at most 288 MB to the temporary directory, not 4 GiB.
+pub const MAX_EXPANSION_RATIO: u64 = 32;
+/// The unpacked-size cap of a small package: 64 MiB.
+pub const MIN_UNPACKED_CAP_BYTES: u64 = 64 << 20;
+
+/// The unpacked-size cap of a package of `package_bytes`.
+pub fn unpacked_cap(package_bytes: u64) -> u64 {
+    package_bytes
+        .saturating_mul(MAX_EXPANSION_RATIO)
+        .clamp(MIN_UNPACKED_CAP_BYTES, MAX_PACKAGE_BYTES)
+}
 
 /// Why a package cannot be written or read.
 #[derive(Debug, thiserror::Error)]

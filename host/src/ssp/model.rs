@@ -328,6 +328,15 @@ pub fn parse_ssd(
     }
     for annotation in annotations(&root, place)? {
         if annotation.attribute("type") == Some(RUN_ANNOTATION) {
+            if package.run.is_some() {
+                return Err(invalid(
+                    place,
+                    format!(
+                        "two ssc:Annotation type=\"{RUN_ANNOTATION}\": which one holds is not \
+                         said; give one"
+                    ),
+                ));
+            }
             let (run, step) = run_settings(annotation)?;
             package.run = Some(run);
             // Ours is the host's own statement of the step; it wins over a tool's.
@@ -426,6 +435,28 @@ fn read_system(
                 end_element: c.attribute("endElement").map(str::to_string),
                 end_connector: required(c, &place, "endConnector")?.to_string(),
             };
+            // SSP 1.0 transformations (ssc:LinearTransformation, the Boolean, Integer and
+            // Enumeration mappings) change the value on its way; the host couples values
+            // unchanged, so a package with one would run with another meaning: refused.
+            if let Some(child) = c
+                .children
+                .iter()
+                .find(|k| !k.is(NS_SSD, "ConnectionGeometry") && !k.is(NS_SSD, "Annotations"))
+            {
+                return Err(invalid(
+                    &place,
+                    format!(
+                        "{connection}: <{}{}> is not applied by contactline (it couples values \
+                         unchanged; SSP transformations are refused rather than dropped)",
+                        if child.namespace == NS_SSC {
+                            "ssc:"
+                        } else {
+                            ""
+                        },
+                        child.name
+                    ),
+                ));
+            }
             let find =
                 |element: &Option<String>, name: &str| -> Result<(bool, Connector), SspError> {
                     let (owner, list) = match element {
@@ -481,6 +512,18 @@ fn read_system(
                     format!(
                         "{connection}: ends at a connector of kind {}",
                         end.kind.as_str()
+                    ),
+                ));
+            }
+            // Different units on the two ends imply a conversion the host does not make.
+            if let (Some(a), Some(b)) = (&start.unit, &end.unit)
+                && a != b
+            {
+                return Err(invalid(
+                    &place,
+                    format!(
+                        "{connection}: connects unit '{a}' to unit '{b}' (contactline converts \
+                         no units)"
                     ),
                 ));
             }
