@@ -3,10 +3,15 @@
 //! within a time bound with an error or a valid result, never a panic. The hostile probes of
 //! issue 12 are kept as small files in `tests/fixtures/hostile/`; big inputs are built here.
 //!
-//! About 3 000 cases in all, a few seconds optimised.
+//! The sweep's study reader and the SSP description reader get the same treatment (mutated
+//! study files and studies generated with hostile numbers; mutated `.ssd` and `.ssv` texts of
+//! an exported package, kept in `tests/fixtures/ssp/`).
+//!
+//! About 5 500 cases in all, a few seconds optimised.
 
 use std::io::Write;
 use std::path::Path;
+use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::mpsc;
 use std::time::Duration;
 
@@ -14,7 +19,9 @@ use contactline::fmi::archive::{self, ArchiveError};
 use contactline::fmi::model_description::{FmiVersion, ModelDescription};
 use contactline::scenario::Scenario;
 use proptest::prelude::*;
-use proptest::test_runner::{Config, TestRunner};
+use proptest::test_runner::{Config, TestCaseError, TestRunner};
+
+use contactline::ssp::model::parse_ssd;
 
 /// Time one case may take (parsing a few kB takes microseconds; a hang fails the test).
 const CASE_LIMIT: Duration = Duration::from_secs(10);
@@ -466,4 +473,261 @@ fn mutated_scenarios_never_panic_and_valid_results_are_runnable_sizes() {
             },
         )
         .unwrap();
+}
+
+/// A folder with a base scenario (the built-in default on the short 3-span line) for studies.
+fn study_folder() -> tempfile::TempDir {
+    let dir = tempfile::tempdir().unwrap();
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    std::fs::copy(
+        root.join("examples/lines/short-3span.toml"),
+        dir.path().join("line.toml"),
+    )
+    .unwrap();
+    let base = contactline::scenario::BUILTIN_DEFAULT.replace(
+        "[[pantograph]]",
+        "[catenary.parameters]\nline = \"line.toml\"\n\n[[pantograph]]",
+    );
+    std::fs::write(dir.path().join("base.toml"), base).unwrap();
+    dir
+}
+
+const STUDY_SEED: &str = r#"title = "fuzz"
+scenario = "base.toml"
+max_cases = 50
+
+[[axis]]
+parameter = "train.pantograph_spacing_m"
+label = "interval"
+unit = "m"
+from = 190.0
+to = 230.0
+step = 5.0
+
+[[axis]]
+parameter = "line.wires.messenger.tension"
+unit = "N"
+display_unit = "kN"
+display_factor = 0.001
+values = [19000.0, 21000.0]
+"#;
+
+/// What an accepted study must satisfy: a bounded number of cases, finite values in range.
+fn check_study(study: &contactline::sweep::Study) -> Result<(), TestCaseError> {
+    use contactline::sweep::study::{MAX_AXIS_MAGNITUDE, MAX_CASES_CEILING};
+    prop_assert!(!study.cases.is_empty() && study.cases.len() <= MAX_CASES_CEILING);
+    let product: usize = study.axes.iter().map(|a| a.values.len()).product();
+    prop_assert_eq!(product, study.cases.len());
+    for axis in &study.axes {
+        for &v in &axis.values {
+            prop_assert!(
+                v.is_finite() && v.abs() <= MAX_AXIS_MAGNITUDE,
+                "value {}",
+                v
+            );
+            let shown = axis.display(v);
+            prop_assert!(
+                shown.is_finite() && shown.abs() <= MAX_AXIS_MAGNITUDE,
+                "shown {}",
+                shown
+            );
+        }
+    }
+    Ok(())
+}
+
+/// Reads `text` as `study.toml` in `dir`, bounded in time.
+fn read_study(
+    dir: &Path,
+    text: Vec<u8>,
+) -> Result<contactline::sweep::Study, contactline::sweep::StudyError> {
+    let path = dir.join("study.toml");
+    std::fs::write(&path, text).unwrap();
+    bounded("study", move || contactline::sweep::Study::from_file(&path))
+}
+
+#[test]
+fn mutated_studies_never_panic_and_accepted_ones_are_bounded() {
+    let dir = study_folder();
+    check_study(&read_study(dir.path(), STUDY_SEED.into()).unwrap()).unwrap();
+    let accepted = AtomicUsize::new(0);
+    runner(400)
+        .run(&proptest::collection::vec(mutation(), 1..5), |mutations| {
+            if let Ok(study) = read_study(dir.path(), apply(STUDY_SEED.as_bytes(), &mutations)) {
+                check_study(&study)?;
+                accepted.fetch_add(1, Ordering::Relaxed);
+            }
+            Ok(())
+        })
+        .unwrap();
+    // The accepted path is exercised too, not only the refusals.
+    assert!(accepted.into_inner() > 0);
+}
+
+/// Numbers a hostile study may hold.
+fn hostile_number() -> impl Strategy<Value = String> {
+    prop_oneof![
+        (-1e6f64..1e6).prop_map(|v| format!("{v:?}")),
+        (1u32..400).prop_map(|n| format!("{n}.0")),
+        Just("nan".to_string()),
+        Just("inf".to_string()),
+        Just("-inf".to_string()),
+        Just("1e308".to_string()),
+        Just("1e15".to_string()),
+        Just("1e16".to_string()),
+        Just("0.0".to_string()),
+        Just("-0.0".to_string()),
+        Just("1e-300".to_string()),
+        Just("5e-324".to_string()),
+    ]
+}
+
+#[test]
+fn generated_studies_with_hostile_numbers_never_panic_and_accepted_ones_are_bounded() {
+    let dir = study_folder();
+    let axis = (
+        prop_oneof![
+            Just("train.pantograph_spacing_m"),
+            Just("line.wires.messenger.tension"),
+            Just("simulation.speed_kmh"),
+        ],
+        prop_oneof![
+            proptest::collection::vec(hostile_number(), 0..6)
+                .prop_map(|v| format!("values = [{}]", v.join(", "))),
+            (hostile_number(), hostile_number(), hostile_number())
+                .prop_map(|(a, b, c)| format!("from = {a}\nto = {b}\nstep = {c}")),
+        ],
+        proptest::option::of(hostile_number()),
+    );
+    let max_cases = proptest::option::of(prop_oneof![
+        Just(0i64),
+        Just(1),
+        Just(1000),
+        Just(2_000_000),
+        Just(-1),
+        0i64..5000,
+    ]);
+    let accepted = AtomicUsize::new(0);
+    runner(600)
+        .run(
+            &(max_cases, proptest::collection::vec(axis, 1..4)),
+            |(max_cases, axes)| {
+                let mut text = String::from("title = \"fuzz\"\nscenario = \"base.toml\"\n");
+                if let Some(n) = max_cases {
+                    text.push_str(&format!("max_cases = {n}\n"));
+                }
+                for (parameter, values, factor) in &axes {
+                    text.push_str(&format!(
+                        "[[axis]]\nparameter = \"{parameter}\"\n{values}\n"
+                    ));
+                    if let Some(f) = factor {
+                        text.push_str(&format!("display_factor = {f}\n"));
+                    }
+                }
+                if let Ok(study) = read_study(dir.path(), text.into_bytes()) {
+                    check_study(&study)?;
+                    let limit = match max_cases {
+                        Some(n) => n as usize,
+                        None => contactline::sweep::study::DEFAULT_MAX_CASES,
+                    };
+                    prop_assert!(study.cases.len() <= limit);
+                    accepted.fetch_add(1, Ordering::Relaxed);
+                }
+                Ok(())
+            },
+        )
+        .unwrap();
+    assert!(accepted.into_inner() > 0);
+}
+
+fn ssp_fixture(name: &str) -> String {
+    fixture(&format!("ssp/{name}"))
+}
+
+/// What an accepted system structure must satisfy: unique component names, connections
+/// between existing connectors, no input driven twice, a finite run speed.
+fn check_package(package: &contactline::ssp::model::Package) -> Result<(), TestCaseError> {
+    let names: Vec<&str> = package.components.iter().map(|c| c.name.as_str()).collect();
+    let mut unique = names.clone();
+    unique.sort_unstable();
+    unique.dedup();
+    prop_assert_eq!(unique.len(), names.len());
+    let mut ends = Vec::new();
+    for c in &package.connections {
+        for (element, connector) in [
+            (&c.start_element, &c.start_connector),
+            (&c.end_element, &c.end_connector),
+        ] {
+            if let Some(element) = element {
+                let component = package.component(element);
+                prop_assert!(component.is_some(), "{} has no element", c);
+                prop_assert!(
+                    component
+                        .unwrap()
+                        .connectors
+                        .iter()
+                        .any(|k| &k.name == connector),
+                    "{} has no connector",
+                    c
+                );
+            }
+        }
+        let end = (c.end_element.clone(), c.end_connector.clone());
+        prop_assert!(!ends.contains(&end), "{} driven twice", c);
+        ends.push(end);
+    }
+    if let Some(run) = &package.run {
+        prop_assert!(run.speed_kmh.is_finite());
+    }
+    Ok(())
+}
+
+#[test]
+fn mutated_ssp_descriptions_and_parameter_sets_never_panic_and_accepted_ones_hold_the_rules() {
+    let ssd = ssp_fixture("SystemStructure.ssd");
+    let ssvs = std::sync::Arc::new([ssp_fixture("catenary.ssv"), ssp_fixture("leading.ssv")]);
+    let parse = |ssd: String, ssv_mutations: Vec<Mutation>| {
+        let ssvs = ssvs.clone();
+        bounded("ssd", move || {
+            let read = |source: &str| -> Result<String, contactline::ssp::SspError> {
+                let text = if source.ends_with("catenary.ssv") {
+                    &ssvs[0]
+                } else {
+                    &ssvs[1]
+                };
+                Ok(String::from_utf8_lossy(&apply(text.as_bytes(), &ssv_mutations)).into_owned())
+            };
+            parse_ssd(&ssd, &read)
+        })
+    };
+    check_package(&parse(ssd.clone(), Vec::new()).unwrap()).unwrap();
+    let accepted = AtomicUsize::new(0);
+    let extra = prop_oneof![
+        Just(Mutation::Insert(
+            0,
+            "<ssc:LinearTransformation factor=\"2\"/>".into()
+        )),
+        Just(Mutation::Insert(
+            0,
+            "<ssc:Annotation type=\"org.contactline.run\"><cl:Run xmlns:cl=\"urn:contactline:ssp\" title=\"t\" speedKmh=\"nan\" stepSize=\"1e308\" master=\"jacobi\" hold=\"sample\" analysisStart=\"0\" analysisEnd=\"1\" filter=\"butterworth\"/></ssc:Annotation>".into()
+        )),
+        mutation(),
+    ];
+    runner(800)
+        .run(
+            &(
+                proptest::collection::vec(extra, 1..5),
+                proptest::collection::vec(mutation(), 0..3),
+            ),
+            |(mutations, ssv_mutations)| {
+                let text = String::from_utf8_lossy(&apply(ssd.as_bytes(), &mutations)).into_owned();
+                if let Ok(package) = parse(text, ssv_mutations) {
+                    check_package(&package)?;
+                    accepted.fetch_add(1, Ordering::Relaxed);
+                }
+                Ok(())
+            },
+        )
+        .unwrap();
+    assert!(accepted.into_inner() > 0);
 }
