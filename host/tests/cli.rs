@@ -410,8 +410,13 @@ fn outputs_that_are_inputs_links_or_not_regular_files_are_refused() {
     assert_eq!(std::fs::read(&catenary).unwrap(), fmu_bytes);
     assert_eq!(std::fs::read_to_string(&outside).unwrap(), "keep");
     assert!(std::fs::symlink_metadata(&link).unwrap().is_symlink());
-    // cosim-study --out: the scenario or a link; statics --out: a link to a folder.
+    // cosim-study --out: the scenario or a link; validate --suite: a FIFO (checked before the
+    // suite's runs); statics --out: a link to a folder.
     for (args, expected) in [
+        (
+            vec!["validate", "--suite", "fifo.ssp", "--skip-fmu"],
+            "is not a regular file",
+        ),
         (
             vec!["cosim-study", "scenario.toml", "--out", "scenario.toml"],
             "is the input",

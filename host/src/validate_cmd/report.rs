@@ -531,7 +531,8 @@ pub fn generate(
 /// The file cannot be read or written, or has a BEGIN without an END.
 pub fn splice_into(path: &Path, generated: &str) -> Result<()> {
     let old = if path.exists() {
-        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?
+        contactline::input_file::read_text(path, contactline::input_file::MAX_TEXT_BYTES)
+            .with_context(|| format!("reading {}", path.display()))?
     } else {
         String::new()
     };

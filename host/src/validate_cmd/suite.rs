@@ -455,6 +455,9 @@ fn log(start: Instant, message: &str) {
 /// reported in the file and makes the suite fail after writing it.
 pub fn run(o: &SuiteOptions) -> Result<()> {
     let start = Instant::now();
+    // The file the results are spliced into: checked before the suite's hour of runs.
+    contactline::output_file::check_output_file(Path::new(&o.out), &[])
+        .map_err(anyhow::Error::msg)?;
     if o.with_fmu {
         for model in ["Catenary", "PantographLumped"] {
             let fmu = workspace_root().join(format!("target/fmu/fmi3/{model}.fmu"));
