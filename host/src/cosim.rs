@@ -48,9 +48,10 @@ pub enum RunError {
     Output(String),
     /// The catenary refused its internal step, which the host sets to the communication step.
     #[error(
-        "communication step {step_s} s: the catenary integrates with the communication step \
+        "communication step {step} s: the catenary integrates with the communication step \
          (its parameter '{name}' is set to it unless [catenary.parameters] sets it) and refused \
-         it: {source}"
+         it: {source}",
+        step = crate::number::Compact(*.step_s)
     )]
     CatenaryStep {
         /// The communication step, s.

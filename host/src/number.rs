@@ -4,7 +4,8 @@
 use std::fmt;
 
 /// `{}` of an `f64`, in exponent form below 1e-5 and from 1e15 on (`1e300`, `1.5e-7`);
-/// shortest round-trip digits either way.
+/// shortest round-trip digits either way. A precision is honoured: `{:.2}` writes `355.56`, or
+/// `2.25e301` where `{:.2}` of the `f64` would write 302 digits.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Compact(pub f64);
 
@@ -12,10 +13,12 @@ impl fmt::Display for Compact {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let v = self.0;
         let magnitude = v.abs();
-        if v.is_finite() && v != 0.0 && !(1e-5..1e15).contains(&magnitude) {
-            write!(f, "{v:e}")
-        } else {
-            write!(f, "{v}")
+        let extreme = v.is_finite() && v != 0.0 && !(1e-5..1e15).contains(&magnitude);
+        match (extreme, f.precision()) {
+            (true, Some(digits)) => write!(f, "{v:.digits$e}"),
+            (true, None) => write!(f, "{v:e}"),
+            (false, Some(digits)) => write!(f, "{v:.digits$}"),
+            (false, None) => write!(f, "{v}"),
         }
     }
 }
@@ -41,5 +44,13 @@ mod tests {
         for (value, text) in cases {
             assert_eq!(Compact(value).to_string(), text, "{value:e}");
         }
+    }
+
+    #[test]
+    fn a_precision_is_honoured_in_both_forms() {
+        assert_eq!(format!("{:.2}", Compact(355.555_6)), "355.56");
+        assert_eq!(format!("{:.4}", Compact(2.25e301)), "2.2500e301");
+        assert_eq!(format!("{:.1}", Compact(-3e-9)), "-3.0e-9");
+        assert_eq!(format!("{:.1}", Compact(0.0)), "0.0");
     }
 }

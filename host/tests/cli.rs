@@ -352,6 +352,20 @@ fn extreme_numbers_in_scenario_messages_are_written_compactly() {
             vec!["run", "--pantograph-spacing=-1e200"],
             "pantograph_spacing_m = -1e200 must be positive",
         ),
+        (
+            vec![
+                "run",
+                "--analysis-start",
+                "1e300",
+                "--analysis-end",
+                "2e300",
+            ],
+            "the analysis section 2e300 m; it needs stop_time_s >= 2.2500e298 s",
+        ),
+        (
+            vec!["run", "--analysis-start=-1e300", "--analysis-end", "100"],
+            "not before the analysis section -1e300 m to 100 m",
+        ),
     ] {
         let (ok, _, stderr) = contactline(cwd.path(), &args);
         assert!(!ok, "{args:?}");

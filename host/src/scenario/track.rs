@@ -9,6 +9,7 @@
 //! The entry points are [`check_section`] (scenario arithmetic only) and [`check_line`] (with
 //! the line's extent from the catenary's support positions).
 
+use crate::number::Compact;
 use crate::scenario::Scenario;
 
 /// A run that cannot give the requested statistics or leaves the line.
@@ -19,7 +20,12 @@ pub enum TrackError {
         "pantograph '{name}' starts at x = {start_m} m ({behind_m} m behind the leading one, \
          which starts at {leading_start_m} m), not before the analysis section {section_start_m} \
          m to {section_end_m} m; start the leading pantograph earlier ([train] \
-         leading_start_m) or move the section"
+         leading_start_m) or move the section",
+        start_m = Compact(*.start_m),
+        behind_m = Compact(*.behind_m),
+        leading_start_m = Compact(*.leading_start_m),
+        section_start_m = Compact(*.section_start_m),
+        section_end_m = Compact(*.section_end_m)
     )]
     StartsInSection {
         /// Pantograph name.
@@ -39,7 +45,12 @@ pub enum TrackError {
     #[error(
         "pantograph '{name}' starts at x = {start_m} m and reaches only {reached_m:.2} m at the \
          stop time {stop_time_s} s, before the end of the analysis section {section_end_m} m; \
-         it needs stop_time_s >= {needed_stop_time_s:.4} s"
+         it needs stop_time_s >= {needed_stop_time_s:.4} s",
+        start_m = Compact(*.start_m),
+        reached_m = Compact(*.reached_m),
+        stop_time_s = Compact(*.stop_time_s),
+        section_end_m = Compact(*.section_end_m),
+        needed_stop_time_s = Compact(*.needed_stop_time_s)
     )]
     SectionNotReached {
         /// Pantograph name.
@@ -59,7 +70,11 @@ pub enum TrackError {
     #[error(
         "pantograph '{name}' would start at x = {start_m} m, before the line starts at \
          {line_start_m} m: {count} pantographs with the rearmost {rear_behind_m} m behind the \
-         leading one need the leading one to start at >= {needed_leading_start_m} m"
+         leading one need the leading one to start at >= {needed_leading_start_m} m",
+        start_m = Compact(*.start_m),
+        line_start_m = Compact(*.line_start_m),
+        rear_behind_m = Compact(*.rear_behind_m),
+        needed_leading_start_m = Compact(*.needed_leading_start_m)
     )]
     StartsBeforeLine {
         /// Pantograph name.
@@ -82,7 +97,15 @@ pub enum TrackError {
          {stop_time_s} s, when the rearmost of the {count} pantographs ({rear_behind_m} m behind \
          it) has covered the analysis section {section_start_m} m to {section_end_m} m \
          ({rear_end_m:.2} m); use a line of at least {leading_end_m:.2} m, fewer pantographs, a \
-         smaller spacing or an earlier section"
+         smaller spacing or an earlier section",
+        line_end_m = Compact(*.line_end_m),
+        leading_start_m = Compact(*.leading_start_m),
+        leading_end_m = Compact(*.leading_end_m),
+        stop_time_s = Compact(*.stop_time_s),
+        rear_behind_m = Compact(*.rear_behind_m),
+        section_start_m = Compact(*.section_start_m),
+        section_end_m = Compact(*.section_end_m),
+        rear_end_m = Compact(*.rear_end_m)
     )]
     LineTooShort {
         /// Name of the leading pantograph.
