@@ -375,6 +375,58 @@ fn extreme_numbers_in_scenario_messages_are_written_compactly() {
     assert!(entries(cwd.path()).is_empty());
 }
 
+/// The FMUs' own refusals of an extreme value (read from their log) and the monolithic run's
+/// name the value in exponent form too.
+#[test]
+fn extreme_numbers_in_fmu_and_monolithic_messages_are_written_compactly() {
+    let cwd = tempfile::tempdir().unwrap();
+    let fmus = [
+        "--catenary",
+        packaged_fmu("fmi3", "Catenary").to_str().unwrap(),
+        "--pantograph",
+        packaged_fmu("fmi3", "PantographLumped").to_str().unwrap(),
+    ]
+    .map(str::to_string);
+    let fmus: Vec<&str> = fmus.iter().map(String::as_str).collect();
+    for (mut args, expected) in [
+        (
+            vec!["run", "--step", "1e300"],
+            "time_step: value 1e300 is above max 0.002",
+        ),
+        (
+            vec!["run", "--speed", "1e300"],
+            "speed 2.777777777777778e299 m/s (1.0e300 km/h) is at or above the contact-wire \
+             wave speed",
+        ),
+        (
+            vec!["run", "--newton-relative-tolerance", "1e300"],
+            "newton_relative_tolerance: value 1e300 is above max 1",
+        ),
+        (
+            vec![
+                "run",
+                "--monolithic",
+                "--newton-relative-tolerance",
+                "1e300",
+            ],
+            "'newton_relative_tolerance' = 1e300 1 is out of range [0, 1]",
+        ),
+    ] {
+        if !args.contains(&"--monolithic") {
+            args.extend(&fmus);
+        }
+        args.extend(["--quiet", "--out", "res"]);
+        let (ok, _, stderr) = contactline(cwd.path(), &args);
+        assert!(!ok, "{args:?}");
+        assert!(stderr.contains(expected), "{args:?}: {stderr}");
+        assert!(
+            !stderr.contains("0000000000000000000000"),
+            "{args:?}: {stderr}"
+        );
+    }
+    assert!(entries(cwd.path()).is_empty(), "{:?}", entries(cwd.path()));
+}
+
 /// An output that is an input (the scenario, an FMU it packages), a link or a FIFO is refused
 /// before anything is written, and the file stays as it was.
 #[test]

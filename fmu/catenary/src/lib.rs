@@ -1,7 +1,8 @@
 //! Nonlinear ANCF finite-element catenary.
 //!
 //! Modules form a ladder, each using only those above it (tests apart):
-//! [`parameters`] (every user-settable parameter with unit, range and default) ·
+//! [`number`] (numbers in messages) · [`parameters`] (every user-settable parameter with
+//! unit, range and default) ·
 //! [`line`] (line files) · [`element`] (kernels) · [`linalg`] (sparse and banded solves,
 //! eigenvalues) → [`mesh`] (nodes, unknowns) → [`assembly`] (global residual, tangent, mass)
 //! → [`statics`] / [`formfind`] → [`analysis`] (static analysis of a line: pre-sag,
@@ -20,6 +21,7 @@ pub mod linalg;
 pub mod line;
 pub mod linearised;
 pub mod mesh;
+pub mod number;
 pub mod parameters;
 pub mod simulation;
 pub mod statics;

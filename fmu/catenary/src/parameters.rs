@@ -240,7 +240,12 @@ pub enum ParameterError {
     #[error("unknown catenary parameter '{0}' (known: line, model, {known})", known = REAL_PARAMETERS.map(|p| p.name).join(", "))]
     Unknown(String),
     /// Outside its range, or not finite.
-    #[error("catenary parameter '{name}' = {value} {unit} is out of range [{min}, {max}] {unit}")]
+    #[error(
+        "catenary parameter '{name}' = {value} {unit} is out of range [{min}, {max}] {unit}",
+        value = crate::number::Compact(*.value),
+        min = crate::number::Compact(*.min),
+        max = crate::number::Compact(*.max)
+    )]
     OutOfRange {
         /// Parameter name.
         name: &'static str,

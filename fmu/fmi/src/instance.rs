@@ -494,14 +494,32 @@ fn check_range(variable: &Variable, value: f64) -> Result<(), String> {
     if let Some(min) = variable.min
         && value < min
     {
-        return Err(format!("value {value} is below min {min}"));
+        return Err(format!(
+            "value {} is below min {}",
+            compact(value),
+            compact(min)
+        ));
     }
     if let Some(max) = variable.max
         && value > max
     {
-        return Err(format!("value {value} is above max {max}"));
+        return Err(format!(
+            "value {} is above max {}",
+            compact(value),
+            compact(max)
+        ));
     }
     Ok(())
+}
+
+/// `value` for a message: `{}`, but in exponent form below 1e-5 and from 1e15 on, so 1e300
+/// is not written as 301 digits in the FMU log the host shows.
+fn compact(value: f64) -> String {
+    if value.is_finite() && value != 0.0 && !(1e-5..1e15).contains(&value.abs()) {
+        format!("{value:e}")
+    } else {
+        format!("{value}")
+    }
 }
 
 /// Map value references to table rows, rejecting duplicates and the reserved `time` reference.
@@ -525,4 +543,18 @@ pub fn build_index(variables: &[Variable]) -> Result<HashMap<ValueReference, usi
         }
     }
     Ok(index)
+}
+
+#[cfg(test)]
+mod message_number_tests {
+    use super::compact;
+
+    #[test]
+    fn extreme_values_in_range_messages_are_written_with_an_exponent() {
+        assert_eq!(compact(0.002), "0.002");
+        assert_eq!(compact(0.05), "0.05");
+        assert_eq!(compact(1e300), "1e300");
+        assert_eq!(compact(-5e-324), "-5e-324");
+        assert_eq!(compact(0.0), "0");
+    }
 }

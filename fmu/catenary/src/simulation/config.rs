@@ -189,7 +189,10 @@ impl CatenaryParameters {
 #[derive(Debug, thiserror::Error)]
 pub enum SimulationError {
     /// A parameter out of range.
-    #[error("parameter {name} = {value} is out of range: expected {expected}")]
+    #[error(
+        "parameter {name} = {value} is out of range: expected {expected}",
+        value = crate::number::Compact(*.value)
+    )]
     Parameter {
         /// Parameter name.
         name: &'static str,
@@ -201,8 +204,10 @@ pub enum SimulationError {
     /// Speed at or above the contact-wire wave speed.
     #[error(
         "speed {speed} m/s ({:.1} km/h) is at or above the contact-wire wave speed {wave_speed:.2} m/s ({:.1} km/h)",
-        speed * 3.6,
-        wave_speed * 3.6
+        crate::number::Compact(*.speed * 3.6),
+        crate::number::Compact(*.wave_speed * 3.6),
+        speed = crate::number::Compact(*.speed),
+        wave_speed = crate::number::Compact(*.wave_speed)
     )]
     Supercritical {
         /// Train speed (m/s).
