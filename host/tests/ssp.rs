@@ -646,6 +646,34 @@ fn disagreeing_speeds_and_two_run_annotations_are_refused() {
     );
 }
 
+/// A pantograph component named so that it would split the record's CSV header (`a,b`) or a
+/// Markdown heading (a newline, written `&#10;` in the XML) is refused with the reason, as the
+/// same name in a scenario is.
+#[test]
+fn component_names_that_cannot_be_written_are_refused() {
+    for (name, reason) in [
+        ("a,b", "holds ','"),
+        ("two&#10;lines", "holds the control character '\\n'"),
+        ("a|b", "holds '|'"),
+    ] {
+        let stderr = refused(|entries| {
+            let entry = entries
+                .iter_mut()
+                .find(|(n, _)| n == "SystemStructure.ssd")
+                .unwrap();
+            let ssd = String::from_utf8(entry.1.clone()).unwrap();
+            assert_eq!(ssd.matches("\"leading\"").count(), 4);
+            entry.1 = ssd
+                .replace("\"leading\"", &format!("\"{name}\""))
+                .into_bytes();
+        });
+        assert!(
+            stderr.contains("pantograph name") && stderr.contains(reason),
+            "{name}: {stderr}"
+        );
+    }
+}
+
 /// `run FILE.ssp --speed 160` runs the FMUs at 160 km/h (it changed only the report and the
 /// stop time): the same as the scenario run with `--speed 160`, to the bit. A package whose
 /// parameter set fixes the speed (no annotation) refuses `--speed`.
