@@ -186,7 +186,9 @@ fn load(
     if let Some(fmu) = cache.get(path) {
         return Ok(fmu.clone());
     }
-    if !path.is_file() {
+    // Only a missing file is "not found"; a device, a FIFO or a directory is named for what it
+    // is by the loader (`input_file::open_regular`).
+    if !path.exists() {
         return Err(RunError::MissingFmu {
             role,
             path: path.to_path_buf(),

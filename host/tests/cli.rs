@@ -230,13 +230,18 @@ fn files_that_are_not_files(dir: &Path) -> Vec<(&'static str, PathBuf)> {
     ]
 }
 
-/// A scenario, a study or a record that is not a regular file would fill the memory or block
-/// forever; each is refused at once, naming the file and what it is.
+/// A scenario, a study, a record or an FMU that is not a regular file would fill the memory or
+/// block forever; each is refused at once, naming the file and what it is (an FMU that is a
+/// device is not "not found").
 #[test]
 fn every_input_file_that_is_not_a_regular_file_is_refused_at_once() {
     let cwd = tempfile::tempdir().unwrap();
     let limit = std::time::Duration::from_secs(20);
     let line = support::write_short_line(cwd.path(), 3);
+    let catenary = packaged_fmu("fmi3", "Catenary")
+        .to_str()
+        .unwrap()
+        .to_string();
     for (what, path) in files_that_are_not_files(cwd.path()) {
         let path = path.to_str().unwrap();
         let scenario = |name: &str, parameter_file: &str, line: &str| {
@@ -293,6 +298,18 @@ fn every_input_file_that_is_not_a_regular_file_is_refused_at_once() {
             (
                 "export-ssp scenario",
                 vec!["export-ssp", path, "--out", "x.ssp"],
+            ),
+            ("catenary FMU", vec!["run", "--quiet", "--catenary", path]),
+            (
+                "pantograph FMU",
+                vec![
+                    "run",
+                    "--quiet",
+                    "--catenary",
+                    &catenary,
+                    "--pantograph",
+                    path,
+                ],
             ),
         ];
         for (place, args) in runs {
