@@ -48,9 +48,10 @@ pub enum RunError {
     Output(String),
     /// The catenary refused its internal step, which the host sets to the communication step.
     #[error(
-        "communication step {step_s} s: the catenary integrates with the communication step \
+        "communication step {step} s: the catenary integrates with the communication step \
          (its parameter '{name}' is set to it unless [catenary.parameters] sets it) and refused \
-         it: {source}"
+         it: {source}",
+        step = crate::number::Compact(*.step_s)
     )]
     CatenaryStep {
         /// The communication step, s.
@@ -185,7 +186,9 @@ fn load(
     if let Some(fmu) = cache.get(path) {
         return Ok(fmu.clone());
     }
-    if !path.is_file() {
+    // Only a missing file is "not found"; a device, a FIFO or a directory is named for what it
+    // is by the loader (`input_file::open_regular`).
+    if !path.exists() {
         return Err(RunError::MissingFmu {
             role,
             path: path.to_path_buf(),

@@ -9,10 +9,14 @@
 pub mod analysis;
 pub mod cosim;
 pub mod coupling;
+pub mod escape;
 pub mod fmi;
+pub mod input_file;
 pub mod master;
 pub mod monolithic;
+pub mod number;
 pub mod output;
+pub mod output_file;
 pub mod record;
 pub mod report;
 pub mod scenario;

@@ -244,7 +244,7 @@ fn progress_bar(total: usize, quiet: bool) -> ProgressBar {
 
 fn print_table(results: &[PantographResult]) {
     outln!(
-        "{:<14} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>7} {:>9} {:>8}",
+        "{:<14} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>8} {:>9} {:>7} {:>9} {:>8}",
         "pantograph",
         "Fm N",
         "σ N",
@@ -253,6 +253,7 @@ fn print_table(results: &[PantographResult]) {
         "σ5-20",
         "max N",
         "min N",
+        "raw min N",
         "loss %",
         "uplift mm",
         "EN50367"
@@ -260,7 +261,7 @@ fn print_table(results: &[PantographResult]) {
     for r in results {
         let s = &r.stats;
         outln!(
-            "{:<14} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>7.3} {:>9} {:>8}",
+            "{:<14} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>8.2} {:>9.2} {:>7.3} {:>9} {:>8}",
             r.name,
             s.mean,
             s.std,
@@ -269,6 +270,7 @@ fn print_table(results: &[PantographResult]) {
             s.std_5_20,
             s.max,
             s.min,
+            r.unfiltered_extremes.0,
             s.loss_of_contact * 100.0,
             s.max_support_uplift
                 .map_or("n/a".into(), |u| format!("{:.1}", u * 1e3)),
@@ -341,6 +343,9 @@ fn is_ssp(path: &std::path::Path) -> bool {
 }
 
 fn export_ssp(args: &ExportArgs) -> Result<()> {
+    // The scenario file here; the FMUs and line file it names in `ssp::export`.
+    let inputs: Vec<&std::path::Path> = args.scenario.iter().map(PathBuf::as_path).collect();
+    contactline::output_file::check_output_file(&args.out, &inputs).map_err(anyhow::Error::msg)?;
     let mut scenario = load_scenario(args.scenario.as_deref())?;
     scenario.apply(&Overrides {
         catenary: args.catenary.clone(),
@@ -393,6 +398,16 @@ fn run(args: &RunArgs) -> Result<ExitCode> {
             )
             .with_context(|| format!("reading the SSP package {}", path.display()))?;
             let scenario = imported.scenario.clone();
+            // The import leaves the speed to the host unless the FMU's speed is not in m/s;
+            // then an override would change the report but not what runs.
+            let speed = &scenario.catenary.variables.speed;
+            if args.speed.is_some() && scenario.catenary.parameters.contains_key(speed) {
+                bail!(
+                    "--speed cannot change the SSP package {}: its catenary parameter '{speed}' \
+                     fixes the speed the FMU runs at; export the package again with --speed",
+                    path.display()
+                );
+            }
             _package = Some(imported);
             scenario
         }
@@ -544,6 +559,10 @@ fn run(args: &RunArgs) -> Result<ExitCode> {
 }
 
 fn study(args: &StudyArgs) -> Result<ExitCode> {
+    if let Some(out) = &args.out {
+        let inputs: Vec<&std::path::Path> = args.scenario.iter().map(PathBuf::as_path).collect();
+        contactline::output_file::check_output_file(out, &inputs).map_err(anyhow::Error::msg)?;
+    }
     let mut scenario = load_scenario(args.scenario.as_deref())?;
     scenario.apply(&Overrides {
         catenary: args.catenary.clone(),
@@ -609,7 +628,8 @@ fn study(args: &StudyArgs) -> Result<ExitCode> {
                 partial.references.len() + partial.rows.len()
             );
             if let Some(path) = &args.out
-                && let Err(error) = std::fs::write(path, render(partial, Some(&note)))
+                && let Err(error) =
+                    contactline::output_file::write(path, render(partial, Some(&note)))
             {
                 eprintln!("cannot write {}: {error}", path.display());
             }
@@ -631,7 +651,8 @@ fn study(args: &StudyArgs) -> Result<ExitCode> {
     };
     out!("{table}");
     if let Some(path) = &args.out {
-        std::fs::write(path, &table).with_context(|| format!("writing {}", path.display()))?;
+        contactline::output_file::write(path, &table)
+            .with_context(|| format!("writing {}", path.display()))?;
     }
     if let (Some(note), Some(signal)) = (stopped, interrupt.received()) {
         eprintln!(

@@ -375,24 +375,7 @@ impl Scenario {
             source,
         };
         // Regular files only, read with a cap: a FIFO or /dev/zero is refused, not waited on.
-        let meta = std::fs::metadata(path).map_err(read_error)?;
-        if !meta.is_file() {
-            return Err(read_error(std::io::Error::other("not a regular file")));
-        }
-        let mut text = String::new();
-        std::io::Read::read_to_string(
-            &mut std::io::Read::take(
-                std::fs::File::open(path).map_err(read_error)?,
-                MAX_SCENARIO_BYTES + 1,
-            ),
-            &mut text,
-        )
-        .map_err(read_error)?;
-        if text.len() as u64 > MAX_SCENARIO_BYTES {
-            return Err(read_error(std::io::Error::other(format!(
-                "larger than the limit of {MAX_SCENARIO_BYTES} bytes"
-            ))));
-        }
+        let text = crate::input_file::read_text(path, MAX_SCENARIO_BYTES).map_err(read_error)?;
         let base = path.parent().unwrap_or(Path::new("."));
         Self::from_toml(&text, path, base)
     }
@@ -457,10 +440,11 @@ impl Scenario {
             let Some(path) = pantograph.parameter_file.clone() else {
                 continue;
             };
-            let text = std::fs::read_to_string(&path).map_err(|source| ScenarioError::Read {
-                path: path.clone(),
-                source,
-            })?;
+            let text = crate::input_file::read_text(&path, crate::input_file::MAX_TEXT_BYTES)
+                .map_err(|source| ScenarioError::Read {
+                    path: path.clone(),
+                    source,
+                })?;
             let file: ParameterFile =
                 toml::from_str(&text).map_err(|source| ScenarioError::Parse {
                     path: path.clone(),
@@ -524,6 +508,7 @@ impl Scenario {
     /// # Errors
     /// [`ScenarioError::Invalid`] naming the first problem.
     pub fn validate(&self, origin: &str) -> Result<(), ScenarioError> {
+        use crate::number::Compact;
         let invalid = |problem: String| {
             Err(ScenarioError::Invalid {
                 origin: origin.to_string(),
@@ -532,15 +517,19 @@ impl Scenario {
         };
         let s = &self.simulation;
         if !(s.speed_kmh.is_finite() && s.speed_kmh > 0.0) {
-            return invalid(format!("speed_kmh = {} must be positive", s.speed_kmh));
+            return invalid(format!(
+                "speed_kmh = {} must be positive",
+                Compact(s.speed_kmh)
+            ));
         }
         if !(s.step_s.is_finite() && s.step_s > 0.0) {
-            return invalid(format!("step_s = {} must be positive", s.step_s));
+            return invalid(format!("step_s = {} must be positive", Compact(s.step_s)));
         }
         if !is_after(s.stop_time_s, s.start_time_s) {
             return invalid(format!(
                 "stop_time_s = {} must be after start_time_s = {}",
-                s.stop_time_s, s.start_time_s
+                Compact(s.stop_time_s),
+                Compact(s.start_time_s)
             ));
         }
         let steps = (s.stop_time_s - s.start_time_s) / s.step_s;
@@ -550,7 +539,9 @@ impl Scenario {
                  the maximum of {MAX_STEPS} (the run would not end in reasonable time and its \
                  record would not fit in memory); use a larger step, a higher speed or a \
                  shorter run",
-                s.start_time_s, s.stop_time_s, s.step_s
+                Compact(s.start_time_s),
+                Compact(s.stop_time_s),
+                Compact(s.step_s)
             ));
         }
         if steps.round() < 1.0 {
@@ -574,7 +565,13 @@ impl Scenario {
         if self.pantographs.is_empty() {
             return invalid("at least one [[pantograph]] is needed".into());
         }
+        if let Some(problem) = crate::escape::title_problem(&self.title) {
+            return invalid(format!("title {:?} {problem}", self.title));
+        }
         for (i, p) in self.pantographs.iter().enumerate() {
+            if let Some(problem) = crate::escape::name_problem(&p.name) {
+                return invalid(format!("pantograph name {:?} {problem}", p.name));
+            }
             if self.pantographs[..i].iter().any(|q| q.name == p.name) {
                 return invalid(format!("two pantographs are named '{}'", p.name));
             }
@@ -583,7 +580,7 @@ impl Scenario {
         if !(t.pantograph_spacing_m.is_finite() && t.pantograph_spacing_m > 0.0) {
             return invalid(format!(
                 "train pantograph_spacing_m = {} must be positive",
-                t.pantograph_spacing_m
+                Compact(t.pantograph_spacing_m)
             ));
         }
         if let Some(x) = t.leading_start_m
@@ -614,13 +611,17 @@ impl Scenario {
         if !is_after(a.end_m, a.start_m) {
             return invalid(format!(
                 "analysis end_m = {} must be after start_m = {}",
-                a.end_m, a.start_m
+                Compact(a.end_m),
+                Compact(a.start_m)
             ));
         }
         if let Some(span) = a.span_length_m
             && !is_after(span, 0.0)
         {
-            return invalid(format!("analysis span_length_m = {span} must be positive"));
+            return invalid(format!(
+                "analysis span_length_m = {} must be positive",
+                Compact(span)
+            ));
         }
         Ok(())
     }

@@ -7,7 +7,7 @@ mod support;
 
 use std::path::{Path, PathBuf};
 
-use support::{contactline, packaged_fmu, write_short_line};
+use support::{contactline, contactline_bounded, packaged_fmu, write_short_line};
 
 /// Base scenario: two lumped pantographs `spacing` apart (the rear one starts at x = 0) over
 /// the 4-span line, section 40–100 m.
@@ -371,6 +371,139 @@ fn bad_studies_are_refused_before_any_case_runs() {
     assert_eq!(std::fs::read(out.join("sweep.json")).unwrap(), claim);
 }
 
+/// Counts and numbers nobody bounded: too many cases (one axis or the product of axes), a
+/// `max_cases` outside its range, values and display factors that are not finite or too large.
+/// Each is refused at once (20 s bound, 4 GiB address space) with its numbers written compactly
+/// (`1e15`, not 16 digits; `1e300`, not 301), before the output folder exists.
+#[test]
+fn study_sizes_and_numbers_out_of_bounds_are_refused_at_once_and_compactly() {
+    let spacing =
+        |values: &str| format!("[[axis]]\nparameter = \"train.pantograph_spacing_m\"\n{values}\n");
+    let tension = "[[axis]]\nparameter = \"line.wires.messenger.tension\"\n\
+                   from = 10000.0\nto = 19900.0\nstep = 100.0\n";
+    let cases: Vec<(&str, String, &str)> = vec![
+        (
+            "a range of 10^15 values",
+            spacing("from = 1.0\nto = 1e15\nstep = 1.0"),
+            "from = 1, to = 1e15, step = 1 gives 1e15 values, more than the limit of 1000 cases \
+             (set `max_cases = N` in the study file to raise it, up to 1000000)",
+        ),
+        (
+            "a list of 1001 values",
+            spacing(&format!(
+                "values = [{}]",
+                (0..1001)
+                    .map(|k| format!("{}.0", 20 + k))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            )),
+            "1001 values, more than the limit of 1000 cases",
+        ),
+        (
+            "100 × 100 cases",
+            format!("{}{tension}", spacing("from = 10.0\nto = 49.6\nstep = 0.4")),
+            "10000 cases (100 × 100), more than the limit of 1000 (set `max_cases = N`",
+        ),
+        (
+            "max_cases = 0",
+            format!("max_cases = 0\n{}", spacing("values = [20.0]")),
+            "max_cases = 0 must be 1 to 1000000",
+        ),
+        (
+            "max_cases above the ceiling",
+            format!("max_cases = 2000000\n{}", spacing("values = [20.0]")),
+            "max_cases = 2000000 must be 1 to 1000000",
+        ),
+        (
+            "three values over max_cases = 2",
+            format!("max_cases = 2\n{}", spacing("values = [20.0, 25.0, 30.0]")),
+            "3 values, more than the limit of 2 cases",
+        ),
+        (
+            "a value of 1e300",
+            spacing("values = [20.0, 1e300]"),
+            "value 1e300 is not a finite number of magnitude at most 1e15",
+        ),
+        (
+            "an infinite bound",
+            spacing("from = 1.0\nto = inf\nstep = 1.0"),
+            "from = 1, to = inf, step = 1: step must be positive, bounds finite",
+        ),
+        (
+            "display_factor = nan",
+            spacing("values = [20.0]\ndisplay_factor = nan"),
+            "display_factor = NaN must be a finite number of magnitude 1e-15 to 1e15",
+        ),
+        (
+            "display_factor = inf",
+            spacing("values = [20.0]\ndisplay_factor = inf"),
+            "display_factor = inf must be a finite number",
+        ),
+        (
+            "display_factor = 1e308",
+            spacing("values = [20.0]\ndisplay_factor = 1e308"),
+            "display_factor = 1e308 must be a finite number",
+        ),
+        (
+            "display_factor = 0",
+            spacing("values = [20.0]\ndisplay_factor = 0.0"),
+            "display_factor = 0 must be a finite number",
+        ),
+        (
+            "a shown value above 1e15",
+            spacing("values = [20.0, 30.0]\ndisplay_factor = 1e15"),
+            "value 20 shown with display_factor = 1e15 is 2e16, above the largest shown magnitude 1e15",
+        ),
+        (
+            "a value given twice",
+            spacing("values = [20.0, 25.0, 20.0]"),
+            "value 20 is given twice",
+        ),
+    ];
+    for (what, axes, expected) in cases {
+        let dir = tempfile::tempdir().unwrap();
+        let file = study(dir.path(), "study.toml", &axes);
+        let out = dir.path().join("out");
+        let (ok, _, stderr) = contactline_bounded(
+            dir.path(),
+            &[
+                "sweep",
+                file.to_str().unwrap(),
+                "--out",
+                out.to_str().unwrap(),
+                "--list",
+            ],
+            std::time::Duration::from_secs(20),
+        );
+        assert!(!ok, "{what} accepted");
+        assert!(stderr.contains(expected), "{what}: {stderr}");
+        assert!(
+            !stderr.contains("0000000000000000"),
+            "{what}: a number printed in full: {stderr}"
+        );
+        assert!(!out.exists(), "{what}: the output folder was created");
+    }
+    // max_cases raises the limit: 3 values with max_cases = 3 are listed.
+    let dir = tempfile::tempdir().unwrap();
+    let file = study(
+        dir.path(),
+        "study.toml",
+        &format!("max_cases = 3\n{}", spacing("values = [20.0, 25.0, 30.0]")),
+    );
+    let out = dir.path().join("out");
+    let (ok, stdout, stderr) = sweep(
+        dir.path(),
+        &[
+            file.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--list",
+        ],
+    );
+    assert!(ok, "{stderr}");
+    assert_eq!(stdout.lines().count(), 3, "{stdout}");
+}
+
 #[test]
 fn set_values_reach_every_case_scenario_and_the_fingerprint() {
     let dir = tempfile::tempdir().unwrap();
@@ -561,4 +694,174 @@ fn a_moved_checkout_keeps_its_fingerprint_and_another_line_does_not() {
     let other = tempfile::tempdir().unwrap();
     let c = write(other.path(), "tension = 17000.0");
     assert_ne!(a.fingerprint(), c.fingerprint());
+}
+
+const ONE_CASE: &str = "[[axis]]\nparameter = \"train.pantograph_spacing_m\"\nvalues = [20.0]\n";
+
+/// Links planted in a sweep folder (as `cases.csv`, `report.md`, a case's log, a case folder)
+/// or given as the folder are never written through: `--resume` and `--collect` replace the
+/// links with their own files and leave what the links point at as it was.
+#[test]
+fn links_in_or_as_a_sweep_folder_are_never_written_through() {
+    let dir = tempfile::tempdir().unwrap();
+    let file = study(dir.path(), "study.toml", ONE_CASE);
+    let file = file.to_str().unwrap();
+    let outside = dir.path().join("outside");
+    std::fs::create_dir(&outside).unwrap();
+    for name in ["a", "b", "c"] {
+        std::fs::write(outside.join(name), "keep").unwrap();
+    }
+    let outside_dir = outside.join("dir");
+    std::fs::create_dir(&outside_dir).unwrap();
+    // The folder itself, and its `cases`, as links.
+    let linked = dir.path().join("linked");
+    std::os::unix::fs::symlink(&outside, &linked).unwrap();
+    let (ok, _, stderr) = sweep(
+        dir.path(),
+        &[file, "--out", linked.to_str().unwrap(), "--list"],
+    );
+    assert!(!ok);
+    assert!(
+        stderr.contains("is a symbolic link; give the real directory"),
+        "{stderr}"
+    );
+    let out = dir.path().join("out");
+    let (ok, _, stderr) = sweep(
+        dir.path(),
+        &[file, "--out", out.to_str().unwrap(), "--list"],
+    );
+    assert!(ok, "{stderr}");
+    let link = |target: &Path, name: &str| {
+        let path = out.join(name);
+        let _ = std::fs::remove_dir_all(&path);
+        let _ = std::fs::remove_file(&path);
+        std::os::unix::fs::symlink(target, &path).unwrap();
+    };
+    link(&outside.join("a"), "cases.csv");
+    link(&outside.join("b"), "report.md");
+    link(&outside.join("c"), "cases/case-000.log");
+    link(&outside_dir, "cases/case-000");
+    let (ok, _, stderr) = sweep(
+        dir.path(),
+        &[file, "--out", out.to_str().unwrap(), "--resume", "--quiet"],
+    );
+    assert!(ok, "{stderr}");
+    for name in ["a", "b", "c"] {
+        assert_eq!(
+            std::fs::read_to_string(outside.join(name)).unwrap(),
+            "keep",
+            "{name} written through a link"
+        );
+    }
+    assert!(
+        support::entries(&outside_dir).is_empty(),
+        "{:?}",
+        support::entries(&outside_dir)
+    );
+    for name in [
+        "cases.csv",
+        "report.md",
+        "cases/case-000.log",
+        "cases/case-000",
+    ] {
+        let meta = std::fs::symlink_metadata(out.join(name)).unwrap();
+        assert!(!meta.file_type().is_symlink(), "{name} is still a link");
+    }
+    assert!(out.join("cases/case-000/stats.json").is_file());
+    // --collect replaces links planted after the run, including one as a plot.
+    link(&outside.join("a"), "cases.csv");
+    link(&outside.join("b"), "leading_vs_pantograph_spacing_m.svg");
+    let (ok, _, stderr) = sweep(
+        dir.path(),
+        &[file, "--out", out.to_str().unwrap(), "--collect"],
+    );
+    assert!(ok, "{stderr}");
+    for name in ["a", "b"] {
+        assert_eq!(std::fs::read_to_string(outside.join(name)).unwrap(), "keep");
+    }
+    assert!(csv_rows(&out)[1].iter().any(|v| v == "done"));
+    // `cases` as a link is refused before anything is written.
+    std::fs::rename(out.join("cases"), dir.path().join("cases-moved")).unwrap();
+    std::os::unix::fs::symlink(&outside, out.join("cases")).unwrap();
+    let (ok, _, stderr) = sweep(
+        dir.path(),
+        &[file, "--out", out.to_str().unwrap(), "--collect"],
+    );
+    assert!(!ok);
+    assert!(stderr.contains("cases is a symbolic link"), "{stderr}");
+}
+
+/// Two sweeps on one folder, or a `--resume` after `kill -9` of the sweep while its orphaned
+/// case process still runs, would run the same case twice at once: the folder lock names the
+/// live sweep's pid, the case lock the orphan's, and once the orphan is gone its stale lock is
+/// taken over.
+#[test]
+fn a_sweep_folder_is_locked_by_its_sweep_and_its_running_cases() {
+    use support::{send_signal, wait_for_unpacked_fmu};
+    let dir = tempfile::tempdir().unwrap();
+    let file = study(dir.path(), "study.toml", ONE_CASE);
+    let file = file.to_str().unwrap();
+    let out = dir.path().join("out");
+    let tmp = dir.path().join("tmp");
+    std::fs::create_dir(&tmp).unwrap();
+    let mut first = std::process::Command::new(env!("CARGO_BIN_EXE_contactline"))
+        .current_dir(dir.path())
+        .env("TMPDIR", &tmp)
+        .args(["sweep", file, "--out"])
+        .arg(&out)
+        .args(["--jobs", "1", "--quiet"])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::null())
+        .spawn()
+        .unwrap();
+    wait_for_unpacked_fmu(&tmp, &mut first);
+    let resume = || {
+        sweep(
+            dir.path(),
+            &[file, "--out", out.to_str().unwrap(), "--resume", "--list"],
+        )
+    };
+    let (ok, _, stderr) = resume();
+    assert!(!ok, "a second sweep ran beside the first");
+    assert!(
+        stderr.contains(&format!(
+            "is in use by another contactline process (pid {})",
+            first.id()
+        )),
+        "{stderr}"
+    );
+    // kill -9: the sweep is gone, its case process runs on.
+    first.kill().unwrap();
+    first.wait().unwrap();
+    let case_lock = std::fs::read_to_string(out.join("cases/case-000.lock")).unwrap();
+    let orphan: u32 = case_lock
+        .trim()
+        .strip_prefix("pid ")
+        .unwrap()
+        .parse()
+        .unwrap();
+    let (ok, _, stderr) = resume();
+    assert!(!ok, "--resume ran beside the orphaned case process");
+    assert!(
+        stderr.contains(&format!(
+            "case case-000 of sweep folder {} is in use by another contactline process (pid \
+             {orphan}), probably left running by an earlier sweep",
+            out.display()
+        )),
+        "{stderr}"
+    );
+    send_signal(orphan, "KILL");
+    let started = std::time::Instant::now();
+    loop {
+        let (ok, stdout, stderr) = resume();
+        if ok {
+            assert!(stdout.contains(r#""state":"pending""#), "{stdout}");
+            break;
+        }
+        assert!(
+            started.elapsed().as_secs() < 30,
+            "the dead case process's lock was not taken over: {stderr}"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(100));
+    }
 }
