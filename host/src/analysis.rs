@@ -5,7 +5,7 @@
 
 use std::ops::Range;
 
-use crate::cosim::RunOutcome;
+use crate::record::RunOutcome;
 use crate::scenario::Scenario;
 use crate::stats::contact::{ContactStatistics, StatisticsError, window_from_positions};
 use crate::stats::en50367::{Verdict, assess};
@@ -197,7 +197,7 @@ pub fn analyse(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::cosim::PantographColumns;
+    use crate::record::PantographColumns;
     use crate::record::TimeSeries;
 
     /// Two pantographs 200 m apart at 100 m/s over supports at 350, 400 and 450 m (section
@@ -260,6 +260,7 @@ mod tests {
             name: name.into(),
             contact_force: base,
             head_position: base + 1,
+            head_velocity: base + 2,
             position: base + 3,
             wire_height: None,
         };

@@ -10,13 +10,15 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use crate::coupling::interface::{self, CatenaryPorts, InterfaceError, PantographPorts};
-use crate::coupling::plan::{self, Endpoint, Unit};
+use crate::coupling::names::{CATENARY_MODEL, NEWTON_RELATIVE_TOLERANCE, STATIC_CONTACT_FORCE};
 use crate::coupling::system::{Connection, CoupledSystem, Port, Role};
 use crate::fmi::model_description::ModelDescription;
 use crate::fmi::{Fmu, FmuError, FmuInstance, LoadOptions, Value};
+use crate::master::settings::MasterKind;
 use crate::master::{self, Master, MasterError};
-use crate::record::TimeSeries;
-use crate::scenario::{MasterKind, Scenario};
+use crate::plan::{self, Endpoint, Unit};
+use crate::record::{Layout, Progress, RunOutcome, TimeSeries, describe_catenary_model};
+use crate::scenario::Scenario;
 
 /// Set-up failures (before the first step).
 #[derive(Debug, thiserror::Error)]
@@ -62,91 +64,6 @@ pub enum RunError {
     },
 }
 
-/// Progress reports during stepping, and where recorded rows and interrupts come from.
-pub trait Progress {
-    /// Called after step `n` of `total` at simulated time `time` (s).
-    fn step(&mut self, n: usize, total: usize, time: f64);
-
-    /// Called once after set-up, before the first step, with the column names of the rows to
-    /// come; an error stops the run before stepping (a set-up error).
-    ///
-    /// # Errors
-    /// A message saying what failed (e.g. the output file cannot be created).
-    fn start(&mut self, _names: &[String]) -> Result<(), String> {
-        Ok(())
-    }
-
-    /// Called with every recorded row (t0 first); an error ends the run early as a failure.
-    ///
-    /// # Errors
-    /// A message saying what failed (e.g. the disk is full).
-    fn row(&mut self, _row: &[f64]) -> Result<(), String> {
-        Ok(())
-    }
-
-    /// Asked before every step: Some(reason) stops the run there (e.g. an interrupt signal);
-    /// the run then ends as a failure with that reason.
-    fn stop(&mut self) -> Option<String> {
-        None
-    }
-}
-
-impl<F: FnMut(usize, usize, f64)> Progress for F {
-    fn step(&mut self, n: usize, total: usize, time: f64) {
-        self(n, total, time)
-    }
-}
-
-/// Where each pantograph's columns are in the time series.
-#[derive(Debug, Clone, PartialEq)]
-pub struct PantographColumns {
-    /// Pantograph name.
-    pub name: String,
-    /// Contact force column, N.
-    pub contact_force: usize,
-    /// Position along the track column, m.
-    pub position: usize,
-    /// Head position column, m.
-    pub head_position: usize,
-    /// Wire height column if the catenary provides it, m.
-    pub wire_height: Option<usize>,
-}
-
-/// The recorded run.
-#[derive(Debug)]
-pub struct RunOutcome {
-    /// Time series at every communication point reached (t0 included).
-    pub series: TimeSeries,
-    /// Column layout per pantograph.
-    pub pantographs: Vec<PantographColumns>,
-    /// Support uplift columns (m) with the support position if known (m).
-    pub supports: Vec<(usize, Option<f64>)>,
-    /// Steps completed.
-    pub completed_steps: usize,
-    /// Steps requested.
-    pub total_steps: usize,
-    /// Wall-clock time of the stepping, s.
-    pub wall_time_s: f64,
-    /// The error that ended the run early, if any.
-    pub failure: Option<String>,
-    /// The catenary model that ran, as the catenary FMU names it (its `model` parameter:
-    /// the scenario's value, else the FMU's start value), with the Newton tolerance of the
-    /// nonlinear model; "not declared by the catenary FMU" for an FMU without it.
-    pub catenary_model: String,
-}
-
-/// How reports name the catenary model of `model` (a `model` parameter value, if any) and
-/// the nonlinear model's relative Newton tolerance `tolerance`.
-pub fn describe_catenary_model(model: Option<&str>, tolerance: Option<&str>) -> String {
-    match (model, tolerance) {
-        (None, _) => "not declared by the catenary FMU".into(),
-        (Some("nonlinear"), Some(t)) => {
-            format!("nonlinear (Newton relative tolerance {t})")
-        }
-        (Some(m), _) => m.to_string(),
-    }
-}
-
 /// Options not in the scenario file.
 #[derive(Debug, Clone, Default)]
 pub struct RunOptions {
@@ -155,16 +72,6 @@ pub struct RunOptions {
     /// Unpack FMUs below this directory (default: the system temp dir).
     pub temp_parent: Option<PathBuf>,
 }
-
-/// Optional pantograph output/calculated parameter: the contact force that holds it at its
-/// initial position, N.
-pub const STATIC_CONTACT_FORCE: &str = "static_contact_force";
-
-/// The catenary FMU parameter choosing its model (`linearised` or `nonlinear`).
-pub const CATENARY_MODEL: &str = "model";
-
-/// The catenary FMU parameter of the nonlinear model's relative Newton tolerance.
-pub const NEWTON_RELATIVE_TOLERANCE: &str = "newton_relative_tolerance";
 
 fn hint_for(path: &Path) -> String {
     let is_ours = path.components().any(|c| c.as_os_str() == "fmu")
@@ -403,46 +310,39 @@ pub fn run(
             role: planned.role,
         });
     }
+    let layout = Layout::new(
+        scenario
+            .pantographs
+            .iter()
+            .zip(&catenary_ports.slots)
+            .map(|(p, slot)| (p.name.as_str(), slot.wire_height.is_some())),
+        catenary_ports.support_uplifts.len(),
+    );
+    // Probes in order: per pantograph its wire height and contact position where the
+    // catenary gives them, then every support uplift; probe_columns[k] is probe k's column.
     let mut probes = Vec::new();
-    let mut names = vec!["time_s".to_string()];
-    let mut columns = Vec::new();
     let mut probe_columns: Vec<usize> = Vec::new();
-    for (i, p) in scenario.pantographs.iter().enumerate() {
-        let slot = &catenary_ports.slots[i];
-        // plan::connections lists force, position and velocity for each pantograph in turn.
-        let force_connection = 3 * i;
-        let position_connection = 3 * i + 1;
-        debug_assert_eq!(connections[force_connection].role, Role::Force);
-        debug_assert_eq!(connections[position_connection].role, Role::Position);
-        let base = names.len();
-        names.push(format!("{}.contact_force_N", p.name));
-        names.push(format!("{}.head_position_m", p.name));
-        names.push(format!("{}.head_velocity_m_s", p.name));
-        names.push(format!("{}.x_m", p.name));
-        if let Some(wire) = &slot.wire_height {
-            probe_columns.push(names.len());
-            names.push(format!("{}.wire_height_m", p.name));
+    for (i, (slot, columns)) in catenary_ports
+        .slots
+        .iter()
+        .zip(&layout.pantographs)
+        .enumerate()
+    {
+        let links = plan::pantograph_links(i);
+        debug_assert_eq!(connections[links.force].role, Role::Force);
+        debug_assert_eq!(connections[links.position].role, Role::Position);
+        if let (Some(wire), Some(column)) = (&slot.wire_height, columns.wire_height) {
             probes.push(port(0, wire));
+            probe_columns.push(column);
         }
         if let Some(position) = &slot.position {
             probes.push(port(0, position));
-            probe_columns.push(base + 3);
+            probe_columns.push(columns.position);
         }
-        columns.push((
-            force_connection,
-            position_connection,
-            base,
-            start_positions[i],
-            slot.position.is_some(),
-        ));
     }
-    let mut support_columns = Vec::new();
-    for (j, uplift) in catenary_ports.support_uplifts.iter().enumerate() {
-        let column = names.len();
-        names.push(format!("support[{}].uplift_m", j + 1));
+    for (uplift, &column) in catenary_ports.support_uplifts.iter().zip(&layout.supports) {
         probes.push(port(0, uplift));
         probe_columns.push(column);
-        support_columns.push(column);
     }
     let mut system = CoupledSystem::new(slaves, connections, probes);
     let order: Vec<usize> = (0..system.slaves.len()).collect();
@@ -461,10 +361,12 @@ pub fn run(
     for name in &catenary_ports.support_positions {
         support_positions.push(system.slaves[0].get_f64_by_name(name).ok());
     }
-    support_positions.resize(support_columns.len(), None);
+    support_positions.resize(layout.supports.len(), None);
     // A catenary with a fixed number of support slots reports x = 0 for unused ones.
-    let supports: Vec<(usize, Option<f64>)> = support_columns
-        .into_iter()
+    let supports: Vec<(usize, Option<f64>)> = layout
+        .supports
+        .iter()
+        .copied()
         .zip(support_positions)
         .enumerate()
         .filter(|(j, (_, x))| *j == 0 || *x != Some(0.0))
@@ -477,17 +379,18 @@ pub fn run(
         crate::scenario::track::check_line(scenario, first, last)?;
     }
 
-    let mut series = TimeSeries::with_columns(names);
+    let mut series = TimeSeries::with_columns(layout.names.clone());
     let row_width = series.names.len();
     let record = |system: &CoupledSystem<FmuInstance>, time: f64, series: &mut TimeSeries| {
         let mut row = vec![0.0; row_width];
         row[0] = time;
-        for &(force, position, base, start_x, has_position) in &columns {
-            row[base] = system.connection_value(force);
-            row[base + 1] = system.connection_value(position);
-            row[base + 2] = system.connection_value(position + 1);
-            if !has_position {
-                row[base + 3] = start_x + speed * (time - sim.start_time_s);
+        for (i, columns) in layout.pantographs.iter().enumerate() {
+            let links = plan::pantograph_links(i);
+            row[columns.contact_force] = system.connection_value(links.force);
+            row[columns.head_position] = system.connection_value(links.position);
+            row[columns.head_velocity] = system.connection_value(links.velocity);
+            if catenary_ports.slots[i].position.is_none() {
+                row[columns.position] = start_positions[i] + speed * (time - sim.start_time_s);
             }
         }
         for (probe, &column) in probe_columns.iter().enumerate() {
@@ -537,25 +440,9 @@ pub fn run(
         }
     }
     let wall_time_s = started.elapsed().as_secs_f64();
-    let pantographs = scenario
-        .pantographs
-        .iter()
-        .zip(&columns)
-        .enumerate()
-        .map(|(i, (p, &(_, _, base, _, _)))| PantographColumns {
-            name: p.name.clone(),
-            contact_force: base,
-            head_position: base + 1,
-            position: base + 3,
-            wire_height: catenary_ports.slots[i]
-                .wire_height
-                .as_ref()
-                .map(|_| base + 4),
-        })
-        .collect();
     Ok(RunOutcome {
         series,
-        pantographs,
+        pantographs: layout.pantographs,
         supports,
         completed_steps,
         total_steps,

@@ -13,6 +13,7 @@ pub mod fmi;
 pub mod master;
 pub mod monolithic;
 pub mod output;
+pub mod plan;
 pub mod record;
 pub mod report;
 pub mod scenario;

@@ -33,11 +33,13 @@ use clap::{Args, Parser, Subcommand};
 use indicatif::{ProgressBar, ProgressStyle};
 
 use contactline::analysis::{PantographResult, analyse};
-use contactline::cosim::{self, Progress, RunOptions};
+use contactline::cosim::{self, RunOptions};
+use contactline::master::settings::{Hold, MasterKind};
 use contactline::output::{CsvStream, OutputDir};
+use contactline::record::Progress;
 use contactline::report::{RunInfo, write_summary};
+use contactline::scenario::Scenario;
 use contactline::scenario::overrides::Overrides;
-use contactline::scenario::{Hold, MasterKind, Scenario};
 use contactline::stats::band::FilterKind;
 use contactline::study::{Reference, StudyError, run_study, study_table};
 
@@ -420,6 +422,7 @@ fn run(args: &RunArgs) -> Result<ExitCode> {
         newton_relative_tolerance: args.newton_relative_tolerance,
     })?;
     contactline::scenario::track::check_section(&scenario)?;
+    let comparison = contactline::seed378::Comparison::of(&scenario)?;
     let master_name = if args.monolithic {
         "monolithic"
     } else {
@@ -499,7 +502,7 @@ fn run(args: &RunArgs) -> Result<ExitCode> {
     if !args.quiet {
         if !results.is_empty() {
             print_table(&results);
-            if let Some(kind) = scenario.compare {
+            if let Some(kind) = comparison {
                 out!(
                     "\n{}",
                     contactline::seed378::comparison_markdown(kind, &results)

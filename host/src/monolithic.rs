@@ -20,9 +20,8 @@ use catenary::simulation::{CatenarySimulation, PantographPlacement, SimulationCo
 use pantograph_lumped::PantographParameters;
 use pantograph_lumped_coupling::LumpedPantograph;
 
-use crate::cosim::{PantographColumns, Progress, RunOutcome};
 use crate::fmi::Value;
-use crate::record::TimeSeries;
+use crate::record::{Layout, Progress, RunOutcome, TimeSeries, describe_catenary_model};
 use crate::scenario::Scenario;
 
 /// Why the monolithic run cannot be done.
@@ -184,7 +183,7 @@ pub fn run_with(
     customise
         .configure(&mut config)
         .map_err(MonolithicError::Setup)?;
-    let catenary_model = crate::cosim::describe_catenary_model(
+    let catenary_model = describe_catenary_model(
         Some(config.model.name()),
         Some(&config.dynamics.relative_tolerance.to_string()),
     );
@@ -193,49 +192,37 @@ pub fn run_with(
     customise.set_up(&sim);
     let support_x: Vec<f64> = sim.support_positions().to_vec();
 
-    let mut names = vec!["time_s".to_string()];
-    let mut columns = Vec::new();
-    for p in &scenario.pantographs {
-        let base = names.len();
-        for suffix in [
-            "contact_force_N",
-            "head_position_m",
-            "head_velocity_m_s",
-            "x_m",
-            "wire_height_m",
-        ] {
-            names.push(format!("{}.{suffix}", p.name));
-        }
-        columns.push(PantographColumns {
-            name: p.name.clone(),
-            contact_force: base,
-            head_position: base + 1,
-            position: base + 3,
-            wire_height: Some(base + 4),
-        });
-    }
-    let first_support = names.len();
-    for j in 0..support_x.len() {
-        names.push(format!("support[{}].uplift_m", j + 1));
-    }
-    let mut series = TimeSeries::with_columns(names);
+    let layout = Layout::new(
+        scenario.pantographs.iter().map(|p| (p.name.as_str(), true)),
+        support_x.len(),
+    );
+    let mut series = TimeSeries::with_columns(layout.names.clone());
     let sim_settings = &scenario.simulation;
     let start = sim_settings.start_time_s;
+    let row_width = series.names.len();
     let record = |sim: &mut CatenarySimulation,
                   pantographs: &[LumpedPantograph],
                   time: f64,
                   series: &mut TimeSeries| {
-        let mut row = vec![time];
-        for (contact, model) in sim.contacts().iter().zip(pantographs) {
-            row.extend([
-                contact.force,
-                model.head_position(),
-                model.head_velocity(),
-                contact.x,
-                contact.wire_height,
-            ]);
+        let mut row = vec![0.0; row_width];
+        row[0] = time;
+        for ((contact, model), columns) in sim
+            .contacts()
+            .iter()
+            .zip(pantographs)
+            .zip(&layout.pantographs)
+        {
+            row[columns.contact_force] = contact.force;
+            row[columns.head_position] = model.head_position();
+            row[columns.head_velocity] = model.head_velocity();
+            row[columns.position] = contact.x;
+            if let Some(column) = columns.wire_height {
+                row[column] = contact.wire_height;
+            }
         }
-        row.extend(sim.support_uplifts());
+        for (uplift, &column) in sim.support_uplifts().into_iter().zip(&layout.supports) {
+            row[column] = uplift;
+        }
         series.push(&row);
         row
     };
@@ -270,10 +257,13 @@ pub fn run_with(
     }
     Ok(RunOutcome {
         series,
-        pantographs: columns,
-        supports: (0..support_x.len())
-            .map(|j| (first_support + j, Some(support_x[j])))
+        supports: layout
+            .supports
+            .iter()
+            .copied()
+            .zip(support_x.iter().copied().map(Some))
             .collect(),
+        pantographs: layout.pantographs,
         completed_steps,
         total_steps,
         wall_time_s: started.elapsed().as_secs_f64(),

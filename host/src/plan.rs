@@ -3,12 +3,13 @@
 //! (`cosim::run`, which resolves the names to value references) and the SSP export
 //! (`ssp::export`, which writes them as connections and parameter sets) both read.
 
+use crate::coupling::names::{CatenaryNames, PantographNames};
 use crate::fmi::Value;
 use crate::fmi::model_description::ModelDescription;
-use crate::scenario::{CatenaryNames, PantographNames, Scenario};
+use crate::scenario::Scenario;
 
-use super::interface::{CatenaryPorts, indexed};
-use super::system::Role;
+use crate::coupling::interface::{CatenaryPorts, indexed};
+use crate::coupling::system::Role;
 
 /// One co-simulation unit of the coupled system.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -85,6 +86,27 @@ pub fn connections(
         });
     }
     list
+}
+
+/// Where pantograph `index`'s connections are in the list of [`connections`].
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct PantographLinks {
+    /// The catenary's contact force to the pantograph.
+    pub force: usize,
+    /// The pantograph's head position to the catenary.
+    pub position: usize,
+    /// The pantograph's head velocity to the catenary.
+    pub velocity: usize,
+}
+
+/// The indices of pantograph `index`'s connections in the list of [`connections`] (three per
+/// pantograph, in the order they are pushed there).
+pub fn pantograph_links(index: usize) -> PantographLinks {
+    PantographLinks {
+        force: 3 * index,
+        position: 3 * index + 1,
+        velocity: 3 * index + 2,
+    }
 }
 
 /// The connections of `scenario`.

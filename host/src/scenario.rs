@@ -11,6 +11,8 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
+pub use crate::coupling::names::{CatenaryNames, PantographNames};
+pub use crate::master::settings::{Hold, Iteration, MasterKind};
 use crate::stats::band::FilterKind;
 
 pub mod overrides;
@@ -45,81 +47,6 @@ pub enum ScenarioError {
     },
 }
 
-/// Co-simulation master.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default, clap::ValueEnum)]
-#[serde(rename_all = "kebab-case")]
-pub enum MasterKind {
-    /// All FMUs step in parallel from the outputs at t_n.
-    Jacobi,
-    /// Catenary first, then the pantographs with the catenary's new contact forces.
-    #[default]
-    GaussSeidel,
-    /// Repeats each step with rollback until the coupling values converge.
-    Iterative,
-}
-
-impl MasterKind {
-    /// Name as written in files and on the command line.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            MasterKind::Jacobi => "jacobi",
-            MasterKind::GaussSeidel => "gauss-seidel",
-            MasterKind::Iterative => "iterative",
-        }
-    }
-}
-
-/// How the explicit masters (Jacobi, Gauss-Seidel) hold an input over a communication step.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default, clap::ValueEnum)]
-#[serde(rename_all = "kebab-case")]
-pub enum Hold {
-    /// The newest output sample, held constant (the textbook zero-order hold).
-    Sample,
-    /// The iterative master's hold rules (force at the step mean, position at its start value,
-    /// velocity at the position secant), each value not yet computed in this step predicted by
-    /// linear extrapolation from the last two communication points.
-    #[default]
-    Extrapolated,
-}
-
-impl Hold {
-    /// Name as written in files and on the command line.
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Hold::Sample => "sample",
-            Hold::Extrapolated => "extrapolated",
-        }
-    }
-}
-
-/// Convergence settings of the iterative master.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct Iteration {
-    /// Relative tolerance on every coupling value, -.
-    pub relative_tolerance: f64,
-    /// Absolute tolerance on forces, N.
-    pub force_tolerance_n: f64,
-    /// Absolute tolerance on positions, m.
-    pub position_tolerance_m: f64,
-    /// Absolute tolerance on velocities, m/s.
-    pub velocity_tolerance_m_s: f64,
-    /// Iterations per step before the run fails.
-    pub max_iterations: usize,
-}
-
-impl Default for Iteration {
-    fn default() -> Self {
-        Self {
-            relative_tolerance: 1e-6,
-            force_tolerance_n: 1e-3,
-            position_tolerance_m: 1e-8,
-            velocity_tolerance_m_s: 1e-5,
-            max_iterations: 30,
-        }
-    }
-}
-
 /// Time, speed and master.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -152,79 +79,6 @@ fn default_step() -> f64 {
 
 /// A parameter value (number, integer, boolean or string such as the catenary `line`).
 pub use crate::fmi::Value as ParameterValue;
-
-/// Variable names of the catenary interface; `{i}` stands for the 1-based pantograph index.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct CatenaryNames {
-    /// Input: collector displacement.
-    pub head_position: String,
-    /// Input: collector velocity.
-    pub head_velocity: String,
-    /// Output: contact force.
-    pub contact_force: String,
-    /// Optional output: contact-wire height at the contact point.
-    pub wire_height: String,
-    /// Optional output: contact-point position along the track.
-    pub position: String,
-    /// Optional parameter: pantograph offset along the track.
-    pub offset: String,
-    /// Optional parameter: static contact force the catenary starts in equilibrium under;
-    /// set from the pantograph's `static_contact_force` unless given in `[catenary.parameters]`.
-    pub static_force: String,
-    /// Optional parameter: number of pantographs.
-    pub pantograph_count: String,
-    /// Optional parameter: train speed (m/s).
-    pub speed: String,
-    /// Optional parameter: the catenary's internal time step (s); set to the communication
-    /// step unless given in `[catenary.parameters]`.
-    pub time_step: String,
-    /// Optional outputs: uplift of support `{j}` (1-based), m.
-    pub support_uplift: String,
-    /// Optional parameters/outputs: position of support `{j}`, m.
-    pub support_position: String,
-}
-
-impl Default for CatenaryNames {
-    fn default() -> Self {
-        Self {
-            head_position: "pantograph[{i}].head_position".into(),
-            head_velocity: "pantograph[{i}].head_velocity".into(),
-            contact_force: "pantograph[{i}].contact_force".into(),
-            wire_height: "pantograph[{i}].wire_height".into(),
-            position: "pantograph[{i}].x".into(),
-            offset: "pantograph[{i}].offset".into(),
-            static_force: "pantograph[{i}].static_force".into(),
-            pantograph_count: "pantograph_count".into(),
-            speed: "speed".into(),
-            time_step: "time_step".into(),
-            support_uplift: "support[{j}].uplift".into(),
-            support_position: "support[{j}].x".into(),
-        }
-    }
-}
-
-/// Variable names of the pantograph interface (rename for third-party FMUs).
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct PantographNames {
-    /// Input: contact force, N.
-    pub contact_force: String,
-    /// Output: collector displacement, m.
-    pub head_position: String,
-    /// Output: collector velocity, m/s.
-    pub head_velocity: String,
-}
-
-impl Default for PantographNames {
-    fn default() -> Self {
-        Self {
-            contact_force: "contact_force".into(),
-            head_position: "head_position".into(),
-            head_velocity: "head_velocity".into(),
-        }
-    }
-}
 
 /// The catenary FMU.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -341,9 +195,10 @@ pub struct Scenario {
     pub analysis: Analysis,
     /// Output directory.
     pub output: Output,
-    /// Seed tables to print beside the statistics (`"seed-378-single"`, `"seed-378-double"`).
+    /// Reference tables to print beside the statistics, by name: the names are those of the
+    /// reference comparisons above this module, which check them before a run starts.
     #[serde(default)]
-    pub compare: Option<crate::seed378::Comparison>,
+    pub compare: Option<String>,
 }
 
 /// The built-in default (EN 50318 reference case at 320 km/h), paths relative to the current

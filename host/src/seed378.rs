@@ -6,11 +6,10 @@
 
 use std::fmt::Write;
 
-use serde::Deserialize;
-
 pub use contactline_reference::seed_378::{Acceptance, Row, Seed378};
 
 use crate::analysis::PantographResult;
+use crate::scenario::Scenario;
 
 /// Our statistics as a seed-table row (N, mm).
 pub fn our_row(r: &PantographResult) -> Row {
@@ -278,14 +277,56 @@ pub fn acceptance_markdown(seed: &Seed378, results: &[PantographResult]) -> Stri
 }
 
 /// Which comparison a scenario asks for (`compare` in the scenario file).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Comparison {
     /// Seed Tables 3 and 4 (one pantograph).
-    #[serde(rename = "seed-378-single")]
     Seed378Single,
     /// Seed Table 5 (two pantographs).
-    #[serde(rename = "seed-378-double")]
     Seed378Double,
+}
+
+/// A scenario's `compare` names no comparison this module has.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error(
+    "scenario '{title}': compare = \"{name}\" is not a known comparison (known: {known})",
+    known = Comparison::ALL.map(Comparison::name).join(", ")
+)]
+pub struct UnknownComparison {
+    /// The scenario's title.
+    pub title: String,
+    /// The name it gives.
+    pub name: String,
+}
+
+impl Comparison {
+    /// Every comparison, in the order the error message lists them.
+    pub const ALL: [Self; 2] = [Self::Seed378Single, Self::Seed378Double];
+
+    /// The name a scenario file gives it (`compare = "..."`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Seed378Single => "seed-378-single",
+            Self::Seed378Double => "seed-378-double",
+        }
+    }
+
+    /// The comparison `scenario` asks for, if any.
+    ///
+    /// # Errors
+    /// [`UnknownComparison`] when its `compare` names none of [`Comparison::ALL`].
+    pub fn of(scenario: &Scenario) -> Result<Option<Self>, UnknownComparison> {
+        let Some(name) = scenario.compare.as_deref() else {
+            return Ok(None);
+        };
+        Self::ALL
+            .into_iter()
+            .find(|c| c.name() == name)
+            .map(Some)
+            .ok_or_else(|| UnknownComparison {
+                title: scenario.title.clone(),
+                name: name.to_string(),
+            })
+    }
 }
 
 /// The comparison section for `report.md` and the terminal.
@@ -375,6 +416,24 @@ mod tests {
         assert!(md.contains("| +0.82 | -10 mm; +20 mm | yes |"), "{md}");
         assert!(md.contains("| +0.72 | ±2.5 N | yes |"), "{md}");
         assert!(!md.contains("**no**"));
+    }
+
+    #[test]
+    fn comparisons_are_found_by_name_and_an_unknown_name_is_refused() {
+        let mut scenario = Scenario::builtin_default().unwrap();
+        assert_eq!(Comparison::of(&scenario), Ok(None));
+        scenario.compare = Some("seed-378-double".into());
+        assert_eq!(
+            Comparison::of(&scenario),
+            Ok(Some(Comparison::Seed378Double))
+        );
+        scenario.compare = Some("seed-378".into());
+        let error = Comparison::of(&scenario).unwrap_err().to_string();
+        assert!(
+            error.contains("\"seed-378\" is not a known comparison")
+                && error.contains("seed-378-single, seed-378-double"),
+            "{error}"
+        );
     }
 
     #[test]

@@ -7,9 +7,11 @@
 use std::fmt::Write;
 
 use crate::analysis::{AnalysisError, analyse};
-use crate::cosim::{self, Progress, RunError, RunOptions, RunOutcome};
+use crate::cosim::{self, RunError, RunOptions};
+use crate::master::settings::{Hold, MasterKind};
 use crate::monolithic::{self, MonolithicError};
-use crate::scenario::{Hold, MasterKind, Scenario, ScenarioError};
+use crate::record::{Progress, RunOutcome};
+use crate::scenario::{Scenario, ScenarioError};
 use crate::stats::contact::ContactStatistics;
 
 /// The steps of the study, s.

@@ -10,6 +10,7 @@
 use contactline::analysis::analyse;
 use contactline::cosim::{self, RunOptions};
 use contactline::monolithic;
+use contactline::record::RunOutcome;
 use contactline::scenario::Scenario;
 use contactline::stats::contact::ContactStatistics;
 
@@ -34,7 +35,7 @@ fn documented_tolerances() -> Vec<(String, f64)> {
         .collect()
 }
 
-fn leading_statistics(scenario: &Scenario, outcome: &cosim::RunOutcome) -> ContactStatistics {
+fn leading_statistics(scenario: &Scenario, outcome: &RunOutcome) -> ContactStatistics {
     assert_eq!(outcome.failure, None);
     analyse(scenario, outcome).unwrap().remove(0).stats
 }

@@ -1,8 +1,8 @@
 //! The two FMU interfaces of design.md (pantograph; catenary with N pantographs), checked
 //! against a model description and resolved to value references.
 
+use super::names::{CatenaryNames, PantographNames};
 use crate::fmi::model_description::{Causality, ModelDescription, ValueType, Variable};
-use crate::scenario::{CatenaryNames, PantographNames};
 
 /// An FMU lacks part of the interface it is used for.
 #[derive(Debug, thiserror::Error, PartialEq)]

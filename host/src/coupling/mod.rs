@@ -2,12 +2,13 @@
 //! variables, and the cache of output values at the last communication point.
 //!
 //! Entry points: [`interface`] checks that FMUs have the catenary / pantograph interface and
-//! resolves names to value references; [`plan`] is the coupling by name (connections and the
-//! parameter values the host sets), read by the run and the SSP export;
+//! resolves names to value references (the names of [`names`]); [`system::CoupledSystem`]
+//! holds slaves and connections. The coupling of a scenario by name is `crate::plan`, above
+//! the scenario module.
 //! [`system::CoupledSystem`] holds slaves and connections.
 
 pub mod interface;
-pub mod plan;
+pub mod names;
 pub mod slave;
 pub mod system;
 

@@ -1,7 +1,7 @@
 //! Interface resolution on the test fixture's model description.
 
+use super::names::CatenaryNames;
 use crate::fmi::model_description::ModelDescription;
-use crate::scenario::CatenaryNames;
 
 use super::interface::{InterfaceError, resolve_catenary};
 
@@ -86,7 +86,7 @@ fn pantograph_ports_that_are_fmi2_aliases_of_one_value_are_refused_naming_both()
     let err = super::interface::resolve_pantograph(
         &md,
         "p.fmu",
-        &crate::scenario::PantographNames::default(),
+        &super::names::PantographNames::default(),
     )
     .unwrap_err();
     assert_eq!(

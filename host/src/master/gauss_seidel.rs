@@ -1,9 +1,9 @@
 //! Gauss-Seidel step: slaves in a fixed order, each with the newest outputs available, held
 //! as [`Hold`] says.
 
+use super::settings::Hold;
 use crate::coupling::slave::Slave;
 use crate::coupling::system::{CoupledSystem, SystemError};
-use crate::scenario::Hold;
 
 pub(super) fn step<S: Slave>(
     system: &mut CoupledSystem<S>,

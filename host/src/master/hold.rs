@@ -7,9 +7,9 @@
 //! F_n + (F_n − F_{n−1})/2 and the secant velocity v_n + (v_n − v_{n−1})/2 (= v(t_n + h/2) to
 //! O(h²)). Without a previous point (first step) the start value is used.
 
+use super::settings::Hold;
 use crate::coupling::slave::Slave;
 use crate::coupling::system::{CoupledSystem, Role};
-use crate::scenario::Hold;
 
 /// Held value of every connection for the next slave to step.
 ///

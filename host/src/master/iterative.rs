@@ -1,8 +1,8 @@
 //! Iterative step with rollback (see the module doc of `master` for the hold rules).
 
+use super::settings::{Hold, Iteration};
 use crate::coupling::slave::Slave;
 use crate::coupling::system::{CoupledSystem, Role};
-use crate::scenario::{Hold, Iteration};
 
 use super::{MasterError, StepReport};
 

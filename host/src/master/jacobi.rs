@@ -1,9 +1,9 @@
 //! Jacobi step: inputs from the outputs at t_n (held as [`Hold`] says), all slaves step, all
 //! outputs are read.
 
+use super::settings::Hold;
 use crate::coupling::slave::Slave;
 use crate::coupling::system::{CoupledSystem, SystemError};
-use crate::scenario::Hold;
 
 pub(super) fn step<S: Slave>(
     system: &mut CoupledSystem<S>,

@@ -19,10 +19,11 @@ mod gauss_seidel;
 mod hold;
 mod iterative;
 mod jacobi;
+pub mod settings;
 
 use crate::coupling::slave::Slave;
 use crate::coupling::system::{CoupledSystem, SystemError};
-use crate::scenario::{Hold, Iteration};
+use settings::{Hold, Iteration};
 
 /// A master could not advance the system.
 #[derive(Debug, thiserror::Error)]

@@ -3,10 +3,10 @@
 //! slave (inputs position and velocity, output force F0 + k·x; like the catenary's contact).
 //! Monolithic: m x'' = −k x, x(0) = x0, v(0) = 0 → x(t) = x0 cos(ωt).
 
+use super::settings::{Hold, Iteration};
 use crate::coupling::slave::Slave;
 use crate::coupling::system::{Connection, CoupledSystem, Port, Role};
 use crate::fmi::FmuError;
-use crate::scenario::{Hold, Iteration};
 
 use super::{Master, MasterError, initialize, run_steps};
 

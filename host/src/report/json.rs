@@ -3,7 +3,7 @@
 use serde_json::{Value, json};
 
 use crate::analysis::PantographResult;
-use crate::cosim::RunOutcome;
+use crate::record::RunOutcome;
 
 use super::RunInfo;
 

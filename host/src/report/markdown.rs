@@ -4,7 +4,7 @@
 use std::fmt::Write;
 
 use crate::analysis::PantographResult;
-use crate::cosim::RunOutcome;
+use crate::record::RunOutcome;
 use crate::stats::band::FilterKind;
 use crate::stats::en50367::{Outcome, RULE_SET};
 
@@ -189,11 +189,16 @@ pub fn report(
             let _ = writeln!(md, "{line}");
         }
 
-        if let Some(kind) = scenario.compare {
-            let _ = writeln!(md);
-            md.push_str(&crate::seed378::comparison_markdown(kind, results));
-        } else {
-            seed_table_2(&mut md, sim.speed_kmh, &results[0]);
+        match crate::seed378::Comparison::of(scenario) {
+            Ok(Some(kind)) => {
+                let _ = writeln!(md);
+                md.push_str(&crate::seed378::comparison_markdown(kind, results));
+            }
+            Ok(None) => seed_table_2(&mut md, sim.speed_kmh, &results[0]),
+            // The run checked the name before it started; say so rather than drop it.
+            Err(error) => {
+                let _ = writeln!(md, "\n{error}");
+            }
         }
 
         let _ = writeln!(md, "\n## EN 50367 verdicts\n");

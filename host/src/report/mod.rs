@@ -12,7 +12,7 @@ mod plots;
 use std::path::{Path, PathBuf};
 
 use crate::analysis::PantographResult;
-use crate::cosim::RunOutcome;
+use crate::record::RunOutcome;
 use crate::scenario::Scenario;
 
 pub use json::stats_json;

@@ -7,7 +7,7 @@ use std::path::Path;
 use plotters::prelude::*;
 
 use crate::analysis::{PantographResult, support_positions};
-use crate::cosim::RunOutcome;
+use crate::record::RunOutcome;
 use crate::stats::spectrum::amplitude_spectrum;
 
 use super::decimate::{BUCKETS, decimate};

@@ -3,8 +3,7 @@
 use std::f64::consts::PI;
 
 use crate::analysis::analyse;
-use crate::cosim::{PantographColumns, RunOutcome};
-use crate::record::TimeSeries;
+use crate::record::{PantographColumns, RunOutcome, TimeSeries};
 use crate::scenario::Scenario;
 
 use super::{RunInfo, write_results};
@@ -35,6 +34,7 @@ fn synthetic(steps: usize) -> (Scenario, RunOutcome) {
             name: "leading".into(),
             contact_force: 1,
             head_position: 2,
+            head_velocity: 3,
             position: 4,
             wire_height: None,
         }],

@@ -101,13 +101,13 @@ impl Scenario {
         }
         if let Some(model) = &overrides.catenary_model {
             self.catenary.parameters.insert(
-                crate::cosim::CATENARY_MODEL.into(),
+                crate::coupling::names::CATENARY_MODEL.into(),
                 crate::fmi::Value::Text(model.clone()),
             );
         }
         if let Some(tolerance) = overrides.newton_relative_tolerance {
             self.catenary.parameters.insert(
-                crate::cosim::NEWTON_RELATIVE_TOLERANCE.into(),
+                crate::coupling::names::NEWTON_RELATIVE_TOLERANCE.into(),
                 crate::fmi::Value::Real(tolerance),
             );
         }

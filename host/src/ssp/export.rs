@@ -13,9 +13,9 @@ use zip::CompressionMethod;
 use zip::write::SimpleFileOptions;
 
 use crate::cosim::{self, LoadedSystem, RunOptions};
-use crate::coupling::plan::{self, Unit};
 use crate::fmi::Value;
 use crate::fmi::model_description::{Causality, ModelDescription, ValueType};
+use crate::plan::{self, Unit};
 use crate::scenario::{LINE_PARAMETER, Scenario};
 
 use super::model::{

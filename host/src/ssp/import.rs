@@ -16,10 +16,10 @@ use clap::ValueEnum;
 use tempfile::TempDir;
 
 use crate::coupling::interface::indexed;
-use crate::coupling::plan::{self, Unit};
 use crate::fmi::Value;
 use crate::fmi::model_description::{Causality, ModelDescription};
 use crate::fmi::{archive, unpack_dir};
+use crate::plan::{self, Unit};
 use crate::scenario::{
     Analysis, Catenary, CatenaryNames, LINE_PARAMETER, MasterKind, Output, Pantograph,
     PantographNames, Scenario, Simulation, Train,

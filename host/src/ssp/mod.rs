@@ -6,7 +6,7 @@
 //! component under `resources/` and the scenario's line file, if it was given by path.
 //!
 //! - [`export`]: a scenario → a package: the components, connections and parameter values are
-//!   the ones `cosim::run` uses (read from [`crate::coupling::plan`], the one table of both);
+//!   the ones `cosim::run` uses (read from [`crate::plan`], the one table of both);
 //! - [`import`]: a package → a [`crate::scenario::Scenario`] that `cosim::run` runs with the
 //!   host's masters; a package is refused, with the reason, before anything runs when it breaks
 //!   a rule the host relies on ([`model`]), names an FMU it does not contain, connects an

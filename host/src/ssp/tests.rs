@@ -167,8 +167,8 @@ fn broken_parameter_sets_are_refused_naming_the_parameter() {
 
 #[test]
 fn the_coupling_table_names_every_slot() {
-    use crate::coupling::plan::{Unit, connections};
     use crate::coupling::system::Role;
+    use crate::plan::{Unit, connections};
     use crate::scenario::{CatenaryNames, PantographNames};
     let renamed = PantographNames {
         contact_force: "F".into(),

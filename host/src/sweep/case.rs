@@ -9,7 +9,8 @@
 use std::path::{Path, PathBuf};
 
 use crate::analysis::analyse;
-use crate::cosim::{self, Progress, RunOptions};
+use crate::cosim::{self, RunOptions};
+use crate::record::Progress;
 use crate::report::{RunInfo, write_results};
 use crate::scenario::Scenario;
 
