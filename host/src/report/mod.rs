@@ -5,7 +5,7 @@
 //! The entry point is [`write_results`].
 
 mod decimate;
-mod json;
+pub mod json;
 mod markdown;
 mod plots;
 
@@ -15,7 +15,7 @@ use crate::analysis::PantographResult;
 use crate::record::RunOutcome;
 use crate::scenario::Scenario;
 
-pub use json::stats_json;
+pub use json::StatsJson;
 
 /// Writing results failed.
 #[derive(Debug, thiserror::Error)]
@@ -129,9 +129,10 @@ pub fn write_summary(
     }
     let json_path = dir.join("stats.json");
     if !results.is_empty() {
-        let text = serde_json::to_string_pretty(&stats_json(info, outcome, results))
-            .expect("stats are plain numbers and strings");
-        write(&json_path, &text)?;
+        write(
+            &json_path,
+            &StatsJson::of_run(info, outcome, results).to_text(),
+        )?;
         written.push(json_path);
     }
     let plot_files = plots::draw_all(dir, info, outcome, results)?;

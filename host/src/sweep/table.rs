@@ -4,24 +4,26 @@
 use std::fmt::Write;
 use std::path::Path;
 
-use serde_json::Value;
-
+use crate::report::json::{PantographStats, StatsJson};
 use crate::seed378::{self, Row, Seed378, Table};
 
 use super::case::{CaseState, case_dir, state};
 use super::study::{Case, Study, short};
 
-/// Statistics columns per pantograph: (CSV suffix, stats.json key).
-pub const STAT_COLUMNS: [(&str, &str); 9] = [
-    ("mean_N", "mean_N"),
-    ("std_N", "std_N"),
-    ("stat_max_N", "stat_max_N"),
-    ("stat_min_N", "stat_min_N"),
-    ("max_N", "max_N"),
-    ("min_N", "min_N"),
-    ("loss_of_contact_pct", "loss_of_contact_pct"),
-    ("support_uplift_mm", "max_support_uplift_mm"),
-    ("panhead_range_mm", "panhead_range_mm"),
+/// A statistic of a case's `stats.json` record.
+type Statistic = fn(&PantographStats) -> Option<f64>;
+
+/// Statistics columns per pantograph: (CSV suffix, the statistic).
+pub const STAT_COLUMNS: [(&str, Statistic); 9] = [
+    ("mean_N", |p| Some(p.mean_n)),
+    ("std_N", |p| Some(p.std_n)),
+    ("stat_max_N", |p| Some(p.stat_max_n)),
+    ("stat_min_N", |p| Some(p.stat_min_n)),
+    ("max_N", |p| Some(p.max_n)),
+    ("min_N", |p| Some(p.min_n)),
+    ("loss_of_contact_pct", |p| Some(p.loss_of_contact_pct)),
+    ("support_uplift_mm", |p| p.max_support_uplift_mm),
+    ("panhead_range_mm", |p| Some(p.panhead_range_mm)),
 ];
 
 /// One pantograph of one finished case.
@@ -77,15 +79,12 @@ pub struct CaseRow {
     pub pantographs: Vec<PantographRow>,
 }
 
-fn pantograph_row(p: &Value, seed: &Seed378, table: Table) -> PantographRow {
-    let stats = STAT_COLUMNS
-        .iter()
-        .map(|(_, key)| p[*key].as_f64())
-        .collect();
+fn pantograph_row(p: &PantographStats, seed: &Seed378, table: Table) -> PantographRow {
+    let stats = STAT_COLUMNS.iter().map(|(_, value)| value(p)).collect();
     let mut row = PantographRow {
-        name: p["name"].as_str().unwrap_or("?").to_string(),
+        name: p.name.clone(),
         stats,
-        en50367_pass: p["en50367"]["pass"].as_bool().unwrap_or(false),
+        en50367_pass: p.en50367.pass,
         seed_criteria_pass: false,
         minima_positive: false,
     };
@@ -114,25 +113,16 @@ pub fn collect(study: &Study, out: &Path) -> Vec<CaseRow> {
             let (status, error, pantographs) = match state(out, case) {
                 CaseState::Done => {
                     let path = case_dir(out, case).join("stats.json");
-                    match std::fs::read_to_string(&path)
-                        .map_err(|e| e.to_string())
-                        .and_then(|t| serde_json::from_str::<Value>(&t).map_err(|e| e.to_string()))
-                    {
+                    match StatsJson::read(&path) {
                         Ok(json) => (
                             "done",
                             None,
-                            json["pantographs"]
-                                .as_array()
-                                .map(|ps| {
-                                    ps.iter().map(|p| pantograph_row(p, seed, table)).collect()
-                                })
-                                .unwrap_or_default(),
+                            json.pantographs
+                                .iter()
+                                .map(|p| pantograph_row(p, seed, table))
+                                .collect(),
                         ),
-                        Err(e) => (
-                            "failed",
-                            Some(format!("{}: {e}", path.display())),
-                            Vec::new(),
-                        ),
+                        Err(e) => ("failed", Some(e.to_string()), Vec::new()),
                     }
                 }
                 CaseState::Failed(error) => ("failed", Some(error), Vec::new()),

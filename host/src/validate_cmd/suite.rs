@@ -8,8 +8,8 @@ use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
 use anyhow::{Context, Result, bail};
+use contactline::report::json::StatsJson;
 use contactline::stats::en50367::mean_force_band;
-use serde::Deserialize;
 
 use super::options::SuiteOptions;
 use super::report::{self, FmuResult, SuiteResults};
@@ -238,54 +238,21 @@ fn spawn(job: &Job, work: &Path, o: &SuiteOptions) -> Result<Child> {
         .with_context(|| format!("starting {command:?}"))
 }
 
-/// `stats.json` of `contactline run` (the fields used here).
-#[derive(Deserialize)]
-struct StatsJson {
-    simulated_time_s: f64,
-    wall_time_s: f64,
-    master: String,
-    step_s: f64,
-    pantographs: Vec<PantographJson>,
-}
-
-#[derive(Deserialize)]
-struct PantographJson {
-    #[serde(rename = "mean_N")]
-    mean: f64,
-    #[serde(rename = "std_N")]
-    std: f64,
-    #[serde(rename = "std_0_2_N")]
-    std_0_2: f64,
-    #[serde(rename = "std_0_5_N")]
-    std_0_5: f64,
-    #[serde(rename = "std_5_20_N")]
-    std_5_20: f64,
-    #[serde(rename = "max_N")]
-    max: f64,
-    #[serde(rename = "min_N")]
-    min: f64,
-    loss_of_contact_pct: f64,
-}
-
 fn read_fmu_result(work: &Path) -> Result<FmuResult> {
-    let path = work.join("fmu").join("stats.json");
-    let text =
-        std::fs::read_to_string(&path).with_context(|| format!("reading {}", path.display()))?;
-    let json: StatsJson =
-        serde_json::from_str(&text).with_context(|| format!("parsing {}", path.display()))?;
+    let json = StatsJson::read(&work.join("fmu").join("stats.json"))?;
     let p = json
         .pantographs
         .first()
         .context("stats.json has no pantograph")?;
     Ok(FmuResult {
         stats: Stats {
-            mean: p.mean,
-            std: p.std,
-            std_0_2: p.std_0_2,
-            std_0_5: p.std_0_5,
-            std_5_20: p.std_5_20,
-            max: p.max,
-            min: p.min,
+            mean: p.mean_n,
+            std: p.std_n,
+            std_0_2: p.std_0_2_n,
+            std_0_5: p.std_0_5_n,
+            std_5_20: p.std_5_20_n,
+            max: p.max_n,
+            min: p.min_n,
             loss_of_contact: p.loss_of_contact_pct / 100.0,
         },
         simulated_s: json.simulated_time_s,

@@ -10,7 +10,7 @@
 //!
 //! The overall verdict passes only when every check is evaluated and passes.
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use super::contact::ContactStatistics;
 
@@ -26,7 +26,7 @@ pub const MAX_FORCE_N: f64 = 350.0;
 pub const SUPPORT_UPLIFT_LIMIT_M: f64 = 0.150;
 
 /// Outcome of one check.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Outcome {
     /// Criterion met.
