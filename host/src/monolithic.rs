@@ -12,6 +12,12 @@
 //! `aero_coefficient`); anything else is an error, since the FMUs behind the scenario cannot be
 //! replaced in-process. The record has the same columns as a co-simulation; the head velocity
 //! is the pantograph model's own.
+//!
+//! The one in-process pantograph model is the lumped one ([`IN_PROCESS_PANTOGRAPH`]); a
+//! scenario whose pantograph FMU is another model (its model description's `modelName`) is
+//! refused by name, never run with the lumped model in its place. An FMU file that does not
+//! exist is taken by its name: `PantographLumped.fmu` (the built-in default's, run by
+//! `contactline validate` without built FMUs) is the lumped model, any other is refused.
 
 use catenary::coupling::MonolithicPantograph;
 use catenary::line::resolve_line;
@@ -21,6 +27,7 @@ use pantograph_lumped::PantographParameters;
 use pantograph_lumped_coupling::LumpedPantograph;
 
 use crate::fmi::Value;
+use crate::fmi::describe::read_model_description;
 use crate::record::{Layout, Progress, RunOutcome, TimeSeries, describe_catenary_model};
 use crate::scenario::Scenario;
 
@@ -36,6 +43,20 @@ pub enum MonolithicError {
         name: String,
         /// Its value.
         value: String,
+    },
+    /// A pantograph FMU is not the model the monolithic run has in-process.
+    #[error(
+        "monolithic run: pantograph '{pantograph}' is {model} ({fmu}), but the monolithic run \
+         has only the lumped pantograph ({IN_PROCESS_PANTOGRAPH}) in-process: run it as a \
+         co-simulation (without --monolithic) or give a {IN_PROCESS_PANTOGRAPH} FMU"
+    )]
+    PantographModel {
+        /// The pantograph's name.
+        pantograph: String,
+        /// Its FMU file.
+        fmu: String,
+        /// What the FMU is: "model 'NAME'", or why that is not known.
+        model: String,
     },
     /// The line, the pantograph parameters or the set-up are invalid.
     #[error("monolithic run: {0}")]
@@ -60,7 +81,38 @@ fn number(owner: &str, name: &str, value: &Value) -> Result<f64, MonolithicError
     }
 }
 
+/// The `modelName` of the one pantograph model the monolithic run has in-process, the lumped
+/// model (`modelDescription/PantographLumped/FMI2.xml`, `FMI3.xml`).
+pub const IN_PROCESS_PANTOGRAPH: &str = "PantographLumped";
+
+/// Refuses pantograph `index` unless its FMU is the [`IN_PROCESS_PANTOGRAPH`] model.
+fn check_pantograph_model(scenario: &Scenario, index: usize) -> Result<(), MonolithicError> {
+    let p = &scenario.pantographs[index];
+    let refuse = |model: String| MonolithicError::PantographModel {
+        pantograph: p.name.clone(),
+        fmu: p.fmu.display().to_string(),
+        model,
+    };
+    if !p.fmu.exists() {
+        return if p.fmu.file_stem().and_then(|s| s.to_str()) == Some(IN_PROCESS_PANTOGRAPH) {
+            Ok(())
+        } else {
+            Err(refuse(
+                "a file that does not exist, so its model is not known".into(),
+            ))
+        };
+    }
+    let description = read_model_description(&p.fmu)
+        .map_err(|e| refuse(format!("an FMU whose model cannot be read: {e}")))?;
+    if description.model_name == IN_PROCESS_PANTOGRAPH {
+        Ok(())
+    } else {
+        Err(refuse(format!("model '{}'", description.model_name)))
+    }
+}
+
 fn pantograph(scenario: &Scenario, index: usize) -> Result<LumpedPantograph, MonolithicError> {
+    check_pantograph_model(scenario, index)?;
     let p = &scenario.pantographs[index];
     let mut parameters = PantographParameters {
         speed: scenario.speed_m_s(),

@@ -12,6 +12,7 @@
 pub mod api2;
 pub mod api3;
 pub mod archive;
+pub mod describe;
 mod error;
 pub(crate) mod instance;
 mod loaded;
