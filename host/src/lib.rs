@@ -15,6 +15,7 @@ pub mod monolithic;
 pub mod output;
 pub mod plan;
 pub mod record;
+pub mod reference;
 pub mod report;
 pub mod scenario;
 pub mod seed378;

@@ -2,9 +2,10 @@
 //! elasticity table of a central span beside seed Table 1, SVG plots, optional JSON.
 
 use anyhow::Context;
-use catenary::analysis::{StaticAnalysis, StaticTable, en50318_reference};
+use catenary::analysis::{StaticAnalysis, StaticTable};
 use catenary::line::resolve_line;
 use catenary::mesh::WireKind;
+use contactline::reference::en50318_reference;
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;

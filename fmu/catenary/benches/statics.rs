@@ -3,9 +3,23 @@
 //!
 //! Run: `cargo bench -p catenary --bench statics` (optionally `-- LINE.toml`).
 
-use catenary::analysis::{StaticAnalysis, en50318_reference};
+use catenary::analysis::{ReferencePoint, StaticAnalysis};
 use catenary::line::resolve_line;
 use std::time::Instant;
+
+/// Seed Table 1 (tests/reference/seed.toml) as the static table's reference points.
+fn en50318_reference() -> Vec<ReferencePoint> {
+    contactline_reference::seed()
+        .table_1
+        .points
+        .iter()
+        .map(|p| ReferencePoint {
+            name: p.name.clone(),
+            pre_sag: p.pre_sag,
+            elasticity: p.elasticity,
+        })
+        .collect()
+}
 
 fn main() {
     faer::set_global_parallelism(faer::Par::Seq);
@@ -15,6 +29,7 @@ fn main() {
         .unwrap_or_else(|| "en50318".into());
     let line = resolve_line(&name).expect("line");
     let repeats = 5;
+    let reference = en50318_reference();
     let mut best = f64::INFINITY;
     let mut table_best = f64::INFINITY;
     let mut dofs = 0;
@@ -25,7 +40,7 @@ fn main() {
         dofs = analysis.assembly.dof_count();
         let t = Instant::now();
         let table = analysis
-            .table(analysis.central_span, en50318_reference())
+            .table(analysis.central_span, &reference)
             .expect("table");
         table_best = table_best.min(t.elapsed().as_secs_f64());
         assert_eq!(table.rows.len(), 10);

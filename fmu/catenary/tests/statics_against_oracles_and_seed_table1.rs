@@ -2,11 +2,25 @@
 //! catenary (seed Table 1). Reference numbers, tolerances and their sources:
 //! tests/reference/{seed,oracles,tolerances}.toml.
 
-use catenary::analysis::{StaticAnalysis, en50318_reference};
+use catenary::analysis::{ReferencePoint, StaticAnalysis};
 use catenary::assembly::Assembly;
 use catenary::linalg::generalized_eigen;
 use catenary::line::builtin_line;
 use catenary::mesh::mesh_line;
+
+/// Seed Table 1 (tests/reference/seed.toml) as the static table's reference points.
+fn en50318_reference() -> Vec<ReferencePoint> {
+    contactline_reference::seed()
+        .table_1
+        .points
+        .iter()
+        .map(|p| ReferencePoint {
+            name: p.name.clone(),
+            pre_sag: p.pre_sag,
+            elasticity: p.elasticity,
+        })
+        .collect()
+}
 
 #[test]
 fn oracle_wire_sag() {
@@ -173,7 +187,7 @@ fn two_sections_with_overlap() {
     }
     assert!(analysis.dropper_forces().iter().all(|&f| f > 0.0));
     // Span 5 runs on section 2 (section 1 rises towards its anchor).
-    let table = analysis.table(5, en50318_reference()).unwrap();
+    let table = analysis.table(5, &en50318_reference()).unwrap();
     assert_eq!(table.rows.len(), 10);
     let running = mesh.contact_wire_at(302.5, &analysis.q).unwrap();
     assert_eq!(mesh.wires[mesh.beams[running.element.0].wire].section, 1);
@@ -214,11 +228,11 @@ element_length = 0.5
     let forces = analysis.dropper_forces();
     assert!(forces.iter().all(|&f| f > 0.0), "{forces:?}");
     let table = analysis
-        .table(analysis.central_span, en50318_reference())
+        .table(analysis.central_span, &en50318_reference())
         .unwrap();
     let plain = StaticAnalysis::run(&builtin_line("en50318").unwrap()).unwrap();
     let plain_table = plain
-        .table(plain.central_span, en50318_reference())
+        .table(plain.central_span, &en50318_reference())
         .unwrap();
     eprintln!("stitched:\n{}", table.render());
     assert!(table.rows[0].point.elasticity > 1.1 * plain_table.rows[0].point.elasticity);

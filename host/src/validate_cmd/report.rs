@@ -5,7 +5,8 @@ use std::fmt::Write;
 use std::path::Path;
 
 use anyhow::{Context, Result};
-use catenary::analysis::{StaticAnalysis, en50318_reference};
+use catenary::analysis::StaticAnalysis;
+use contactline::reference::en50318_reference;
 use contactline::stats::band::FilterKind;
 use contactline::stats::en50367::mean_force_band;
 

@@ -13,7 +13,7 @@
 mod reference;
 mod table;
 
-pub use reference::{ReferencePoint, en50318_reference};
+pub use reference::ReferencePoint;
 pub use table::{StaticTable, TableRow};
 
 use crate::assembly::{Assembly, AssemblyError, LoadCase};

@@ -1,10 +1,14 @@
-//! Reference points for the static table. The numbers (seed Table 1 for the EN 50318 line)
-//! live in tests/reference/seed.toml, read by the crate `contactline-reference`.
+//! Reference points for the static table: what a caller compares a span with (the host reads
+//! seed Table 1 of the EN 50318 line from tests/reference/seed.toml; this crate holds no
+//! reference numbers).
 
 /// Reference pre-sag (m) and elasticity (m/N) at one named point (`support`, `d1`..`d9`).
-pub use contactline_reference::StaticPoint as ReferencePoint;
-
-/// Seed Table 1 for the EN 50318 reference catenary: support and droppers d1–d9 of a span.
-pub fn en50318_reference() -> &'static [ReferencePoint] {
-    &contactline_reference::seed().table_1.points
+#[derive(Debug, Clone, PartialEq)]
+pub struct ReferencePoint {
+    /// `support`, `d1`..`d9`: matched with the span's point names.
+    pub name: String,
+    /// Pre-sag, m.
+    pub pre_sag: f64,
+    /// Elasticity, m/N.
+    pub elasticity: f64,
 }

@@ -1,4 +1,5 @@
-//! The pre-sag / elasticity table of a span beside a reference (seed Table 1).
+//! The pre-sag / elasticity table of a span beside a reference (the caller's, e.g. seed Table 1
+//! of the EN 50318 line in the host).
 
 use super::{AnalysisError, PointResult, ReferencePoint, StaticAnalysis};
 use std::fmt::Write;
@@ -38,8 +39,7 @@ pub struct StaticTable {
 }
 
 impl StaticAnalysis {
-    /// The table of span `span` against `reference` (matched by point name; pass
-    /// [`super::en50318_reference`] for the EN 50318 line, or `&[]`).
+    /// The table of span `span` against `reference` (matched by point name, or `&[]`).
     ///
     /// # Errors
     /// As [`StaticAnalysis::span_points`].
