@@ -4,6 +4,18 @@
 //! Entry points, in the order a run uses them: [`scenario::Scenario`] (what to run),
 //! [`fmi::Fmu`] / [`fmi::FmuInstance`] (load and drive FMUs), [`master`] (couple them in time),
 //! [`stats`] (filters, EN 50318 statistics, EN 50367 verdicts), [`report`] (files in `--out`).
+//!
+//! Modules form a ladder, each using only those above it (`→` starts a lower rung, `·` separates
+//! modules of one rung, which do not use each other; host/tests/module_ladder.rs checks it):
+//! [`stats`] (crate `contactline-stats`) · [`fmi`] (FMU import) · [`record`] (the record of a
+//! run: time series, column layout, outcome) · [`output`] (the `--out` directory) →
+//! [`coupling`] (interfaces, their names, the coupled system) → [`master`] (masters and their
+//! settings) → [`scenario`] (the scenario file format) → [`plan`] (a scenario's coupling by
+//! name) → [`cosim`] (the co-simulation run) · [`monolithic`] (the in-process run) →
+//! [`analysis`] (statistics and verdicts per pantograph) → [`seed378`] (the seed's 378 km/h
+//! comparisons) → [`report`] (result files) → [`ssp`] (SSP packages) · [`study`] (the
+//! co-simulation error study) → [`sweep`] (parameter studies) → [`reference`](crate::reference) (seed Table 1
+//! for the static table).
 #![warn(missing_docs)]
 
 pub mod analysis;

@@ -1,6 +1,11 @@
 //! `contactline`: co-simulate a catenary FMU with pantograph FMUs and report EN 50318 / EN 50367
 //! results (`contactline run`), or analyse a line statically (`contactline statics`), or
 //! validate the catenary against EN 50318 (`contactline validate`).
+//!
+//! Modules form a ladder, each using only those above it (host/tests/module_ladder.rs checks
+//! it), all of them above the library `contactline`: [`interrupt`] (signals) →
+//! [`statics_cmd`] · [`sweep_cmd`] · [`validate_cmd`] (one command each) → this file (the CLI
+//! and the other commands).
 
 /// `print!` that does not panic when stdout is gone (`contactline sweep --list | head`): a
 /// closed pipe or full disk on stdout stops the printing, never the run, whose results are files.

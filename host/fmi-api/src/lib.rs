@@ -5,6 +5,9 @@
 //! call on our own FMUs (which export every function of the standard). Both are generated from
 //! one list per version by [`api!`], so a signature cannot differ between host and tests.
 //! Signatures follow `fmi2FunctionTypes.h` (FMI 2.0.4) and `fmi3FunctionTypes.h` (FMI 3.0.2).
+//!
+//! Modules form a ladder, each using only those above it (host/tests/module_ladder.rs checks
+//! it), both below the `api!` macro of this file: [`fmi2`] · [`fmi3`].
 #![warn(missing_docs)]
 
 use libloading::Library;

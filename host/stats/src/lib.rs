@@ -13,6 +13,11 @@
 //! - σ is the **population** standard deviation (divide by N) over the analysis window;
 //! - band 0–f is a low-pass at f, band f₁–f₂ is a high-pass at f₁ followed by a low-pass at f₂;
 //! - loss of contact is counted on the **unfiltered** force (F ≤ 0), filtering would smear zeros.
+//!
+//! Modules form a ladder, each using only those above it (host/tests/module_ladder.rs checks
+//! it): [`butterworth`] (zero-phase Butterworth) · [`brickwall`] (FFT band filter) ·
+//! [`spectrum`] (amplitude spectrum) → [`band`] (the frequency bands and the filter kind) →
+//! [`contact`] (EN 50318 statistics) → [`en50367`] (the EN 50367 rule set).
 #![warn(missing_docs)]
 
 pub mod band;
