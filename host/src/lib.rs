@@ -12,10 +12,9 @@
 //! [`coupling`] (interfaces, their names, the coupled system) → [`master`] (masters and their
 //! settings) → [`scenario`] (the scenario file format) → [`plan`] (a scenario's coupling by
 //! name) → [`cosim`] (the co-simulation run) · [`monolithic`] (the in-process run) →
-//! [`analysis`] (statistics and verdicts per pantograph) → [`seed378`] (the seed's 378 km/h
-//! comparisons) → [`report`] (result files) → [`ssp`] (SSP packages) · [`study`] (the
-//! co-simulation error study) → [`sweep`] (parameter studies) → [`reference`](crate::reference) (seed Table 1
-//! for the static table).
+//! [`analysis`] (statistics and verdicts per pantograph) → [`report`] (result files) → [`ssp`]
+//! (SSP packages) · [`study`] (the co-simulation error study) → [`reference`](crate::reference)
+//! (the comparisons with the seed's tables) → [`sweep`] (parameter studies).
 #![warn(missing_docs)]
 
 pub mod analysis;
@@ -30,7 +29,6 @@ pub mod record;
 pub mod reference;
 pub mod report;
 pub mod scenario;
-pub mod seed378;
 pub mod ssp;
 pub mod study;
 pub mod sweep;

@@ -427,7 +427,7 @@ fn run(args: &RunArgs) -> Result<ExitCode> {
         newton_relative_tolerance: args.newton_relative_tolerance,
     })?;
     contactline::scenario::track::check_section(&scenario)?;
-    let comparison = contactline::seed378::Comparison::of(&scenario)?;
+    let comparison = contactline::reference::seed378::Comparison::of(&scenario)?;
     let master_name = if args.monolithic {
         "monolithic"
     } else {
@@ -498,6 +498,7 @@ fn run(args: &RunArgs) -> Result<ExitCode> {
         scenario: &scenario,
         master: master_name,
         failure: failure.clone(),
+        reference: contactline::reference::beside_ours(&scenario, &results),
     };
     files.extend(
         write_summary(&dir, &info, &outcome, &results)
@@ -510,7 +511,7 @@ fn run(args: &RunArgs) -> Result<ExitCode> {
             if let Some(kind) = comparison {
                 out!(
                     "\n{}",
-                    contactline::seed378::comparison_markdown(kind, &results)
+                    contactline::reference::seed378::comparison_markdown(kind, &results)
                 );
             }
         }

@@ -1,10 +1,41 @@
-//! Reference data the host compares with that the physics crates do not hold: seed Table 1
-//! of the EN 50318 line for the static table (`contactline statics`, `contactline validate`),
-//! read from tests/reference/seed.toml (crate `contactline-reference`).
+//! The comparisons with reference data (crate `contactline-reference`, tests/reference/*.toml)
+//! that the physics crates and the generic reports do not hold: seed Table 1 of the EN 50318
+//! line for the static table ([`en50318_reference`]), seed Table 2 beside a run
+//! ([`seed_table2`]) and the seed's 378 km/h comparisons, Tables 3–5 ([`seed378`]).
+//! [`beside_ours`] is the section a run's report shows beside its statistics.
 
+pub mod seed378;
+pub mod seed_table2;
+
+use std::fmt::Write;
 use std::sync::OnceLock;
 
 use catenary::analysis::ReferencePoint;
+
+use crate::analysis::PantographResult;
+use crate::scenario::Scenario;
+
+/// The reference section of `report.md` for `scenario`'s `results`: the comparison the
+/// scenario asks for (`compare`, [`seed378::Comparison`]), else seed Table 2 beside the
+/// leading pantograph; empty without results.
+pub fn beside_ours(scenario: &Scenario, results: &[PantographResult]) -> String {
+    let mut md = String::new();
+    let Some(leading) = results.first() else {
+        return md;
+    };
+    match seed378::Comparison::of(scenario) {
+        Ok(Some(kind)) => {
+            let _ = writeln!(md);
+            md.push_str(&seed378::comparison_markdown(kind, results));
+        }
+        Ok(None) => seed_table2::seed_table_2(&mut md, scenario.simulation.speed_kmh, leading),
+        // The run checked the name before it started; say so rather than drop it.
+        Err(error) => {
+            let _ = writeln!(md, "\n{error}");
+        }
+    }
+    md
+}
 
 /// Seed Table 1 for the EN 50318 reference catenary: support and droppers d1–d9 of a span, as
 /// the reference points of [`catenary::analysis::StaticAnalysis::table`].
@@ -27,6 +58,60 @@ pub fn en50318_reference() -> &'static [ReferencePoint] {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::stats::contact::ContactStatistics;
+    use crate::stats::en50367::assess;
+
+    /// A leading pantograph with seed Table 2's own statistics.
+    fn at_seed_table_2() -> PantographResult {
+        let table = &contactline_reference::seed().table_2;
+        let stats = ContactStatistics {
+            mean: table.value("mean"),
+            std: table.value("std"),
+            std_0_2: table.value("std_0_2"),
+            std_0_5: table.value("std_0_5"),
+            std_5_20: table.value("std_5_20"),
+            stat_max: table.value("mean") + 3.0 * table.value("std"),
+            stat_min: table.value("mean") - 3.0 * table.value("std"),
+            max: table.value("max"),
+            min: table.value("min"),
+            loss_of_contact: 0.0,
+            max_support_uplift: None,
+            filtered: Vec::new(),
+        };
+        PantographResult {
+            name: "leading".into(),
+            verdict: assess(&stats, 320.0),
+            stats,
+            panhead_range: 0.05,
+            window: 0..1,
+            analysed_to_m: 0.0,
+        }
+    }
+
+    #[test]
+    fn a_run_without_compare_shows_seed_table_2_and_one_with_it_the_seed_378_tables() {
+        let mut scenario = Scenario::builtin_default().unwrap();
+        let results = [at_seed_table_2()];
+        let md = beside_ours(&scenario, &results);
+        let seed_std = contactline_reference::seed().table_2.value("std");
+        assert!(md.contains("## Seed Table 2 (EN 50318 benchmark, 320 km/h) beside ours"));
+        assert!(
+            md.contains(&format!(
+                "| σ 0–20 Hz | {seed_std:.2} | {seed_std:.2} | +0.0 % |"
+            )),
+            "{md}"
+        );
+        assert!(!md.contains("orientation only"), "{md}");
+        scenario.simulation.speed_kmh = 300.0;
+        assert!(beside_ours(&scenario, &results).contains("shown for orientation only"));
+        scenario.compare = Some("seed-378-single".into());
+        let md = beside_ours(&scenario, &results);
+        assert!(
+            md.starts_with("\n## Seed Table 3") && !md.contains("Seed Table 2"),
+            "{md}"
+        );
+        assert_eq!(beside_ours(&scenario, &[]), "");
+    }
 
     #[test]
     fn seed_table_1_has_the_support_and_nine_droppers_with_their_numbers() {

@@ -13,21 +13,6 @@ use super::RunInfo;
 /// Formats one statistics-table cell.
 type RowFormat = fn(&PantographResult) -> String;
 
-/// Our value of the seed Table 2 statistic `key` (tests/reference/seed.toml).
-fn ours(r: &PantographResult, key: &str) -> f64 {
-    let s = &r.stats;
-    match key {
-        "mean" => s.mean,
-        "std" => s.std,
-        "std_0_2" => s.std_0_2,
-        "std_0_5" => s.std_0_5,
-        "std_5_20" => s.std_5_20,
-        "max" => s.max,
-        "min" => s.min,
-        other => unreachable!("seed Table 2 statistic {other:?} has no counterpart"),
-    }
-}
-
 fn outcome_text(outcome: Outcome) -> &'static str {
     match outcome {
         Outcome::Pass => "pass",
@@ -189,17 +174,7 @@ pub fn report(
             let _ = writeln!(md, "{line}");
         }
 
-        match crate::seed378::Comparison::of(scenario) {
-            Ok(Some(kind)) => {
-                let _ = writeln!(md);
-                md.push_str(&crate::seed378::comparison_markdown(kind, results));
-            }
-            Ok(None) => seed_table_2(&mut md, sim.speed_kmh, &results[0]),
-            // The run checked the name before it started; say so rather than drop it.
-            Err(error) => {
-                let _ = writeln!(md, "\n{error}");
-            }
-        }
+        md.push_str(&info.reference);
 
         let _ = writeln!(md, "\n## EN 50367 verdicts\n");
         for r in results {
@@ -240,39 +215,4 @@ pub fn report(
         }
     }
     md
-}
-
-/// Seed Table 2 (EN 50318 benchmark, 320 km/h) beside the leading pantograph.
-fn seed_table_2(md: &mut String, speed_kmh: f64, leading: &PantographResult) {
-    let _ = writeln!(
-        md,
-        "\n## Seed Table 2 (EN 50318 benchmark, 320 km/h) beside ours\n"
-    );
-    if (speed_kmh - 320.0).abs() > 1e-9 {
-        let _ = writeln!(
-            md,
-            "*This run is at {} km/h: the benchmark values are for 320 km/h and are shown for orientation only.*\n",
-            speed_kmh
-        );
-    }
-    let _ = writeln!(
-        md,
-        "| quantity | seed Table 2 benchmark (N) | ours, `{}` (N) | deviation |\n|---|---:|---:|---:|",
-        leading.name
-    );
-    let table = &contactline_reference::seed().table_2;
-    for statistic in &table.statistics {
-        let (label, seed) = (&statistic.label, statistic.value);
-        let value = ours(leading, &statistic.key);
-        let _ = writeln!(
-            md,
-            "| {label} | {seed:.2} | {value:.2} | {:+.1} % |",
-            (value - seed) / seed * 100.0
-        );
-    }
-    let _ = writeln!(
-        md,
-        "\nSource: {} (`tests/reference/seed.toml`, status \"{}\"; filter and σ convention of the benchmark not stated).",
-        table.source, table.status
-    );
 }

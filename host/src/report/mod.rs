@@ -64,6 +64,9 @@ pub struct RunInfo<'a> {
     pub master: &'a str,
     /// The failure that stopped the run or its analysis, if any.
     pub failure: Option<String>,
+    /// The reference comparison shown beside the statistics (Markdown from
+    /// `crate::reference::beside_ours`, made by the caller; empty for none).
+    pub reference: String,
 }
 
 fn write(path: &Path, text: &str) -> Result<(), ReportError> {

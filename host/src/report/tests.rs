@@ -57,6 +57,7 @@ fn complete_run_writes_every_file_with_the_issue_json_shape() {
         scenario: &scenario,
         master: "gauss-seidel",
         failure: None,
+        reference: "\n## The caller's reference section\n".into(),
     };
     let files = write_results(dir.path(), &info, &outcome, &results).unwrap();
     for name in [
@@ -130,9 +131,12 @@ fn complete_run_writes_every_file_with_the_issue_json_shape() {
     assert_eq!(p["en50367"]["pass"], true);
     assert_eq!(p["en50367"]["checks"].as_array().unwrap().len(), 5);
     let report = std::fs::read_to_string(dir.path().join("report.md")).unwrap();
-    assert!(report.contains("Seed Table 2"));
-    let seed_std = contactline_reference::seed().table_2.value("std");
-    assert!(report.contains(&format!("| σ 0–20 Hz | {seed_std:.2} |")));
+    let reference = report.find("## The caller's reference section").unwrap();
+    assert!(report.find("| Fm (N) |").unwrap() < reference, "{report}");
+    assert!(
+        reference < report.find("## EN 50367 verdicts").unwrap(),
+        "{report}"
+    );
     assert!(report.contains("population standard deviation"));
     assert!(report.contains("![spectrum.svg](spectrum.svg)"));
     let csv = std::fs::read_to_string(dir.path().join("timeseries.csv")).unwrap();
@@ -152,6 +156,7 @@ fn failed_run_keeps_its_data_and_is_marked_incomplete() {
         failure: Some(format!(
             "at t = 0.5 s: FMU catenary: fmi3DoStep returned Error; {err}"
         )),
+        reference: String::new(),
     };
     write_results(dir.path(), &info, &outcome, &[]).unwrap();
     assert!(dir.path().join("INCOMPLETE").is_file());

@@ -82,6 +82,7 @@ pub fn run_scenario(scenario: &Scenario, stop: &dyn Fn() -> Option<String>) -> R
         scenario,
         master: scenario.simulation.master.as_str(),
         failure: failure.clone(),
+        reference: crate::reference::beside_ours(scenario, &results),
     };
     write_results(&scenario.output.dir, &info, &outcome, &results)
         .map_err(|e| format!("writing results: {e}"))?;

@@ -329,7 +329,7 @@ impl Study {
         })?;
         let scenario_raw = parse_toml(&scenario_path, &scenario_text).map_err(file_error)?;
         let base = Scenario::from_file(&scenario_path).map_err(|e| file_error(e.to_string()))?;
-        crate::seed378::Comparison::of(&base).map_err(|e| file_error(e.to_string()))?;
+        crate::reference::seed378::Comparison::of(&base).map_err(|e| file_error(e.to_string()))?;
         let line_path = match base.catenary.parameters.get(LINE_PARAMETER) {
             Some(crate::scenario::ParameterValue::Text(line)) if line.ends_with(".toml") => {
                 Some(PathBuf::from(line))

@@ -4,8 +4,8 @@
 use std::fmt::Write;
 use std::path::Path;
 
+use crate::reference::seed378::{self, Row, Seed378, Table};
 use crate::report::json::{PantographStats, StatsJson};
-use crate::seed378::{self, Row, Seed378, Table};
 
 use super::case::{CaseState, case_dir, state};
 use super::study::{Case, Study, short};
