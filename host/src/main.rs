@@ -575,7 +575,7 @@ fn study(args: &StudyArgs) -> Result<ExitCode> {
             Reference::FineIterative => 1,
         };
     // `note`: None for the finished study, else what the table is (partial, interrupted).
-    let render = |study: &contactline::study::Study, note: Option<&str>| {
+    let render = |study: &contactline::study::ErrorStudy, note: Option<&str>| {
         format!(
             "Scenario: {} ({} km/h, section {} m to {} m, filter {:?}; leading pantograph), \
              contactline {} started at `{}`{}.\n\n{}",

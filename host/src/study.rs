@@ -74,7 +74,7 @@ pub enum StudyError {
         reason: String,
         /// The runs that finished, as far as they can be tabulated (a co-simulation needs its
         /// reference).
-        partial: Box<Study>,
+        partial: Box<ErrorStudy>,
         /// Runs finished.
         finished: usize,
         /// Runs in the study.
@@ -210,9 +210,10 @@ fn row(
     })
 }
 
-/// The references and the co-simulations of a study.
+/// The co-simulation error study (`contactline cosim-study`; a parameter study is
+/// `crate::sweep::Study`): its references and co-simulations.
 #[derive(Debug, Clone)]
-pub struct Study {
+pub struct ErrorStudy {
     /// Reference runs: the monolithic run at every step of [`STUDY_STEPS`], or the one fine
     /// iterative run.
     pub references: Vec<StudyRow>,
@@ -252,8 +253,8 @@ fn priority(job: &Job) -> (u8, u8) {
     }
 }
 
-/// The completed runs as a [`Study`] (rows without a completed reference are left out).
-fn assemble(slots: &[Option<Result<StudyRow, StudyError>>], reference_count: usize) -> Study {
+/// The completed runs as a [`ErrorStudy`] (rows without a completed reference are left out).
+fn assemble(slots: &[Option<Result<StudyRow, StudyError>>], reference_count: usize) -> ErrorStudy {
     let done = |slot: &Option<Result<StudyRow, StudyError>>| match slot {
         Some(Ok(row)) => Some(row.clone()),
         _ => None,
@@ -271,7 +272,7 @@ fn assemble(slots: &[Option<Result<StudyRow, StudyError>>], reference_count: usi
             Some((row, index))
         })
         .collect();
-    Study { references, rows }
+    ErrorStudy { references, rows }
 }
 
 /// Runs the references and every co-simulation of [`study_runs`], `workers` at a time (in the
@@ -290,9 +291,9 @@ pub fn run_study(
     base: &Scenario,
     reference: Reference,
     workers: usize,
-    progress: &(dyn Fn(&StudyRow, &Study) + Sync),
+    progress: &(dyn Fn(&StudyRow, &ErrorStudy) + Sync),
     stop: &(dyn Fn() -> Option<String> + Sync),
-) -> Result<Study, StudyError> {
+) -> Result<ErrorStudy, StudyError> {
     let mut jobs: Vec<Job> = match reference {
         Reference::Monolithic => STUDY_STEPS.into_iter().map(Job::Monolithic).collect(),
         Reference::FineIterative => vec![Job::Cosimulation(
@@ -371,7 +372,7 @@ pub fn run_study(
 
 /// The study as Markdown tables: the references, then every co-simulation with its deviations
 /// in % of its reference.
-pub fn study_table(reference_name: &str, study: &Study) -> String {
+pub fn study_table(reference_name: &str, study: &ErrorStudy) -> String {
     let mut md = String::new();
     let _ = writeln!(md, "Reference: {reference_name}.\n");
     let _ = writeln!(
