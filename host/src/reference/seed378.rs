@@ -2,7 +2,8 @@
 //! the numbers of `tests/reference/seed-378.toml` (crate `contactline-reference`): our
 //! statistics beside the measurement and the seed's simulation, each difference against the
 //! EN 50318 line-test tolerances of seed Table 3, and the acceptance criteria of seed Tables 4
-//! and 5 (EN 50367 as the seed applies it at 378 km/h).
+//! and 5 (EN 50367 as the seed applies it at 378 km/h: the rule code of
+//! `contactline-stats` over the seed's limit set, [`acceptance_limits`]).
 
 use std::fmt::Write;
 
@@ -10,6 +11,7 @@ pub use contactline_reference::seed_378::{Acceptance, Row, Seed378};
 
 use crate::analysis::PantographResult;
 use crate::scenario::Scenario;
+use crate::stats::en50367::{Indicators, LimitSet, Outcome, evaluate};
 
 /// Our statistics as a seed-table row (N, mm).
 pub fn our_row(r: &PantographResult) -> Row {
@@ -40,49 +42,79 @@ pub enum Table {
 /// not available.
 pub type Check = (&'static str, String, Option<f64>, Option<bool>);
 
-/// The seed's acceptance checks applied to `row`.
+/// The seed's acceptance criteria (seed Tables 4/5) as a limit set of the EN 50367 rule code
+/// (forces in N, support uplift in mm).
+pub fn acceptance_limits(a: &Acceptance, table: Table) -> LimitSet {
+    LimitSet {
+        mean_force: Some((a.mean_lower, a.mean_upper)),
+        statistical_min_above: Some(a.stat_min_above),
+        statistical_max_below: Some(a.stat_max_below),
+        actual_max_below: Some(a.actual_max_below),
+        actual_min_above: Some(match table {
+            Table::Four => a.actual_min_above_table4,
+            Table::Five => a.actual_min_above_table5,
+        }),
+        support_uplift_below: Some(a.support_uplift_below_mm),
+    }
+}
+
+/// The seed's acceptance checks applied to `row`: the EN 50367 rule code
+/// ([`crate::stats::en50367::evaluate`]) over [`acceptance_limits`], in the seed's words.
 pub fn acceptance_checks(a: &Acceptance, row: &Row, table: Table) -> Vec<Check> {
-    let min_limit = match table {
-        Table::Four => a.actual_min_above_table4,
-        Table::Five => a.actual_min_above_table5,
+    let limits = acceptance_limits(a, table);
+    let outcomes = evaluate(
+        &limits,
+        &Indicators {
+            mean: row.mean,
+            statistical_min: row.stat_min,
+            statistical_max: row.stat_max,
+            actual_max: row.actual_max,
+            actual_min: row.actual_min,
+            support_uplift: row.support_uplift_mm,
+        },
+    );
+    let pass = |outcome: Outcome| match outcome {
+        Outcome::Pass => Some(true),
+        Outcome::Fail => Some(false),
+        Outcome::NotEvaluated => None,
     };
-    let test = |v: Option<f64>, f: &dyn Fn(f64) -> bool| v.map(f);
+    let min_limit = limits.actual_min_above.unwrap_or_default();
     vec![
         (
             "Mean (N)",
             format!("> {:.2} N and < {:.2} N", a.mean_lower, a.mean_upper),
             row.mean,
-            test(row.mean, &|m| m > a.mean_lower && m < a.mean_upper),
+            pass(outcomes.mean_force),
         ),
         (
             "Statistical maximum (N)",
             format!("< {} N", a.stat_max_below),
             row.stat_max,
-            test(row.stat_max, &|m| m < a.stat_max_below),
+            pass(outcomes.statistical_max),
         ),
         (
             "Statistical minimum (N)",
             format!("> {} N", a.stat_min_above),
             row.stat_min,
-            test(row.stat_min, &|m| m > a.stat_min_above),
+            pass(outcomes.statistical_min),
         ),
         (
             "Support uplift (mm)",
             format!("< {} mm", a.support_uplift_below_mm),
             row.support_uplift_mm,
-            test(row.support_uplift_mm, &|u| u < a.support_uplift_below_mm),
+            pass(outcomes.support_uplift),
         ),
         (
             "Actual maximum (N)",
             format!("< {} N", a.actual_max_below),
             row.actual_max,
-            test(row.actual_max, &|m| m < a.actual_max_below),
+            pass(outcomes.actual_max),
         ),
         (
             "Actual minimum (N)",
             format!("> {min_limit} N"),
             row.actual_min,
-            test(row.actual_min, &|m| m > min_limit),
+            pass(outcomes.actual_min),
         ),
     ]
 }

@@ -9,6 +9,10 @@
 //! 5. `support_uplift`: maximum support uplift < 150 mm (not evaluated without uplift data).
 //!
 //! The overall verdict passes only when every check is evaluated and passes.
+//!
+//! The checks are one rule code over a [`LimitSet`] ([`evaluate`]); [`assess`] applies the
+//! limits above, a report that applies another document's limits to the same indicators (the
+//! host's comparison with the seed's 378 km/h acceptance) gives its own set.
 
 use serde::{Deserialize, Serialize};
 
@@ -81,6 +85,104 @@ fn outcome_of(condition: bool) -> Outcome {
     }
 }
 
+/// Limits on the contact-force indicators, each strict and None where the set has none. The
+/// values they are compared with ([`Indicators`]) are in the same units, whichever those are.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct LimitSet {
+    /// lower < mean < upper.
+    pub mean_force: Option<(f64, f64)>,
+    /// Statistical minimum (Fm − 3σ) above this.
+    pub statistical_min_above: Option<f64>,
+    /// Statistical maximum (Fm + 3σ) below this.
+    pub statistical_max_below: Option<f64>,
+    /// Actual maximum below this.
+    pub actual_max_below: Option<f64>,
+    /// Actual minimum above this.
+    pub actual_min_above: Option<f64>,
+    /// Largest support uplift below this.
+    pub support_uplift_below: Option<f64>,
+}
+
+/// The indicators a [`LimitSet`] limits; None = not available.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Indicators {
+    /// Mean contact force.
+    pub mean: Option<f64>,
+    /// Statistical minimum (Fm − 3σ).
+    pub statistical_min: Option<f64>,
+    /// Statistical maximum (Fm + 3σ).
+    pub statistical_max: Option<f64>,
+    /// Actual maximum.
+    pub actual_max: Option<f64>,
+    /// Actual minimum.
+    pub actual_min: Option<f64>,
+    /// Largest support uplift.
+    pub support_uplift: Option<f64>,
+}
+
+/// The outcome of each limit of a [`LimitSet`] (in the order of its fields): not evaluated
+/// where the set has no limit or the indicator is not available.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Outcomes {
+    /// `mean_force`.
+    pub mean_force: Outcome,
+    /// `statistical_min_above`.
+    pub statistical_min: Outcome,
+    /// `statistical_max_below`.
+    pub statistical_max: Outcome,
+    /// `actual_max_below`.
+    pub actual_max: Outcome,
+    /// `actual_min_above`.
+    pub actual_min: Outcome,
+    /// `support_uplift_below`.
+    pub support_uplift: Outcome,
+}
+
+/// The rule code: every limit of `limits` applied to `values`.
+pub fn evaluate(limits: &LimitSet, values: &Indicators) -> Outcomes {
+    fn test<L>(limit: Option<L>, value: Option<f64>, holds: impl Fn(L, f64) -> bool) -> Outcome {
+        match (limit, value) {
+            (Some(limit), Some(value)) => outcome_of(holds(limit, value)),
+            _ => Outcome::NotEvaluated,
+        }
+    }
+    Outcomes {
+        mean_force: test(limits.mean_force, values.mean, |(lower, upper), m| {
+            m > lower && m < upper
+        }),
+        statistical_min: test(
+            limits.statistical_min_above,
+            values.statistical_min,
+            |l, v| v > l,
+        ),
+        statistical_max: test(
+            limits.statistical_max_below,
+            values.statistical_max,
+            |l, v| v < l,
+        ),
+        actual_max: test(limits.actual_max_below, values.actual_max, |l, v| v < l),
+        actual_min: test(limits.actual_min_above, values.actual_min, |l, v| v > l),
+        support_uplift: test(
+            limits.support_uplift_below,
+            values.support_uplift,
+            |l, v| v < l,
+        ),
+    }
+}
+
+/// The limits of [`RULE_SET`] at `speed_kmh` (support uplift in m).
+pub fn limits(speed_kmh: f64) -> LimitSet {
+    let max_defined = speed_kmh <= MAX_FORCE_SPEED_LIMIT_KMH;
+    LimitSet {
+        mean_force: mean_force_band(speed_kmh),
+        statistical_min_above: Some(0.0),
+        statistical_max_below: max_defined.then_some(MAX_FORCE_N),
+        actual_max_below: max_defined.then_some(MAX_FORCE_N),
+        actual_min_above: None,
+        support_uplift_below: Some(SUPPORT_UPLIFT_LIMIT_M),
+    }
+}
+
 /// Mean-force band (lower, upper) in N at `speed_kmh`, None at or below 200 km/h.
 pub fn mean_force_band(speed_kmh: f64) -> Option<(f64, f64)> {
     (speed_kmh > 200.0).then(|| {
@@ -91,45 +193,61 @@ pub fn mean_force_band(speed_kmh: f64) -> Option<(f64, f64)> {
 
 /// Applies the rule set to `stats` at `speed_kmh`.
 pub fn assess(stats: &ContactStatistics, speed_kmh: f64) -> Verdict {
+    let outcomes = evaluate(
+        &limits(speed_kmh),
+        &Indicators {
+            mean: Some(stats.mean),
+            statistical_min: Some(stats.stat_min),
+            statistical_max: Some(stats.stat_max),
+            actual_max: Some(stats.max),
+            actual_min: Some(stats.min),
+            support_uplift: stats.max_support_uplift,
+        },
+    );
     let mut checks = Vec::with_capacity(5);
     checks.push(match mean_force_band(speed_kmh) {
         Some((lower, upper)) => check(
             "mean_force",
             format!("{lower:.1} N < Fm < {upper:.1} N (0.00047 v^2 + 60 < Fm < 0.00097 v^2 + 70)"),
             Some(stats.mean),
-            outcome_of(stats.mean > lower && stats.mean < upper),
+            outcomes.mean_force,
         ),
         None => check(
             "mean_force",
             "mean-force band defined only above 200 km/h".to_string(),
             Some(stats.mean),
-            Outcome::NotEvaluated,
+            outcomes.mean_force,
         ),
     });
     checks.push(check(
         "statistical_min",
         "Fm - 3 sigma > 0 N".to_string(),
         Some(stats.stat_min),
-        outcome_of(stats.stat_min > 0.0),
+        outcomes.statistical_min,
     ));
     let max_defined = speed_kmh <= MAX_FORCE_SPEED_LIMIT_KMH;
-    for (id, name, value) in [
-        ("statistical_max", "Fm + 3 sigma", stats.stat_max),
-        ("actual_max", "max", stats.max),
+    for (id, name, value, outcome) in [
+        (
+            "statistical_max",
+            "Fm + 3 sigma",
+            stats.stat_max,
+            outcomes.statistical_max,
+        ),
+        ("actual_max", "max", stats.max, outcomes.actual_max),
     ] {
         checks.push(if max_defined {
             check(
                 id,
                 format!("{name} < {MAX_FORCE_N} N (up to {MAX_FORCE_SPEED_LIMIT_KMH} km/h)"),
                 Some(value),
-                outcome_of(value < MAX_FORCE_N),
+                outcome,
             )
         } else {
             check(
                 id,
                 format!("no maximum-force limit above {MAX_FORCE_SPEED_LIMIT_KMH} km/h"),
                 Some(value),
-                Outcome::NotEvaluated,
+                outcome,
             )
         });
     }
@@ -139,13 +257,13 @@ pub fn assess(stats: &ContactStatistics, speed_kmh: f64) -> Verdict {
             "support_uplift",
             format!("max support uplift < {uplift_limit_mm} mm"),
             Some(uplift * 1e3),
-            outcome_of(uplift < SUPPORT_UPLIFT_LIMIT_M),
+            outcomes.support_uplift,
         ),
         None => check(
             "support_uplift",
             format!("max support uplift < {uplift_limit_mm} mm (no support uplift output)"),
             None,
-            Outcome::NotEvaluated,
+            outcomes.support_uplift,
         ),
     });
     Verdict {

@@ -5,7 +5,9 @@ use std::f64::consts::PI;
 use super::band::{Band, FilterKind, filter_band};
 use super::butterworth::{Butterworth, FilterDesignError, Pass};
 use super::contact::{ContactStatistics, mean_and_population_std, window_from_positions};
-use super::en50367::{Outcome, Verdict, assess, mean_force_band};
+use super::en50367::{
+    Indicators, LimitSet, Outcome, Verdict, assess, evaluate, limits, mean_force_band,
+};
 use super::spectrum::amplitude_spectrum;
 
 const FS: f64 = 2000.0;
@@ -349,4 +351,37 @@ fn ids_with(verdict: &Verdict, outcome: Outcome) -> Vec<&'static str> {
         .filter(|c| c.outcome == outcome)
         .map(|c| c.id)
         .collect()
+}
+
+#[test]
+fn a_limit_set_checks_strictly_and_leaves_missing_limits_and_values_unevaluated() {
+    let set = LimitSet {
+        mean_force: Some((100.0, 200.0)),
+        statistical_min_above: Some(0.0),
+        actual_min_above: Some(10.0),
+        support_uplift_below: Some(0.15),
+        ..LimitSet::default()
+    };
+    let outcomes = evaluate(
+        &set,
+        &Indicators {
+            mean: Some(200.0),
+            statistical_min: Some(1e-9),
+            statistical_max: Some(1e6),
+            actual_min: None,
+            support_uplift: Some(0.1),
+            ..Indicators::default()
+        },
+    );
+    // The mean on the upper limit fails (strict); no limit, or no value: not evaluated.
+    assert_eq!(outcomes.mean_force, Outcome::Fail);
+    assert_eq!(outcomes.statistical_min, Outcome::Pass);
+    assert_eq!(outcomes.statistical_max, Outcome::NotEvaluated);
+    assert_eq!(outcomes.actual_min, Outcome::NotEvaluated);
+    assert_eq!(outcomes.support_uplift, Outcome::Pass);
+    // EN 50367's own set: the maxima only up to 350 km/h, the mean band only above 200 km/h.
+    assert_eq!(limits(320.0).statistical_max_below, Some(350.0));
+    assert_eq!(limits(378.0).actual_max_below, None);
+    assert_eq!(limits(200.0).mean_force, None);
+    assert_eq!(limits(320.0).actual_min_above, None);
 }
