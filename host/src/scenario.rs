@@ -268,6 +268,18 @@ impl Scenario {
         Ok(scenario)
     }
 
+    /// The scenario file at `path`, or the built-in default (see [`Scenario::builtin_default`])
+    /// when no file is given: what every command taking an optional scenario runs.
+    ///
+    /// # Errors
+    /// As [`Scenario::from_file`].
+    pub fn from_file_or_builtin(path: Option<&Path>) -> Result<Self, ScenarioError> {
+        match path {
+            Some(path) => Self::from_file(path),
+            None => Self::builtin_default(),
+        }
+    }
+
     /// The built-in EN 50318 reference scenario at 320 km/h.
     ///
     /// # Errors
