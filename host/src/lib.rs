@@ -14,7 +14,8 @@
 //! name) → [`cosim`] (the co-simulation run) · [`monolithic`] (the in-process run) →
 //! [`analysis`] (statistics and verdicts per pantograph) → [`report`] (result files) → [`ssp`]
 //! (SSP packages) · [`study`] (the co-simulation error study) → [`reference`](crate::reference)
-//! (the comparisons with the seed's tables) → [`sweep`] (parameter studies).
+//! (the comparisons with the seed's tables) → [`run_files`] (a run analysed and written, for
+//! `run` and every sweep case) → [`sweep`] (parameter studies).
 #![warn(missing_docs)]
 
 pub mod analysis;
@@ -28,6 +29,7 @@ pub mod plan;
 pub mod record;
 pub mod reference;
 pub mod report;
+pub mod run_files;
 pub mod scenario;
 pub mod ssp;
 pub mod study;

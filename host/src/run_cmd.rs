@@ -9,12 +9,12 @@ use anyhow::{Context, Result, bail};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 
-use contactline::analysis::{PantographResult, analyse};
+use contactline::analysis::PantographResult;
 use contactline::cosim::{self, RunOptions};
 use contactline::master::settings::{Hold, MasterKind};
 use contactline::output::{CsvStream, OutputDir};
 use contactline::record::Progress;
-use contactline::report::{RunInfo, write_summary};
+use contactline::run_files::{Series, analyse_and_write};
 use contactline::scenario::Scenario;
 use contactline::scenario::overrides::Overrides;
 use contactline::stats::band::FilterKind;
@@ -290,26 +290,10 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
             }
         }
     }
-    let (results, failure) = match analyse(&scenario, &outcome) {
-        Ok(results) => (results, outcome.failure.clone()),
-        Err(error) => {
-            let failure = match &outcome.failure {
-                Some(run_failure) => format!("{run_failure}\n(analysis: {error})"),
-                None => format!("analysis: {error}"),
-            };
-            (Vec::new(), Some(failure))
-        }
-    };
-    let info = RunInfo {
-        scenario: &scenario,
-        master: master_name,
-        failure: failure.clone(),
-        reference: contactline::reference::beside_ours(&scenario, &results),
-    };
-    files.extend(
-        write_summary(&dir, &info, &outcome, &results)
-            .with_context(|| format!("writing results to {}", dir.display()))?,
-    );
+    let written = analyse_and_write(&scenario, master_name, &outcome, Series::Streamed)
+        .with_context(|| format!("writing results to {}", dir.display()))?;
+    files.extend(written.files);
+    let (results, failure) = (written.results, written.failure);
     out.record_files(&files)?;
     if !args.quiet {
         if !results.is_empty() {

@@ -8,10 +8,9 @@
 
 use std::path::{Path, PathBuf};
 
-use crate::analysis::analyse;
 use crate::cosim::{self, RunOptions};
 use crate::record::Progress;
-use crate::report::{RunInfo, write_results};
+use crate::run_files::{Series, analyse_and_write};
 use crate::scenario::Scenario;
 
 use super::study::{Case, Study};
@@ -68,24 +67,14 @@ impl Progress for StopCheck<'_> {
 pub fn run_scenario(scenario: &Scenario, stop: &dyn Fn() -> Option<String>) -> Result<(), String> {
     let outcome = cosim::run(scenario, &RunOptions::default(), &mut StopCheck(stop))
         .map_err(|e| format!("setting up the co-simulation: {e}"))?;
-    let (results, failure) = match analyse(scenario, &outcome) {
-        Ok(results) => (results, outcome.failure.clone()),
-        Err(error) => (
-            Vec::new(),
-            Some(match &outcome.failure {
-                Some(run) => format!("{run} (analysis: {error})"),
-                None => format!("analysis: {error}"),
-            }),
-        ),
-    };
-    let info = RunInfo {
+    let failure = analyse_and_write(
         scenario,
-        master: scenario.simulation.master.as_str(),
-        failure: failure.clone(),
-        reference: crate::reference::beside_ours(scenario, &results),
-    };
-    write_results(&scenario.output.dir, &info, &outcome, &results)
-        .map_err(|e| format!("writing results: {e}"))?;
+        scenario.simulation.master.as_str(),
+        &outcome,
+        Series::InOutcome,
+    )
+    .map_err(|e| format!("writing results: {e}"))?
+    .failure;
     match failure {
         Some(failure) => Err(format!(
             "the run is incomplete ({} of {} steps): {failure}",
