@@ -7,8 +7,9 @@
 //!
 //! Modules form a ladder, each using only those above it (`→` starts a lower rung, `·` separates
 //! modules of one rung, which do not use each other; host/tests/module_ladder.rs checks it):
-//! [`stats`] (crate `contactline-stats`) · [`fmi`] (FMU import) · [`record`] (the record of a
-//! run: time series, column layout, outcome) · [`output`] (the `--out` directory) →
+//! [`stats`] (crate `contactline-stats`) · [`fmi`] (FMU import) · [`jobs`] (the job runner) ·
+//! [`record`] (the record of a run: time series, column layout, outcome) · [`output`] (the
+//! `--out` directory) →
 //! [`coupling`] (interfaces, their names, the coupled system) → [`master`] (masters and their
 //! settings) → [`scenario`] (the scenario file format) → [`plan`] (a scenario's coupling by
 //! name) → [`cosim`] (the co-simulation run) · [`monolithic`] (the in-process run) →
@@ -22,6 +23,7 @@ pub mod analysis;
 pub mod cosim;
 pub mod coupling;
 pub mod fmi;
+pub mod jobs;
 pub mod master;
 pub mod monolithic;
 pub mod output;

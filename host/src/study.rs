@@ -8,6 +8,7 @@ use std::fmt::Write;
 
 use crate::analysis::{AnalysisError, analyse};
 use crate::cosim::{self, RunError, RunOptions};
+use crate::jobs::{After, run_jobs};
 use crate::master::settings::{Hold, MasterKind};
 use crate::monolithic::{self, MonolithicError};
 use crate::record::{Progress, RunOutcome};
@@ -310,44 +311,31 @@ pub fn run_study(
     );
     let mut order: Vec<usize> = (0..jobs.len()).collect();
     order.sort_by_key(|&j| priority(&jobs[j]));
-    let next = std::sync::atomic::AtomicUsize::new(0);
     let results: std::sync::Mutex<Vec<Option<Result<StudyRow, StudyError>>>> =
         std::sync::Mutex::new((0..jobs.len()).map(|_| None).collect());
-    std::thread::scope(|scope| {
-        for _ in 0..workers.max(1) {
-            scope.spawn(|| {
-                loop {
-                    let started = next.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
-                    let Some(&index) = order.get(started) else {
-                        break;
-                    };
-                    if stop().is_some() {
-                        break;
-                    }
-                    let result = match jobs[index] {
-                        Job::Monolithic(step) => run_monolithic(base, step, stop),
-                        Job::Cosimulation(master, hold, step) => {
-                            run_one(base, master, hold, step, stop)
-                        }
-                    };
-                    if result.is_err() && stop().is_some() {
-                        // Stopped by the interrupt: not a result of the study.
-                        break;
-                    }
-                    let failed = result.is_err();
-                    if let Ok(mut slots) = results.lock() {
-                        let row = result.as_ref().ok().cloned();
-                        slots[index] = Some(result);
-                        if let Some(row) = row {
-                            progress(&row, &assemble(&slots, reference_count));
-                        }
-                    }
-                    if failed {
-                        // let the other worker finish its run, start no new one
-                        next.store(jobs.len(), std::sync::atomic::Ordering::SeqCst);
-                    }
-                }
-            });
+    run_jobs(order.len(), workers, &|| stop().is_some(), &|started| {
+        let index = order[started];
+        let result = match jobs[index] {
+            Job::Monolithic(step) => run_monolithic(base, step, stop),
+            Job::Cosimulation(master, hold, step) => run_one(base, master, hold, step, stop),
+        };
+        if result.is_err() && stop().is_some() {
+            // Stopped by the interrupt: not a result of the study (and no run starts after it).
+            return After::Continue;
+        }
+        let failed = result.is_err();
+        if let Ok(mut slots) = results.lock() {
+            let row = result.as_ref().ok().cloned();
+            slots[index] = Some(result);
+            if let Some(row) = row {
+                progress(&row, &assemble(&slots, reference_count));
+            }
+        }
+        if failed {
+            // let the other worker finish its run, start no new one
+            After::StopStarting
+        } else {
+            After::Continue
         }
     });
     let mut slots = results

@@ -14,6 +14,8 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use indicatif::{ProgressBar, ProgressStyle};
 use serde_json::json;
 
+use crate::jobs::{After, run_jobs};
+
 use super::case::{CaseState, case_dir, mark_failed, state};
 use super::study::{Case, Study};
 
@@ -184,42 +186,32 @@ pub fn run_pending(
     bar.set_position(reused as u64);
     bar.reset_eta();
     bar.set_message("0 failed");
-    let next = AtomicUsize::new(0);
     let failed = Mutex::new(Vec::new());
     let interrupted = Mutex::new(Vec::new());
     let ran = AtomicUsize::new(0);
-    std::thread::scope(|scope| {
-        for _ in 0..jobs.max(1).min(pending.len().max(1)) {
-            scope.spawn(|| {
-                loop {
-                    if stop().is_some() {
-                        break;
-                    }
-                    let k = next.fetch_add(1, Ordering::SeqCst);
-                    let Some(case) = pending.get(k) else { break };
-                    match run_child(study, case, out, exe, stop) {
-                        CaseEnd::Done => {
-                            ran.fetch_add(1, Ordering::SeqCst);
-                            bar.inc(1);
-                        }
-                        CaseEnd::Interrupted => interrupted
-                            .lock()
-                            .expect("no panics while held")
-                            .push(case.id.clone()),
-                        CaseEnd::Failed(error) => {
-                            let mut failed = failed.lock().expect("no panics while held");
-                            bar.println(format!(
-                                "case {} ({}) failed: {error}",
-                                case.id,
-                                study.describe(case)
-                            ));
-                            failed.push((case.id.clone(), error));
-                            bar.set_message(format!("{} failed", failed.len()));
-                        }
-                    }
-                }
-            });
+    run_jobs(pending.len(), jobs, &|| stop().is_some(), &|k| {
+        let case = pending[k];
+        match run_child(study, case, out, exe, stop) {
+            CaseEnd::Done => {
+                ran.fetch_add(1, Ordering::SeqCst);
+                bar.inc(1);
+            }
+            CaseEnd::Interrupted => interrupted
+                .lock()
+                .expect("no panics while held")
+                .push(case.id.clone()),
+            CaseEnd::Failed(error) => {
+                let mut failed = failed.lock().expect("no panics while held");
+                bar.println(format!(
+                    "case {} ({}) failed: {error}",
+                    case.id,
+                    study.describe(case)
+                ));
+                failed.push((case.id.clone(), error));
+                bar.set_message(format!("{} failed", failed.len()));
+            }
         }
+        After::Continue
     });
     bar.finish_and_clear();
     let mut failed = failed.into_inner().expect("threads joined");
