@@ -526,11 +526,6 @@ impl FmuInstance {
         self.phase = Phase::Terminated;
         Ok(())
     }
-
-    /// The last log lines of this instance, formatted for an error message.
-    pub fn log_tail(&self) -> String {
-        self.sink.tail()
-    }
 }
 
 impl Drop for FmuInstance {

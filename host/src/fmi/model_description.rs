@@ -185,8 +185,10 @@ impl ModelDescription {
     }
 
     /// The other variables sharing `name`'s value reference and base type (FMI 2 aliases), in
-    /// document order; empty for FMI 3, where every variable has its own value reference.
-    pub fn aliases_of(&self, name: &str) -> Vec<&str> {
+    /// document order; empty for FMI 3, where every variable has its own value reference. Only
+    /// the parser's tests ask (the coupling refuses aliased ports through the value references).
+    #[cfg(test)]
+    pub(crate) fn aliases_of(&self, name: &str) -> Vec<&str> {
         let Some(variable) = self.variable(name) else {
             return Vec::new();
         };
