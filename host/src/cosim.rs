@@ -11,12 +11,12 @@ use std::time::Instant;
 
 use crate::coupling::interface::{self, CatenaryPorts, InterfaceError, PantographPorts};
 use crate::coupling::names::{CATENARY_MODEL, NEWTON_RELATIVE_TOLERANCE, STATIC_CONTACT_FORCE};
-use crate::coupling::system::{Connection, CoupledSystem, Port, Role};
+use crate::coupling::system::{Connection, CoupledSystem, Port, Quantity};
 use crate::fmi::model_description::ModelDescription;
 use crate::fmi::{Fmu, FmuError, FmuInstance, LoadOptions, Value};
 use crate::master::settings::MasterKind;
 use crate::master::{self, Master, MasterError};
-use crate::plan::{self, Endpoint, Unit};
+use crate::plan::{self, Endpoint, Subsystem};
 use crate::record::{Layout, Progress, RunOutcome, TimeSeries, describe_catenary_model};
 use crate::scenario::Scenario;
 
@@ -212,11 +212,11 @@ pub fn start_pantographs(
     Ok((instances, static_forces))
 }
 
-/// Label of a unit's FMU for errors.
-fn slaves_label(scenario: &Scenario, unit: Unit) -> String {
-    match unit {
-        Unit::Catenary => scenario.catenary.fmu.display().to_string(),
-        Unit::Pantograph(i) => scenario.pantographs[i].fmu.display().to_string(),
+/// Label of a subsystem's FMU for errors.
+fn slaves_label(scenario: &Scenario, subsystem: Subsystem) -> String {
+    match subsystem {
+        Subsystem::Catenary => scenario.catenary.fmu.display().to_string(),
+        Subsystem::Pantograph(i) => scenario.pantographs[i].fmu.display().to_string(),
     }
 }
 
@@ -287,11 +287,11 @@ pub fn run(
         .map(Fmu::description)
         .collect();
     let port_of = |endpoint: &Endpoint| -> Result<Port, RunError> {
-        let slave = endpoint.unit.slave();
+        let slave = endpoint.subsystem.slave();
         let variable = descriptions[slave]
             .variable(&endpoint.variable)
             .ok_or_else(|| InterfaceError::Missing {
-                fmu: slaves_label(scenario, endpoint.unit),
+                fmu: slaves_label(scenario, endpoint.subsystem),
                 interface: "coupling",
                 name: endpoint.variable.clone(),
                 meaning: "connected variable",
@@ -307,7 +307,7 @@ pub fn run(
         connections.push(Connection {
             from: port_of(&planned.from)?,
             to: port_of(&planned.to)?,
-            role: planned.role,
+            quantity: planned.quantity,
         });
     }
     let layout = Layout::new(
@@ -329,8 +329,8 @@ pub fn run(
         .enumerate()
     {
         let links = plan::pantograph_links(i);
-        debug_assert_eq!(connections[links.force].role, Role::Force);
-        debug_assert_eq!(connections[links.position].role, Role::Position);
+        debug_assert_eq!(connections[links.force].quantity, Quantity::Force);
+        debug_assert_eq!(connections[links.position].quantity, Quantity::Position);
         if let (Some(wire), Some(column)) = (&slot.wire_height, columns.wire_height) {
             probes.push(port(0, wire));
             probe_columns.push(column);

@@ -1,4 +1,4 @@
-//! The coupling by name: which variable of which unit drives which input, and the parameter
+//! The coupling by name: which variable of which subsystem drives which input, and the parameter
 //! values the host sets before initialisation. The one table that the co-simulation run
 //! (`cosim::run`, which resolves the names to value references) and the SSP export
 //! (`ssp::export`, which writes them as connections and parameter sets) both read.
@@ -9,33 +9,33 @@ use crate::fmi::model_description::ModelDescription;
 use crate::scenario::Scenario;
 
 use crate::coupling::interface::{CatenaryPorts, indexed};
-use crate::coupling::system::Role;
+use crate::coupling::system::Quantity;
 
-/// One co-simulation unit of the coupled system.
+/// One subsystem of the coupled system (a co-simulation unit: one FMU of the run).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
-pub enum Unit {
+pub enum Subsystem {
     /// The catenary FMU (slave 0 of the run).
     Catenary,
     /// Pantograph `i` (0-based, leading first; slave i + 1 of the run).
     Pantograph(usize),
 }
 
-impl Unit {
-    /// Index of the unit in the run's slave list.
+impl Subsystem {
+    /// Index of the subsystem in the run's slave list.
     pub fn slave(self) -> usize {
         match self {
-            Unit::Catenary => 0,
-            Unit::Pantograph(i) => i + 1,
+            Subsystem::Catenary => 0,
+            Subsystem::Pantograph(i) => i + 1,
         }
     }
 }
 
-/// A variable of one unit, by name.
+/// A variable of one subsystem, by name.
 #[derive(Debug, Clone, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct Endpoint {
-    /// The unit.
-    pub unit: Unit,
-    /// Variable name in that unit's FMU.
+    /// The subsystem.
+    pub subsystem: Subsystem,
+    /// Variable name in that subsystem's FMU.
     pub variable: String,
 }
 
@@ -46,13 +46,13 @@ pub struct NamedConnection {
     pub from: Endpoint,
     /// Target input.
     pub to: Endpoint,
-    /// Meaning (connection indices in [`Role::Velocity`] refer to the returned list).
-    pub role: Role,
+    /// What it carries (connection indices in [`Quantity::Velocity`] refer to the returned list).
+    pub quantity: Quantity,
 }
 
-fn endpoint(unit: Unit, variable: &str) -> Endpoint {
+fn endpoint(subsystem: Subsystem, variable: &str) -> Endpoint {
     Endpoint {
-        unit,
+        subsystem,
         variable: variable.to_string(),
     }
 }
@@ -67,22 +67,22 @@ pub fn connections(
     let mut list = Vec::with_capacity(3 * pantographs.len());
     for (i, names) in pantographs.iter().enumerate() {
         let slot = |pattern: &str| indexed(pattern, "{i}", i + 1);
-        let pantograph = Unit::Pantograph(i);
+        let pantograph = Subsystem::Pantograph(i);
         list.push(NamedConnection {
-            from: endpoint(Unit::Catenary, &slot(&catenary.contact_force)),
+            from: endpoint(Subsystem::Catenary, &slot(&catenary.contact_force)),
             to: endpoint(pantograph, &names.contact_force),
-            role: Role::Force,
+            quantity: Quantity::Force,
         });
         let position = list.len();
         list.push(NamedConnection {
             from: endpoint(pantograph, &names.head_position),
-            to: endpoint(Unit::Catenary, &slot(&catenary.head_position)),
-            role: Role::Position,
+            to: endpoint(Subsystem::Catenary, &slot(&catenary.head_position)),
+            quantity: Quantity::Position,
         });
         list.push(NamedConnection {
             from: endpoint(pantograph, &names.head_velocity),
-            to: endpoint(Unit::Catenary, &slot(&catenary.head_velocity)),
-            role: Role::Velocity { position },
+            to: endpoint(Subsystem::Catenary, &slot(&catenary.head_velocity)),
+            quantity: Quantity::Velocity { position },
         });
     }
     list

@@ -19,9 +19,9 @@ pub struct Port {
     pub name: String,
 }
 
-/// Physical meaning of a connection; decides tolerances and the iterative master's hold rule.
+/// The physical quantity a connection carries; decides tolerances and the iterative master's hold rule.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Role {
+pub enum Quantity {
     /// A force, N (held at the step mean by the iterative master).
     Force,
     /// A position, m (held at its start value).
@@ -41,8 +41,8 @@ pub struct Connection {
     pub from: Port,
     /// Target input.
     pub to: Port,
-    /// Meaning.
-    pub role: Role,
+    /// What it carries.
+    pub quantity: Quantity,
 }
 
 /// Errors while exchanging values.
@@ -172,7 +172,7 @@ impl<S: Slave> CoupledSystem<S> {
     /// Reads the outputs of slave `slave` at communication point `time`.
     ///
     /// # Errors
-    /// Unit failure or a non-finite value.
+    /// A slave's failure or a non-finite value.
     pub fn refresh(&mut self, slave: usize, time: f64) -> Result<(), SystemError> {
         let (references, slots, names) = &self.reads[slave];
         if references.is_empty() {
@@ -205,7 +205,7 @@ impl<S: Slave> CoupledSystem<S> {
     /// Writes the inputs of `slave`: input of connection c gets `value(c)`.
     ///
     /// # Errors
-    /// Unit failure.
+    /// A slave's failure.
     pub fn apply_inputs(
         &mut self,
         slave: usize,
@@ -224,7 +224,7 @@ impl<S: Slave> CoupledSystem<S> {
     /// Writes the inputs of `slave` from the current cached source values.
     ///
     /// # Errors
-    /// Unit failure.
+    /// A slave's failure.
     pub fn apply_current_inputs(&mut self, slave: usize) -> Result<(), SystemError> {
         let current = self.connection_values();
         self.apply_inputs(slave, |c| current[c])

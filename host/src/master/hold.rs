@@ -9,7 +9,7 @@
 
 use super::settings::Hold;
 use crate::coupling::slave::Slave;
-use crate::coupling::system::{CoupledSystem, Role};
+use crate::coupling::system::{CoupledSystem, Quantity};
 
 /// Held value of every connection for the next slave to step.
 ///
@@ -31,7 +31,7 @@ pub(super) fn held_values<S: Slave>(
         .enumerate()
         .map(|(c, connection)| {
             let done = stepped[connection.from.slave];
-            match (hold, connection.role) {
+            match (hold, connection.quantity) {
                 (Hold::Sample, _) => {
                     if done {
                         current[c]
@@ -39,15 +39,15 @@ pub(super) fn held_values<S: Slave>(
                         start[c]
                     }
                 }
-                (Hold::Extrapolated, Role::Force) => {
+                (Hold::Extrapolated, Quantity::Force) => {
                     if done {
                         0.5 * (start[c] + current[c])
                     } else {
                         extrapolated_mean(c)
                     }
                 }
-                (Hold::Extrapolated, Role::Position) => start[c],
-                (Hold::Extrapolated, Role::Velocity { position }) => {
+                (Hold::Extrapolated, Quantity::Position) => start[c],
+                (Hold::Extrapolated, Quantity::Velocity { position }) => {
                     if done {
                         (current[position] - start[position]) / step
                     } else {

@@ -2,7 +2,7 @@
 
 use super::settings::{Hold, Iteration};
 use crate::coupling::slave::Slave;
-use crate::coupling::system::{CoupledSystem, Role};
+use crate::coupling::system::{CoupledSystem, Quantity};
 
 use super::{MasterError, StepReport};
 
@@ -17,19 +17,19 @@ fn held_values<S: Slave>(
         .connections()
         .iter()
         .enumerate()
-        .map(|(c, connection)| match connection.role {
-            Role::Force => 0.5 * (start[c] + end[c]),
-            Role::Position => start[c],
-            Role::Velocity { position } => (end[position] - start[position]) / step,
+        .map(|(c, connection)| match connection.quantity {
+            Quantity::Force => 0.5 * (start[c] + end[c]),
+            Quantity::Position => start[c],
+            Quantity::Velocity { position } => (end[position] - start[position]) / step,
         })
         .collect()
 }
 
-fn tolerance(settings: &Iteration, role: Role, value: f64) -> f64 {
-    let absolute = match role {
-        Role::Force => settings.force_tolerance_n,
-        Role::Position => settings.position_tolerance_m,
-        Role::Velocity { .. } => settings.velocity_tolerance_m_s,
+fn tolerance(settings: &Iteration, quantity: Quantity, value: f64) -> f64 {
+    let absolute = match quantity {
+        Quantity::Force => settings.force_tolerance_n,
+        Quantity::Position => settings.position_tolerance_m,
+        Quantity::Velocity { .. } => settings.velocity_tolerance_m_s,
     };
     absolute + settings.relative_tolerance * value.abs()
 }
@@ -77,7 +77,7 @@ pub(super) fn step<S: Slave>(
         let mut largest = 0.0;
         for (c, connection) in system.connections().iter().enumerate() {
             let change = (next[c] - held[c]).abs();
-            let allowed = tolerance(settings, connection.role, next[c]);
+            let allowed = tolerance(settings, connection.quantity, next[c]);
             if change > allowed {
                 converged = false;
             }

@@ -13,7 +13,7 @@
 //!   are consistent: forces held at the step mean (F_n + F_{n+1})/2, positions at their start
 //!   value and velocities at the position secant (x_{n+1} − x_n)/h, so a slave that extrapolates
 //!   x_n + v·τ follows the partner's path from x_n to x_{n+1}. Converged when every held value
-//!   changes between two passes by at most atol(role) + rtol·|value|.
+//!   changes between two passes by at most atol(quantity) + rtol·|value|.
 
 mod gauss_seidel;
 mod hold;

@@ -5,7 +5,7 @@
 
 use super::settings::{Hold, Iteration};
 use crate::coupling::slave::Slave;
-use crate::coupling::system::{Connection, CoupledSystem, Port, Role};
+use crate::coupling::system::{Connection, CoupledSystem, Port, Quantity};
 use crate::fmi::FmuError;
 
 use super::{Master, MasterError, initialize, run_steps};
@@ -138,46 +138,46 @@ impl Slave for Spring {
     }
 }
 
-enum Unit {
+enum TestSlave {
     Mass(Mass),
     Spring(Spring),
 }
 
-impl Slave for Unit {
+impl Slave for TestSlave {
     fn name(&self) -> &str {
         match self {
-            Unit::Mass(m) => m.name(),
-            Unit::Spring(s) => s.name(),
+            TestSlave::Mass(m) => m.name(),
+            TestSlave::Spring(s) => s.name(),
         }
     }
     fn get(&mut self, r: &[u32], v: &mut [f64]) -> Result<(), FmuError> {
         match self {
-            Unit::Mass(m) => m.get(r, v),
-            Unit::Spring(s) => s.get(r, v),
+            TestSlave::Mass(m) => m.get(r, v),
+            TestSlave::Spring(s) => s.get(r, v),
         }
     }
     fn set(&mut self, r: &[u32], v: &[f64]) -> Result<(), FmuError> {
         match self {
-            Unit::Mass(m) => m.set(r, v),
-            Unit::Spring(s) => s.set(r, v),
+            TestSlave::Mass(m) => m.set(r, v),
+            TestSlave::Spring(s) => s.set(r, v),
         }
     }
     fn step(&mut self, t: f64, h: f64) -> Result<(), FmuError> {
         match self {
-            Unit::Mass(m) => m.step(t, h),
-            Unit::Spring(s) => s.step(t, h),
+            TestSlave::Mass(m) => m.step(t, h),
+            TestSlave::Spring(s) => s.step(t, h),
         }
     }
     fn save(&mut self) -> Result<(), FmuError> {
         match self {
-            Unit::Mass(m) => m.save(),
-            Unit::Spring(s) => s.save(),
+            TestSlave::Mass(m) => m.save(),
+            TestSlave::Spring(s) => s.save(),
         }
     }
     fn restore(&mut self) -> Result<(), FmuError> {
         match self {
-            Unit::Mass(m) => m.restore(),
-            Unit::Spring(s) => s.restore(),
+            TestSlave::Mass(m) => m.restore(),
+            TestSlave::Spring(s) => s.restore(),
         }
     }
 }
@@ -191,7 +191,7 @@ fn port(slave: usize, reference: u32, name: &str) -> Port {
 }
 
 /// Slave 0 = spring (the "catenary"), slave 1 = mass (the "pantograph").
-fn system(mass: Mass, stiffness: f64) -> CoupledSystem<Unit> {
+fn system(mass: Mass, stiffness: f64) -> CoupledSystem<TestSlave> {
     let spring = Spring {
         stiffness,
         x: 0.0,
@@ -203,21 +203,21 @@ fn system(mass: Mass, stiffness: f64) -> CoupledSystem<Unit> {
         Connection {
             from: port(0, 2, "spring.force"),
             to: port(1, 0, "mass.force"),
-            role: Role::Force,
+            quantity: Quantity::Force,
         },
         Connection {
             from: port(1, 1, "mass.x"),
             to: port(0, 0, "spring.x"),
-            role: Role::Position,
+            quantity: Quantity::Position,
         },
         Connection {
             from: port(1, 2, "mass.v"),
             to: port(0, 1, "spring.v"),
-            role: Role::Velocity { position: 1 },
+            quantity: Quantity::Velocity { position: 1 },
         },
     ];
     CoupledSystem::new(
-        vec![Unit::Spring(spring), Unit::Mass(mass)],
+        vec![TestSlave::Spring(spring), TestSlave::Mass(mass)],
         connections,
         vec![port(1, 1, "mass.x")],
     )

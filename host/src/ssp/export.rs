@@ -15,7 +15,7 @@ use zip::write::SimpleFileOptions;
 use crate::cosim::{self, LoadedSystem, RunOptions};
 use crate::fmi::Value;
 use crate::fmi::model_description::{Causality, ModelDescription, ValueType};
-use crate::plan::{self, Unit};
+use crate::plan::{self, Subsystem};
 use crate::scenario::{LINE_PARAMETER, Scenario};
 
 use super::model::{
@@ -234,15 +234,15 @@ pub fn export(scenario: &Scenario, out: &Path, options: &RunOptions) -> Result<E
     let connections = plan::scenario_connections(scenario);
     let mut components = Vec::new();
     for (i, name) in names.iter().enumerate() {
-        let unit = if i == 0 {
-            Unit::Catenary
+        let subsystem = if i == 0 {
+            Subsystem::Catenary
         } else {
-            Unit::Pantograph(i - 1)
+            Subsystem::Pantograph(i - 1)
         };
         let mut connector_names: Vec<&str> = Vec::new();
         for c in &connections {
             for e in [&c.from, &c.to] {
-                if e.unit == unit && !connector_names.contains(&e.variable.as_str()) {
+                if e.subsystem == subsystem && !connector_names.contains(&e.variable.as_str()) {
                     connector_names.push(&e.variable);
                 }
             }
@@ -283,7 +283,7 @@ pub fn export(scenario: &Scenario, out: &Path, options: &RunOptions) -> Result<E
             parameters: values[i].clone(),
         });
     }
-    let component_of = |unit: Unit| names[unit.slave()].clone();
+    let component_of = |subsystem: Subsystem| names[subsystem.slave()].clone();
     let sim = &scenario.simulation;
     let package = Package {
         name: out
@@ -306,9 +306,9 @@ pub fn export(scenario: &Scenario, out: &Path, options: &RunOptions) -> Result<E
         connections: connections
             .iter()
             .map(|c| Connection {
-                start_element: Some(component_of(c.from.unit)),
+                start_element: Some(component_of(c.from.subsystem)),
                 start_connector: c.from.variable.clone(),
-                end_element: Some(component_of(c.to.unit)),
+                end_element: Some(component_of(c.to.subsystem)),
                 end_connector: c.to.variable.clone(),
             })
             .collect(),

@@ -19,7 +19,7 @@ use crate::coupling::interface::indexed;
 use crate::fmi::Value;
 use crate::fmi::model_description::{Causality, ModelDescription};
 use crate::fmi::{archive, unpack_dir};
-use crate::plan::{self, Unit};
+use crate::plan::{self, Subsystem};
 use crate::scenario::{
     Analysis, Catenary, CatenaryNames, LINE_PARAMETER, MasterKind, Output, Pantograph,
     PantographNames, Scenario, Simulation, Train,
@@ -400,16 +400,16 @@ pub fn import(path: &Path, options: &ImportOptions) -> Result<Imported, SspError
     }
 
     // The connections are exactly the host's coupling of these units.
-    let unit_name = |unit: Unit| match unit {
-        Unit::Catenary => catenary.name.clone(),
-        Unit::Pantograph(i) => found[i].0.clone(),
+    let unit_name = |subsystem: Subsystem| match subsystem {
+        Subsystem::Catenary => catenary.name.clone(),
+        Subsystem::Pantograph(i) => found[i].0.clone(),
     };
     let mut expected: Vec<Connection> = plan::scenario_connections(&scenario)
         .into_iter()
         .map(|c| Connection {
-            start_element: Some(unit_name(c.from.unit)),
+            start_element: Some(unit_name(c.from.subsystem)),
             start_connector: c.from.variable,
-            end_element: Some(unit_name(c.to.unit)),
+            end_element: Some(unit_name(c.to.subsystem)),
             end_connector: c.to.variable,
         })
         .collect();

@@ -167,8 +167,8 @@ fn broken_parameter_sets_are_refused_naming_the_parameter() {
 
 #[test]
 fn the_coupling_table_names_every_slot() {
-    use crate::coupling::system::Role;
-    use crate::plan::{Unit, connections};
+    use crate::coupling::system::Quantity;
+    use crate::plan::{Subsystem, connections};
     use crate::scenario::{CatenaryNames, PantographNames};
     let renamed = PantographNames {
         contact_force: "F".into(),
@@ -184,7 +184,7 @@ fn the_coupling_table_names_every_slot() {
         .map(|c| {
             format!(
                 "{:?}.{} -> {:?}.{}",
-                c.from.unit, c.from.variable, c.to.unit, c.to.variable
+                c.from.subsystem, c.from.variable, c.to.subsystem, c.to.variable
             )
         })
         .collect();
@@ -199,8 +199,8 @@ fn the_coupling_table_names_every_slot() {
             "Pantograph(1).dz -> Catenary.pantograph[2].head_velocity",
         ]
     );
-    assert_eq!(list[5].role, Role::Velocity { position: 4 });
-    assert_eq!(Unit::Pantograph(1).slave(), 2);
+    assert_eq!(list[5].quantity, Quantity::Velocity { position: 4 });
+    assert_eq!(Subsystem::Pantograph(1).slave(), 2);
 }
 
 #[test]
