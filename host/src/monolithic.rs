@@ -12,6 +12,12 @@
 //! `aero_coefficient`); anything else is an error, since the FMUs behind the scenario cannot be
 //! replaced in-process. The record has the same columns as a co-simulation; the head velocity
 //! is the pantograph model's own.
+//!
+//! The one in-process pantograph model is the lumped one ([`IN_PROCESS_PANTOGRAPH`]); a
+//! scenario whose pantograph FMU is another model (its model description's `modelName`) is
+//! refused by name, never run with the lumped model in its place. An FMU file that does not
+//! exist is taken by its name: `PantographLumped.fmu` (the built-in default's, run by
+//! `contactline validate` without built FMUs) is the lumped model, any other is refused.
 
 use catenary::coupling::MonolithicPantograph;
 use catenary::line::resolve_line;
@@ -20,9 +26,9 @@ use catenary::simulation::{CatenarySimulation, PantographPlacement, SimulationCo
 use pantograph_lumped::PantographParameters;
 use pantograph_lumped_coupling::LumpedPantograph;
 
-use crate::cosim::{PantographColumns, Progress, RunOutcome};
 use crate::fmi::Value;
-use crate::record::TimeSeries;
+use crate::fmi::describe::read_model_description;
+use crate::record::{Layout, Progress, RunOutcome, TimeSeries, describe_catenary_model};
 use crate::scenario::Scenario;
 
 /// Why the monolithic run cannot be done.
@@ -37,6 +43,20 @@ pub enum MonolithicError {
         name: String,
         /// Its value.
         value: String,
+    },
+    /// A pantograph FMU is not the model the monolithic run has in-process.
+    #[error(
+        "monolithic run: pantograph '{pantograph}' is {model} ({fmu}), but the monolithic run \
+         has only the lumped pantograph ({IN_PROCESS_PANTOGRAPH}) in-process: run it as a \
+         co-simulation (without --monolithic) or give a {IN_PROCESS_PANTOGRAPH} FMU"
+    )]
+    PantographModel {
+        /// The pantograph's name.
+        pantograph: String,
+        /// Its FMU file.
+        fmu: String,
+        /// What the FMU is: "model 'NAME'", or why that is not known.
+        model: String,
     },
     /// The line, the pantograph parameters or the set-up are invalid.
     #[error("monolithic run: {0}")]
@@ -61,7 +81,38 @@ fn number(owner: &str, name: &str, value: &Value) -> Result<f64, MonolithicError
     }
 }
 
+/// The `modelName` of the one pantograph model the monolithic run has in-process, the lumped
+/// model (`modelDescription/PantographLumped/FMI2.xml`, `FMI3.xml`).
+pub const IN_PROCESS_PANTOGRAPH: &str = "PantographLumped";
+
+/// Refuses pantograph `index` unless its FMU is the [`IN_PROCESS_PANTOGRAPH`] model.
+fn check_pantograph_model(scenario: &Scenario, index: usize) -> Result<(), MonolithicError> {
+    let p = &scenario.pantographs[index];
+    let refuse = |model: String| MonolithicError::PantographModel {
+        pantograph: p.name.clone(),
+        fmu: p.fmu.display().to_string(),
+        model,
+    };
+    if !p.fmu.exists() {
+        return if p.fmu.file_stem().and_then(|s| s.to_str()) == Some(IN_PROCESS_PANTOGRAPH) {
+            Ok(())
+        } else {
+            Err(refuse(
+                "a file that does not exist, so its model is not known".into(),
+            ))
+        };
+    }
+    let description = read_model_description(&p.fmu)
+        .map_err(|e| refuse(format!("an FMU whose model cannot be read: {e}")))?;
+    if description.model_name == IN_PROCESS_PANTOGRAPH {
+        Ok(())
+    } else {
+        Err(refuse(format!("model '{}'", description.model_name)))
+    }
+}
+
 fn pantograph(scenario: &Scenario, index: usize) -> Result<LumpedPantograph, MonolithicError> {
+    check_pantograph_model(scenario, index)?;
     let p = &scenario.pantographs[index];
     let mut parameters = PantographParameters {
         speed: scenario.speed_m_s(),
@@ -184,7 +235,7 @@ pub fn run_with(
     customise
         .configure(&mut config)
         .map_err(MonolithicError::Setup)?;
-    let catenary_model = crate::cosim::describe_catenary_model(
+    let catenary_model = describe_catenary_model(
         Some(config.model.name()),
         Some(&config.dynamics.relative_tolerance.to_string()),
     );
@@ -193,49 +244,37 @@ pub fn run_with(
     customise.set_up(&sim);
     let support_x: Vec<f64> = sim.support_positions().to_vec();
 
-    let mut names = vec!["time_s".to_string()];
-    let mut columns = Vec::new();
-    for p in &scenario.pantographs {
-        let base = names.len();
-        for suffix in [
-            "contact_force_N",
-            "head_position_m",
-            "head_velocity_m_s",
-            "x_m",
-            "wire_height_m",
-        ] {
-            names.push(format!("{}.{suffix}", p.name));
-        }
-        columns.push(PantographColumns {
-            name: p.name.clone(),
-            contact_force: base,
-            head_position: base + 1,
-            position: base + 3,
-            wire_height: Some(base + 4),
-        });
-    }
-    let first_support = names.len();
-    for j in 0..support_x.len() {
-        names.push(format!("support[{}].uplift_m", j + 1));
-    }
-    let mut series = TimeSeries::with_columns(names);
+    let layout = Layout::new(
+        scenario.pantographs.iter().map(|p| (p.name.as_str(), true)),
+        support_x.len(),
+    );
+    let mut series = TimeSeries::with_columns(layout.names.clone());
     let sim_settings = &scenario.simulation;
     let start = sim_settings.start_time_s;
+    let row_width = series.names.len();
     let record = |sim: &mut CatenarySimulation,
                   pantographs: &[LumpedPantograph],
                   time: f64,
                   series: &mut TimeSeries| {
-        let mut row = vec![time];
-        for (contact, model) in sim.contacts().iter().zip(pantographs) {
-            row.extend([
-                contact.force,
-                model.head_position(),
-                model.head_velocity(),
-                contact.x,
-                contact.wire_height,
-            ]);
+        let mut row = vec![0.0; row_width];
+        row[0] = time;
+        for ((contact, model), columns) in sim
+            .contacts()
+            .iter()
+            .zip(pantographs)
+            .zip(&layout.pantographs)
+        {
+            row[columns.contact_force] = contact.force;
+            row[columns.head_position] = model.head_position();
+            row[columns.head_velocity] = model.head_velocity();
+            row[columns.position] = contact.x;
+            if let Some(column) = columns.wire_height {
+                row[column] = contact.wire_height;
+            }
         }
-        row.extend(sim.support_uplifts());
+        for (uplift, &column) in sim.support_uplifts().into_iter().zip(&layout.supports) {
+            row[column] = uplift;
+        }
         series.push(&row);
         row
     };
@@ -270,10 +309,13 @@ pub fn run_with(
     }
     Ok(RunOutcome {
         series,
-        pantographs: columns,
-        supports: (0..support_x.len())
-            .map(|j| (first_support + j, Some(support_x[j])))
+        supports: layout
+            .supports
+            .iter()
+            .copied()
+            .zip(support_x.iter().copied().map(Some))
             .collect(),
+        pantographs: layout.pantographs,
         completed_steps,
         total_steps,
         wall_time_s: started.elapsed().as_secs_f64(),

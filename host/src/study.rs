@@ -7,9 +7,12 @@
 use std::fmt::Write;
 
 use crate::analysis::{AnalysisError, analyse};
-use crate::cosim::{self, Progress, RunError, RunOptions, RunOutcome};
+use crate::cosim::{self, RunError, RunOptions};
+use crate::jobs::{After, run_jobs};
+use crate::master::settings::{Hold, MasterKind};
 use crate::monolithic::{self, MonolithicError};
-use crate::scenario::{Hold, MasterKind, Scenario, ScenarioError};
+use crate::record::{Progress, RunOutcome};
+use crate::scenario::{Scenario, ScenarioError};
 use crate::stats::contact::ContactStatistics;
 
 /// The steps of the study, s.
@@ -72,7 +75,7 @@ pub enum StudyError {
         reason: String,
         /// The runs that finished, as far as they can be tabulated (a co-simulation needs its
         /// reference).
-        partial: Box<Study>,
+        partial: Box<ErrorStudy>,
         /// Runs finished.
         finished: usize,
         /// Runs in the study.
@@ -208,9 +211,10 @@ fn row(
     })
 }
 
-/// The references and the co-simulations of a study.
+/// The co-simulation error study (`contactline cosim-study`; a parameter study is
+/// `crate::sweep::Study`): its references and co-simulations.
 #[derive(Debug, Clone)]
-pub struct Study {
+pub struct ErrorStudy {
     /// Reference runs: the monolithic run at every step of [`STUDY_STEPS`], or the one fine
     /// iterative run.
     pub references: Vec<StudyRow>,
@@ -250,8 +254,8 @@ fn priority(job: &Job) -> (u8, u8) {
     }
 }
 
-/// The completed runs as a [`Study`] (rows without a completed reference are left out).
-fn assemble(slots: &[Option<Result<StudyRow, StudyError>>], reference_count: usize) -> Study {
+/// The completed runs as a [`ErrorStudy`] (rows without a completed reference are left out).
+fn assemble(slots: &[Option<Result<StudyRow, StudyError>>], reference_count: usize) -> ErrorStudy {
     let done = |slot: &Option<Result<StudyRow, StudyError>>| match slot {
         Some(Ok(row)) => Some(row.clone()),
         _ => None,
@@ -269,7 +273,7 @@ fn assemble(slots: &[Option<Result<StudyRow, StudyError>>], reference_count: usi
             Some((row, index))
         })
         .collect();
-    Study { references, rows }
+    ErrorStudy { references, rows }
 }
 
 /// Runs the references and every co-simulation of [`study_runs`], `workers` at a time (in the
@@ -288,9 +292,9 @@ pub fn run_study(
     base: &Scenario,
     reference: Reference,
     workers: usize,
-    progress: &(dyn Fn(&StudyRow, &Study) + Sync),
+    progress: &(dyn Fn(&StudyRow, &ErrorStudy) + Sync),
     stop: &(dyn Fn() -> Option<String> + Sync),
-) -> Result<Study, StudyError> {
+) -> Result<ErrorStudy, StudyError> {
     let mut jobs: Vec<Job> = match reference {
         Reference::Monolithic => STUDY_STEPS.into_iter().map(Job::Monolithic).collect(),
         Reference::FineIterative => vec![Job::Cosimulation(
@@ -307,44 +311,31 @@ pub fn run_study(
     );
     let mut order: Vec<usize> = (0..jobs.len()).collect();
     order.sort_by_key(|&j| priority(&jobs[j]));
-    let next = std::sync::atomic::AtomicUsize::new(0);
     let results: std::sync::Mutex<Vec<Option<Result<StudyRow, StudyError>>>> =
         std::sync::Mutex::new((0..jobs.len()).map(|_| None).collect());
-    std::thread::scope(|scope| {
-        for _ in 0..workers.max(1) {
-            scope.spawn(|| {
-                loop {
-                    let started = next.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
-                    let Some(&index) = order.get(started) else {
-                        break;
-                    };
-                    if stop().is_some() {
-                        break;
-                    }
-                    let result = match jobs[index] {
-                        Job::Monolithic(step) => run_monolithic(base, step, stop),
-                        Job::Cosimulation(master, hold, step) => {
-                            run_one(base, master, hold, step, stop)
-                        }
-                    };
-                    if result.is_err() && stop().is_some() {
-                        // Stopped by the interrupt: not a result of the study.
-                        break;
-                    }
-                    let failed = result.is_err();
-                    if let Ok(mut slots) = results.lock() {
-                        let row = result.as_ref().ok().cloned();
-                        slots[index] = Some(result);
-                        if let Some(row) = row {
-                            progress(&row, &assemble(&slots, reference_count));
-                        }
-                    }
-                    if failed {
-                        // let the other worker finish its run, start no new one
-                        next.store(jobs.len(), std::sync::atomic::Ordering::SeqCst);
-                    }
-                }
-            });
+    run_jobs(order.len(), workers, &|| stop().is_some(), &|started| {
+        let index = order[started];
+        let result = match jobs[index] {
+            Job::Monolithic(step) => run_monolithic(base, step, stop),
+            Job::Cosimulation(master, hold, step) => run_one(base, master, hold, step, stop),
+        };
+        if result.is_err() && stop().is_some() {
+            // Stopped by the interrupt: not a result of the study (and no run starts after it).
+            return After::Continue;
+        }
+        let failed = result.is_err();
+        if let Ok(mut slots) = results.lock() {
+            let row = result.as_ref().ok().cloned();
+            slots[index] = Some(result);
+            if let Some(row) = row {
+                progress(&row, &assemble(&slots, reference_count));
+            }
+        }
+        if failed {
+            // let the other worker finish its run, start no new one
+            After::StopStarting
+        } else {
+            After::Continue
         }
     });
     let mut slots = results
@@ -369,7 +360,7 @@ pub fn run_study(
 
 /// The study as Markdown tables: the references, then every co-simulation with its deviations
 /// in % of its reference.
-pub fn study_table(reference_name: &str, study: &Study) -> String {
+pub fn study_table(reference_name: &str, study: &ErrorStudy) -> String {
     let mut md = String::new();
     let _ = writeln!(md, "Reference: {reference_name}.\n");
     let _ = writeln!(

@@ -5,17 +5,17 @@
 //! The entry point is [`write_results`].
 
 mod decimate;
-mod json;
+pub mod json;
 mod markdown;
 mod plots;
 
 use std::path::{Path, PathBuf};
 
 use crate::analysis::PantographResult;
-use crate::cosim::RunOutcome;
+use crate::record::RunOutcome;
 use crate::scenario::Scenario;
 
-pub use json::stats_json;
+pub use json::StatsJson;
 
 /// Writing results failed.
 #[derive(Debug, thiserror::Error)]
@@ -64,6 +64,9 @@ pub struct RunInfo<'a> {
     pub master: &'a str,
     /// The failure that stopped the run or its analysis, if any.
     pub failure: Option<String>,
+    /// The reference comparison shown beside the statistics (Markdown from
+    /// `crate::reference::beside_ours`, made by the caller; empty for none).
+    pub reference: String,
 }
 
 fn write(path: &Path, text: &str) -> Result<(), ReportError> {
@@ -129,9 +132,10 @@ pub fn write_summary(
     }
     let json_path = dir.join("stats.json");
     if !results.is_empty() {
-        let text = serde_json::to_string_pretty(&stats_json(info, outcome, results))
-            .expect("stats are plain numbers and strings");
-        write(&json_path, &text)?;
+        write(
+            &json_path,
+            &StatsJson::of_run(info, outcome, results).to_text(),
+        )?;
         written.push(json_path);
     }
     let plot_files = plots::draw_all(dir, info, outcome, results)?;

@@ -2,15 +2,16 @@
 //! the numbers of `tests/reference/seed-378.toml` (crate `contactline-reference`): our
 //! statistics beside the measurement and the seed's simulation, each difference against the
 //! EN 50318 line-test tolerances of seed Table 3, and the acceptance criteria of seed Tables 4
-//! and 5 (EN 50367 as the seed applies it at 378 km/h).
+//! and 5 (EN 50367 as the seed applies it at 378 km/h: the rule code of
+//! `contactline-stats` over the seed's limit set, [`acceptance_limits`]).
 
 use std::fmt::Write;
-
-use serde::Deserialize;
 
 pub use contactline_reference::seed_378::{Acceptance, Row, Seed378};
 
 use crate::analysis::PantographResult;
+use crate::scenario::Scenario;
+use crate::stats::en50367::{Indicators, LimitSet, Outcome, evaluate};
 
 /// Our statistics as a seed-table row (N, mm).
 pub fn our_row(r: &PantographResult) -> Row {
@@ -41,49 +42,79 @@ pub enum Table {
 /// not available.
 pub type Check = (&'static str, String, Option<f64>, Option<bool>);
 
-/// The seed's acceptance checks applied to `row`.
+/// The seed's acceptance criteria (seed Tables 4/5) as a limit set of the EN 50367 rule code
+/// (forces in N, support uplift in mm).
+pub fn acceptance_limits(a: &Acceptance, table: Table) -> LimitSet {
+    LimitSet {
+        mean_force: Some((a.mean_lower, a.mean_upper)),
+        statistical_min_above: Some(a.stat_min_above),
+        statistical_max_below: Some(a.stat_max_below),
+        actual_max_below: Some(a.actual_max_below),
+        actual_min_above: Some(match table {
+            Table::Four => a.actual_min_above_table4,
+            Table::Five => a.actual_min_above_table5,
+        }),
+        support_uplift_below: Some(a.support_uplift_below_mm),
+    }
+}
+
+/// The seed's acceptance checks applied to `row`: the EN 50367 rule code
+/// ([`crate::stats::en50367::evaluate`]) over [`acceptance_limits`], in the seed's words.
 pub fn acceptance_checks(a: &Acceptance, row: &Row, table: Table) -> Vec<Check> {
-    let min_limit = match table {
-        Table::Four => a.actual_min_above_table4,
-        Table::Five => a.actual_min_above_table5,
+    let limits = acceptance_limits(a, table);
+    let outcomes = evaluate(
+        &limits,
+        &Indicators {
+            mean: row.mean,
+            statistical_min: row.stat_min,
+            statistical_max: row.stat_max,
+            actual_max: row.actual_max,
+            actual_min: row.actual_min,
+            support_uplift: row.support_uplift_mm,
+        },
+    );
+    let pass = |outcome: Outcome| match outcome {
+        Outcome::Pass => Some(true),
+        Outcome::Fail => Some(false),
+        Outcome::NotEvaluated => None,
     };
-    let test = |v: Option<f64>, f: &dyn Fn(f64) -> bool| v.map(f);
+    let min_limit = limits.actual_min_above.unwrap_or_default();
     vec![
         (
             "Mean (N)",
             format!("> {:.2} N and < {:.2} N", a.mean_lower, a.mean_upper),
             row.mean,
-            test(row.mean, &|m| m > a.mean_lower && m < a.mean_upper),
+            pass(outcomes.mean_force),
         ),
         (
             "Statistical maximum (N)",
             format!("< {} N", a.stat_max_below),
             row.stat_max,
-            test(row.stat_max, &|m| m < a.stat_max_below),
+            pass(outcomes.statistical_max),
         ),
         (
             "Statistical minimum (N)",
             format!("> {} N", a.stat_min_above),
             row.stat_min,
-            test(row.stat_min, &|m| m > a.stat_min_above),
+            pass(outcomes.statistical_min),
         ),
         (
             "Support uplift (mm)",
             format!("< {} mm", a.support_uplift_below_mm),
             row.support_uplift_mm,
-            test(row.support_uplift_mm, &|u| u < a.support_uplift_below_mm),
+            pass(outcomes.support_uplift),
         ),
         (
             "Actual maximum (N)",
             format!("< {} N", a.actual_max_below),
             row.actual_max,
-            test(row.actual_max, &|m| m < a.actual_max_below),
+            pass(outcomes.actual_max),
         ),
         (
             "Actual minimum (N)",
             format!("> {min_limit} N"),
             row.actual_min,
-            test(row.actual_min, &|m| m > min_limit),
+            pass(outcomes.actual_min),
         ),
     ]
 }
@@ -278,14 +309,56 @@ pub fn acceptance_markdown(seed: &Seed378, results: &[PantographResult]) -> Stri
 }
 
 /// Which comparison a scenario asks for (`compare` in the scenario file).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, serde::Serialize, Deserialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Comparison {
     /// Seed Tables 3 and 4 (one pantograph).
-    #[serde(rename = "seed-378-single")]
     Seed378Single,
     /// Seed Table 5 (two pantographs).
-    #[serde(rename = "seed-378-double")]
     Seed378Double,
+}
+
+/// A scenario's `compare` names no comparison this module has.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error(
+    "scenario '{title}': compare = \"{name}\" is not a known comparison (known: {known})",
+    known = Comparison::ALL.map(Comparison::name).join(", ")
+)]
+pub struct UnknownComparison {
+    /// The scenario's title.
+    pub title: String,
+    /// The name it gives.
+    pub name: String,
+}
+
+impl Comparison {
+    /// Every comparison, in the order the error message lists them.
+    pub const ALL: [Self; 2] = [Self::Seed378Single, Self::Seed378Double];
+
+    /// The name a scenario file gives it (`compare = "..."`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Seed378Single => "seed-378-single",
+            Self::Seed378Double => "seed-378-double",
+        }
+    }
+
+    /// The comparison `scenario` asks for, if any.
+    ///
+    /// # Errors
+    /// [`UnknownComparison`] when its `compare` names none of [`Comparison::ALL`].
+    pub fn of(scenario: &Scenario) -> Result<Option<Self>, UnknownComparison> {
+        let Some(name) = scenario.compare.as_deref() else {
+            return Ok(None);
+        };
+        Self::ALL
+            .into_iter()
+            .find(|c| c.name() == name)
+            .map(Some)
+            .ok_or_else(|| UnknownComparison {
+                title: scenario.title.clone(),
+                name: name.to_string(),
+            })
+    }
 }
 
 /// The comparison section for `report.md` and the terminal.
@@ -375,6 +448,24 @@ mod tests {
         assert!(md.contains("| +0.82 | -10 mm; +20 mm | yes |"), "{md}");
         assert!(md.contains("| +0.72 | ±2.5 N | yes |"), "{md}");
         assert!(!md.contains("**no**"));
+    }
+
+    #[test]
+    fn comparisons_are_found_by_name_and_an_unknown_name_is_refused() {
+        let mut scenario = Scenario::builtin_default().unwrap();
+        assert_eq!(Comparison::of(&scenario), Ok(None));
+        scenario.compare = Some("seed-378-double".into());
+        assert_eq!(
+            Comparison::of(&scenario),
+            Ok(Some(Comparison::Seed378Double))
+        );
+        scenario.compare = Some("seed-378".into());
+        let error = Comparison::of(&scenario).unwrap_err().to_string();
+        assert!(
+            error.contains("\"seed-378\" is not a known comparison")
+                && error.contains("seed-378-single, seed-378-double"),
+            "{error}"
+        );
     }
 
     #[test]
