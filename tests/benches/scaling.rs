@@ -201,6 +201,11 @@ fn free_vibration(
         CatenaryModel::Linearised => WireStepper::Linearised(Box::new(
             LinearisedStepper::try_new(&mut system, params, &mut state).expect("stepper"),
         )),
+        // The split model is the linearised stepper with the nonlinear remainder.
+        CatenaryModel::Split => WireStepper::Linearised(Box::new(
+            LinearisedStepper::try_new_with(&mut system, params, &mut state, true)
+                .expect("stepper"),
+        )),
     };
     let (mut iterations, mut factorizations) = (0, 0);
     let t = thread_cpu();
