@@ -8,7 +8,8 @@
 //! Modules form a ladder, each using only those above it (`→` starts a lower rung, `·` separates
 //! modules of one rung, which do not use each other; host/tests/module_ladder.rs checks it):
 //! [`escape`] (names and text in CSV and Markdown) · [`input_file`] (every file read by name:
-//! a regular file under a size cap) · [`number`] (numbers in messages) →
+//! a regular file under a size cap) · [`number`] (numbers in messages) · [`step_times`] (the
+//! wall time of every doStep call, in percentiles) →
 //! [`stats`] (crate `contactline-stats`) · [`fmi`] (FMU import) · [`jobs`] (the job runner) ·
 //! [`record`] (the record of a run: time series, column layout, outcome) · [`output`] (the
 //! `--out` directory) · [`output_file`] (outputs that are not inputs, links or devices) →
@@ -40,6 +41,7 @@ pub mod report;
 pub mod run_files;
 pub mod scenario;
 pub mod ssp;
+pub mod step_times;
 pub mod study;
 pub mod sweep;
 

@@ -9,11 +9,12 @@ use std::path::Path;
 use std::sync::Arc;
 use std::time::Instant;
 
+use crate::step_times::StepTimes;
+
 use super::error::FmuError;
 use super::loaded::{Functions, Loaded};
 use super::log::{LogSink, status_name};
 use super::model_description::{ModelDescription, Variable};
-use super::step_times::StepTimes;
 use super::{api2, api3};
 
 /// Where an instance is in the FMI state machine (as far as the host drives it).

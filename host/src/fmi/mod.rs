@@ -19,7 +19,6 @@ mod loaded;
 mod log;
 pub mod model_description;
 pub mod platform;
-pub mod step_times;
 pub mod unpack_dir;
 mod value;
 
@@ -27,7 +26,6 @@ pub use error::FmuError;
 pub use instance::FmuInstance;
 pub use loaded::{Fmu, LoadOptions};
 pub use log::LogSink;
-pub use step_times::{StepTimeSummary, StepTimes};
 pub use value::Value;
 
 #[cfg(test)]
