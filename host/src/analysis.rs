@@ -293,6 +293,7 @@ mod tests {
             wall_time_s: 1.0,
             failure: None,
             catenary_model: "nonlinear".into(),
+            catenary_step_times: None,
         };
         (scenario, outcome)
     }

@@ -452,5 +452,6 @@ pub fn run(
         wall_time_s,
         failure,
         catenary_model,
+        catenary_step_times: system.slaves[0].step_times().summary(),
     })
 }

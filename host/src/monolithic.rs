@@ -321,5 +321,6 @@ pub fn run_with(
         wall_time_s: started.elapsed().as_secs_f64(),
         failure,
         catenary_model,
+        catenary_step_times: None,
     })
 }

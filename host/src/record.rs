@@ -196,6 +196,9 @@ pub struct RunOutcome {
     /// the scenario's value, else the FMU's start value), with the Newton tolerance of the
     /// nonlinear model; "not declared by the catenary FMU" for an FMU without it.
     pub catenary_model: String,
+    /// The wall time of the catenary FMU's doStep calls (what a real-time rig needs on time
+    /// every step); None for the monolithic run, which has no FMU.
+    pub catenary_step_times: Option<crate::step_times::StepTimeSummary>,
 }
 
 /// How reports name the catenary model of `model` (a `model` parameter value, if any) and

@@ -331,6 +331,12 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
             outcome.wall_time_s,
             contactline::report::speed_against_real_time(outcome.wall_time_s, simulated)
         );
+        if let Some(times) = &outcome.catenary_step_times {
+            outln!(
+                "catenary doStep wall time per {} ms communication step: {times}",
+                step_s * 1e3
+            );
+        }
     }
     if let Some(signal) = interrupt.received() {
         eprintln!(

@@ -4,7 +4,7 @@
 
 use std::time::Duration;
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// Every doStep call's wall time, in nanoseconds, in call order.
 #[derive(Debug, Clone, Default)]
@@ -13,7 +13,7 @@ pub struct StepTimes {
 }
 
 /// Percentiles of the recorded step times, in seconds.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct StepTimeSummary {
     /// doStep calls recorded (a rollback's repeated steps included).
     pub steps: usize,

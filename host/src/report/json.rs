@@ -27,6 +27,10 @@ pub struct StatsJson {
     pub catenary_model: String,
     /// Communication step, s.
     pub step_s: f64,
+    /// The catenary FMU's doStep wall times ([`RunOutcome::catenary_step_times`]); absent
+    /// for the monolithic run.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub catenary_step_times: Option<crate::step_times::StepTimeSummary>,
     /// Every pantograph, leading first.
     pub pantographs: Vec<PantographStats>,
 }
@@ -168,6 +172,7 @@ impl StatsJson {
             master: info.master.to_string(),
             catenary_model: outcome.catenary_model.clone(),
             step_s: simulation.step_s,
+            catenary_step_times: outcome.catenary_step_times,
             pantographs: results.iter().map(PantographStats::of).collect(),
         }
     }

@@ -59,6 +59,9 @@ pub fn report(
         outcome.wall_time_s,
         super::speed_against_real_time(outcome.wall_time_s, simulated)
     );
+    if let Some(times) = &outcome.catenary_step_times {
+        let _ = writeln!(md, "| catenary doStep wall time | {times} |");
+    }
     let _ = writeln!(
         md,
         "| catenary FMU | `{}` |",

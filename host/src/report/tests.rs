@@ -44,6 +44,7 @@ fn synthetic(steps: usize) -> (Scenario, RunOutcome) {
         wall_time_s: 2.0,
         failure: None,
         catenary_model: "linearised".into(),
+        catenary_step_times: None,
     };
     (scenario, outcome)
 }
@@ -227,4 +228,31 @@ fn the_filtered_and_the_unfiltered_minimum_are_both_reported_and_named() {
         "{report}"
     );
     assert!(report.contains("| max, unfiltered (N) | 419.0"), "{report}");
+}
+
+#[test]
+fn the_catenary_step_times_are_written_to_stats_json_and_the_report() {
+    let (scenario, mut outcome) = synthetic(8000);
+    let mut times = crate::step_times::StepTimes::default();
+    for micros in [300, 400, 2500] {
+        times.record(std::time::Duration::from_micros(micros));
+    }
+    outcome.catenary_step_times = times.summary();
+    let results = analyse(&scenario, &outcome).unwrap();
+    let info = RunInfo {
+        scenario: &scenario,
+        master: "gauss-seidel",
+        failure: None,
+        reference: String::new(),
+    };
+    let json = super::json::StatsJson::of_run(&info, &outcome, &results);
+    let written: serde_json::Value = serde_json::from_str(&json.to_text()).unwrap();
+    assert_eq!(written["catenary_step_times"]["max_s"], 2.5e-3);
+    assert_eq!(written["catenary_step_times"]["p50_s"], 4e-4);
+    assert_eq!(written["catenary_step_times"]["steps"], 3);
+    let report = super::markdown::report(&info, &outcome, &results, &[]);
+    assert!(
+        report.contains("| catenary doStep wall time | p50 0.400 ms, p99 2.500 ms, p99.9 2.500 ms, max 2.500 ms (mean 1.067 ms over 3 calls) |"),
+        "{report}"
+    );
 }
