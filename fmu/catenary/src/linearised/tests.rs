@@ -207,9 +207,10 @@ fn every_step_satisfies_the_linearised_equation_of_motion_with_its_contact_and_s
     );
 }
 
-#[test]
-fn restoring_a_state_continues_bit_for_bit_with_a_warm_or_a_cold_column_cache() {
-    let mut sim = short_line_simulation(CatenaryModel::Linearised);
+/// A state saved after 40 steps and restored continues bit for bit, in the same simulation
+/// (the column cache warm) and in a fresh one (cold).
+fn assert_restores_bit_for_bit(model: CatenaryModel) {
+    let mut sim = short_line_simulation(model);
     let head = [HeadInput {
         position: 0.03,
         velocity: 0.0,
@@ -228,10 +229,15 @@ fn restoring_a_state_continues_bit_for_bit_with_a_warm_or_a_cold_column_cache() 
     };
     let first = run(&mut sim);
     sim.restore_state(&saved).unwrap();
-    assert_eq!(run(&mut sim), first, "warm cache");
-    let mut cold = short_line_simulation(CatenaryModel::Linearised);
+    assert_eq!(run(&mut sim), first, "{}: warm cache", model.name());
+    let mut cold = short_line_simulation(model);
     cold.restore_state(&saved).unwrap();
-    assert_eq!(run(&mut cold), first, "cold cache");
+    assert_eq!(run(&mut cold), first, "{}: cold cache", model.name());
+}
+
+#[test]
+fn restoring_a_state_continues_bit_for_bit_with_a_warm_or_a_cold_column_cache() {
+    assert_restores_bit_for_bit(CatenaryModel::Linearised);
 }
 
 #[test]
@@ -295,27 +301,6 @@ fn the_split_model_converged_is_newton_and_two_passes_stay_within_two_percent() 
 
 #[test]
 fn the_split_model_restores_a_state_bit_for_bit() {
-    let mut sim = short_line_simulation(CatenaryModel::Split);
-    let head = [HeadInput {
-        position: 0.03,
-        velocity: 0.0,
-    }];
-    for _ in 0..40 {
-        sim.step_extrapolated(&head).unwrap();
-    }
-    let saved = sim.save_state();
-    let run = |sim: &mut CatenarySimulation| {
-        (0..60)
-            .map(|_| {
-                sim.step_extrapolated(&head).unwrap();
-                sim.contacts()[0].force.to_bits()
-            })
-            .collect::<Vec<_>>()
-    };
-    let first = run(&mut sim);
-    sim.restore_state(&saved).unwrap();
-    assert_eq!(run(&mut sim), first, "the same simulation");
-    let mut fresh = short_line_simulation(CatenaryModel::Split);
-    fresh.restore_state(&saved).unwrap();
-    assert_eq!(run(&mut fresh), first, "a fresh simulation");
+    // The remainder the next step starts from is part of the saved state.
+    assert_restores_bit_for_bit(CatenaryModel::Split);
 }
