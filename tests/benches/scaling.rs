@@ -5,8 +5,8 @@
 //!
 //! Run: `taskset -c 0 cargo bench -p integration-tests --bench scaling [-- CASE ... [--steps N]
 //! [--model MODEL]]` with CASE among `5 10 20 50 two-sections wire` (default: all), N the time
-//! steps of each dynamics run (default 300), MODEL the catenary model `nonlinear` (default) or
-//! `linearised` (`catenary::parameters::CatenaryModel`). Each case runs in a child process of its own, so its peak
+//! steps of each dynamics run (default 300), MODEL the catenary model `nonlinear` (default),
+//! `linearised` or `split` (`catenary::parameters::CatenaryModel`). Each case runs in a child process of its own, so its peak
 //! resident memory (VmHWM) is its own. One core: faer runs sequentially.
 //!
 //! Per line: unknowns (and the estimate of `catenary::line::estimate_size` made before
@@ -337,7 +337,9 @@ fn main() {
             CatenaryModel::ALL
                 .into_iter()
                 .find(|m| m.name() == name)
-                .unwrap_or_else(|| panic!("--model {name:?}: expected linearised or nonlinear"))
+                .unwrap_or_else(|| {
+                    panic!("--model {name:?}: expected linearised, nonlinear or split")
+                })
         }
         None => CatenaryModel::Nonlinear,
     };
