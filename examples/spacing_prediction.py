@@ -353,19 +353,25 @@ def run(a):
         ref = a.tension if a.tension is not None else min(r["tension"] for r in rows)
         print()
         print(f"| {col} (N) | c {a.wire} (m/s) | Lambda_1 (m) | fitted maximum (m) "
-              f"| d_max / Lambda_1 mod 1 | amplitude (N) | rms (N) | transferred from {ref:g} N (m) |")
-        print("|---|---|---|---|---|---|---|---|")
+              f"| leave-one-out range (m) | d_max / Lambda_1 mod 1 | amplitude (N) | rms (N) "
+              f"| transferred from {ref:g} N (m) |")
+        print("|---|---|---|---|---|---|---|---|---|")
         fits = {}
         for t in sorted({r["tension"] for r in rows}):
             rr = sorted((r for r in rows if r["tension"] == t), key=lambda r: r["d"])
             lt = period(t)
-            fits[t] = (lt, fit_fixed_period([r["d"] for r in rr], [r["trailing"] for r in rr], lt))
+            d, sig = [r["d"] for r in rr], [r["trailing"] for r in rr]
+            # Leave-one-out: how much one case moves the fitted maximum (the grid's scatter).
+            loo = [fit_fixed_period(d[:i] + d[i + 1:], sig[:i] + sig[i + 1:], lt)[2]
+                   for i in range(len(d))] if len(d) >= 5 else [float("nan")]
+            fits[t] = (lt, fit_fixed_period(d, sig, lt), (min(loo), max(loo)))
         if ref not in fits:
             raise LineError(f"no cases at {col} = {ref:g}")
-        lam_ref, (_, _, dmax_ref, _) = fits[ref]
-        for t, (lt, (mean, amp, d_max, rms)) in fits.items():
+        lam_ref, (_, _, dmax_ref, _), _ = fits[ref]
+        for t, (lt, (mean, amp, d_max, rms), (lo, hi)) in fits.items():
             cw = wave_speeds(line, {varied: t})[a.wire]
-            print(f"| {t:g} | {cw:.2f} | {lt:.2f} | {d_max:.1f} | {(d_max / lt) % 1:.3f} | "
+            print(f"| {t:g} | {cw:.2f} | {lt:.2f} | {d_max:.1f} | {lo:.1f}-{hi:.1f} | "
+                  f"{(d_max / lt) % 1:.3f} | "
                   f"{amp:.1f} | {rms:.1f} | {dmax_ref / lam_ref * lt:.1f} |")
 
 

@@ -150,8 +150,8 @@ def test_cases_table_and_fit_over_tensions(tmp_path):
               "--anchor-good", 180)
     assert out.returncode == 0, out.stderr
     assert "| 210 | 4.2000 | 0.500 | bad | 80.0 | 40.0 |" in out.stdout
-    assert "| 10000 | 100.00 | 60.00 | 210.0 | 0.500 | 20.0 | 0.0 | 210.0 |" in out.stdout
-    assert "| 40000 | 200.00 | 50.00 | 225.0 | 0.500 | 20.0 | 0.0 | 175.0 |" in out.stdout
+    assert "| 10000 | 100.00 | 60.00 | 210.0 | 210.0-210.0 | 0.500 | 20.0 | 0.0 | 210.0 |" in out.stdout
+    assert "| 40000 | 200.00 | 50.00 | 225.0 | 225.0-225.0 | 0.500 | 20.0 | 0.0 | 175.0 |" in out.stdout
     # Without --tension the two tensions cannot be put in one column.
     out = run(line, "--speed-kmh", 180, "--cases", cases)
     assert out.returncode != 0
