@@ -126,10 +126,21 @@ def load_line(path):
     # mid-span ones are shorter by the pre-sag, a few cm): an upper bound, 3-5 % of the wires.
     one = (dropper.get("clamp_mass_contact", 0.0) + dropper.get("clamp_mass_messenger", 0.0)
            + dropper.get("mass_per_length", 0.0) * encumbrance)
+    supports = data.get("supports") or {}
+    springs = {}
+    arm, stagger = supports.get("steady_arm"), supports.get("stagger")
+    if isinstance(arm, dict) and isinstance(stagger, list) and len(stagger) >= 2:
+        # The steady arm's vertical stiffness is geometric: the zig-zag pull on it,
+        # 2 T_c |s_0 - s_1| / L, over its length (examples/lines/en50318.toml, [supports]).
+        pull = 2.0 * line["contact"]["tension"] * abs(stagger[0] - stagger[1]) / length
+        springs["contact"] = pull / _number(arm, "length", "supports.steady_arm")
+    ms = supports.get("messenger_support")
+    if isinstance(ms, dict):
+        springs["messenger"] = _number(ms, "vertical_stiffness", "supports.messenger_support")
     gaps = np.diff(np.asarray(xs, dtype=float))
     line.update(span_length=length, dropper_x=[float(x) for x in xs],
                 dropper_spacing=float(gaps.mean()), dropper_spacing_uniform=bool(np.ptp(gaps) < 1e-9),
-                dropper_mass_per_length=one * len(xs) / length)
+                dropper_mass_per_length=one * len(xs) / length, support_springs=springs)
     return line
 
 
@@ -288,6 +299,16 @@ def run(a):
               f"{1 / (1 - b):.3f} | {1 / (1 + b):.4f} | {(cw - v) / f1:.2f} | {(cw + v) / f1:.2f} | "
               f"{spacing_period(length, v, cw):.2f} | {spacing_period(length, v, cw) / 2:.2f} | "
               f"{spacing_period(gap, v, cw):.2f} |")
+    if line["support_springs"]:
+        # A point spring k on a string of impedance Z = sqrt(T rho) at angular frequency w:
+        # r = -k / (k + 2 i w Z), t = 2 i w Z / (k + 2 i w Z).
+        print(f"support springs at f1 = {f1:.4f} Hz (which wire carries the wave past a support):")
+        for wire, k in line["support_springs"].items():
+            tension = override.get(wire, line[wire]["tension"])
+            two_wz = 2.0 * (2.0 * math.pi * f1) * math.sqrt(tension * line[wire]["mass_per_length"])
+            r = k / math.hypot(k, two_wz)
+            print(f"  {wire}: k = {k:.0f} N/m, 2 w Z = {two_wz:.0f} N/m, |r| = {r:.4f}, "
+                  f"|t| = {two_wz / math.hypot(k, two_wz):.4f}")
     print(f"predicted period in the spacing: Lambda_1 = {lam:.2f} m (span harmonic k = 1), "
           f"{lam / 2:.2f} m (k = 2), {period(base=gap):.2f} m (dropper harmonic)")
 

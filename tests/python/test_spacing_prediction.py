@@ -93,6 +93,18 @@ def test_period_of_synthetic_line_is_hand_computed(tmp_path):
         in out.stdout
 
 
+def test_support_springs_reflect_as_a_point_spring_on_a_string():
+    line = sp.load_line(ROOT / "examples" / "lines" / "chengdu-chongqing.toml")
+    # Steady arm: 2 x 30 kN x 0.6 m / 50 m = 720 N over 1.2 m = 600 N/m (the line file's comment).
+    assert line["support_springs"]["contact"] == pytest.approx(600.0, rel=1e-12)
+    assert line["support_springs"]["messenger"] == 5.0e5
+    out = run(ROOT / "examples" / "lines" / "chengdu-chongqing.toml", "--speed-kmh", 378)
+    assert out.returncode == 0, out.stderr
+    two_wz = 2 * 2 * math.pi * 2.1 * math.sqrt(30000 * 1.35)
+    assert f"contact: k = 600 N/m, 2 w Z = {two_wz:.0f} N/m, |r| = " \
+           f"{600 / math.hypot(600, two_wz):.4f}" in out.stdout
+
+
 def test_messenger_tension_moves_the_period(tmp_path):
     # Messenger 40 kN on 1 kg/m: c = 200 m/s, beta = 0.25, Lambda = 50 m.
     out = run(line_file(tmp_path), "--speed-kmh", 180, "--tension", 40000)
