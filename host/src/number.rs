@@ -23,6 +23,12 @@ impl fmt::Display for Compact {
     }
 }
 
+/// A value as short as it is exact, in [`Compact`] form (for ids and tables).
+pub fn short(value: f64) -> String {
+    let text = Compact(value).to_string();
+    text.strip_suffix(".0").map_or(text.clone(), str::to_string)
+}
+
 #[cfg(test)]
 mod tests {
     use super::Compact;

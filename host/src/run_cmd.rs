@@ -245,7 +245,7 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
         newton_relative_tolerance: args.newton_relative_tolerance,
     })?;
     contactline::scenario::track::check_section(&scenario)?;
-    let comparison = contactline::reference::seed378::Comparison::of(&scenario)?;
+    contactline::reference::check(&scenario)?;
     let master_name = if args.monolithic {
         "monolithic"
     } else {
@@ -310,11 +310,8 @@ pub fn run(args: &RunArgs) -> Result<ExitCode> {
     if !args.quiet {
         if !results.is_empty() {
             print_table(&results);
-            if let Some(kind) = comparison {
-                out!(
-                    "\n{}",
-                    contactline::reference::seed378::comparison_markdown(kind, &results)
-                );
+            if let Some(section) = contactline::reference::terminal_section(&scenario, &results) {
+                out!("\n{section}");
             }
         }
         let simulated = outcome.completed_steps as f64 * step_s;

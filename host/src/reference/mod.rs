@@ -1,11 +1,17 @@
 //! The comparisons with reference data (crate `contactline-reference`, tests/reference/*.toml)
 //! that the physics crates and the generic reports do not hold: seed Table 1 of the EN 50318
 //! line for the static table ([`en50318_reference`]), seed Table 2 beside a run
-//! ([`seed_table2`]) and the seed's 378 km/h comparisons, Tables 3–5 ([`seed378`]).
-//! [`beside_ours`] is the section a run's report shows beside its statistics.
+//! ([`seed_table2`]) and the seed's 378 km/h comparisons, Tables 3–5 ([`seed378`]), and the
+//! seed's 378 km/h study beside a sweep ([`sweep378`]).
+//!
+//! The generic modules call only the hooks here: [`check`] (the scenario's `compare`, before a
+//! run), [`beside_ours`] (the section a run's report shows beside its statistics),
+//! [`terminal_section`] (what `contactline run` prints after its table), [`for_sweep`] (the
+//! verdict columns and conclusions beside a sweep).
 
 pub mod seed378;
 pub mod seed_table2;
+pub mod sweep378;
 
 use std::fmt::Write;
 use std::sync::OnceLock;
@@ -14,6 +20,28 @@ use catenary::analysis::ReferencePoint;
 
 use crate::analysis::PantographResult;
 use crate::scenario::Scenario;
+
+/// Checks the comparison `scenario` asks for (`compare`) before a run starts.
+///
+/// # Errors
+/// [`seed378::UnknownComparison`] when `compare` names none.
+pub fn check(scenario: &Scenario) -> Result<(), seed378::UnknownComparison> {
+    seed378::Comparison::of(scenario).map(|_| ())
+}
+
+/// The comparison `contactline run` prints after its table of `results`: the one the
+/// scenario's `compare` asks for, None without (or without results).
+pub fn terminal_section(scenario: &Scenario, results: &[PantographResult]) -> Option<String> {
+    let kind = seed378::Comparison::of(scenario).ok().flatten()?;
+    (!results.is_empty()).then(|| seed378::comparison_markdown(kind, results))
+}
+
+/// The comparison beside a sweep of `pantographs` pantographs: its verdict columns in
+/// `cases.csv` and `report.md`, their criteria and the conclusions. Every study gets the seed's
+/// 378 km/h one ([`sweep378`]; the study file's axis `role`s turn on its conclusions).
+pub fn for_sweep(pantographs: usize) -> sweep378::Sweep378 {
+    sweep378::Sweep378::new(pantographs)
+}
 
 /// The reference section of `report.md` for `scenario`'s `results`: the comparison the
 /// scenario asks for (`compare`, [`seed378::Comparison`]), else seed Table 2 beside the

@@ -1,13 +1,14 @@
-//! Study plots (SVG): heat maps of one pantograph statistic over a two-axis grid (seed
-//! Figures 12–13) and the statistics of every pantograph against one axis with the other
-//! axes at their base values (seed Figures 8–11).
+//! Study plots (SVG): heat maps of one pantograph statistic over a two-axis grid and the
+//! statistics of every pantograph against one axis with the other axes at their base values
+//! (the figures of the reference study, examples/studies/chengdu-chongqing-378.toml).
 
 use std::path::Path;
 
 use plotters::prelude::*;
 
-use super::study::{Study, short};
+use super::study::Study;
 use super::table::CaseRow;
+use crate::number::short;
 
 const COLOURS: [RGBColor; 5] = [BLUE, RED, GREEN, MAGENTA, BLACK];
 

@@ -12,12 +12,14 @@ use std::path::{Path, PathBuf};
 
 use serde::Deserialize;
 
-use crate::number::Compact;
+use crate::number::{Compact, short};
+use crate::reference::sweep378::Role;
 use crate::scenario::{LINE_PARAMETER, Scenario};
 
-/// Most cases a study may have unless its file raises the limit with `max_cases`: 1000 (the
-/// seed's grid has 54, and a case of the nonlinear catenary takes minutes of CPU). Checked
-/// before the cases are expanded, so a typo like `to = 1e15` is refused at once.
+/// Most cases a study may have unless its file raises the limit with `max_cases`: 1000
+/// (examples/studies/chengdu-chongqing-378.toml has 54, and a case of the nonlinear catenary
+/// takes minutes of CPU). Checked before the cases are expanded, so a typo like `to = 1e15` is
+/// refused at once.
 pub const DEFAULT_MAX_CASES: usize = 1000;
 
 /// Highest `max_cases` a study file may set: 1 000 000 (each case is checked, and gets a
@@ -65,16 +67,6 @@ pub enum StudyError {
     },
 }
 
-/// What an axis is in the seed's study (for the comparison with its conclusions).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Role {
-    /// Distance between the pantographs, m.
-    Interval,
-    /// Messenger-wire tension, N.
-    MessengerTension,
-}
-
 /// One axis as written in the study file.
 #[derive(Debug, Clone, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -105,7 +97,8 @@ pub struct AxisSpec {
     /// Factor from the value to the display unit, e.g. 0.001 for N → kN.
     #[serde(default)]
     pub display_factor: Option<f64>,
-    /// What the axis is in the seed's study.
+    /// What the axis is in the reference comparison beside the study
+    /// ([`crate::reference::sweep378::Role`]).
     #[serde(default)]
     pub role: Option<Role>,
 }
@@ -364,12 +357,6 @@ fn parse_toml(path: &Path, text: &str) -> Result<toml::Value, String> {
         .map_err(|e| format!("{}: {e}", path.display()))
 }
 
-/// Formats a value as short as it is exact (for ids and tables).
-pub fn short(value: f64) -> String {
-    let text = Compact(value).to_string();
-    text.strip_suffix(".0").map_or(text.clone(), str::to_string)
-}
-
 impl Study {
     /// Reads and expands a study file; checks every axis against the base files.
     ///
@@ -408,7 +395,7 @@ impl Study {
         })?;
         let scenario_raw = parse_toml(&scenario_path, &scenario_text).map_err(file_error)?;
         let base = Scenario::from_file(&scenario_path).map_err(|e| file_error(e.to_string()))?;
-        crate::reference::seed378::Comparison::of(&base).map_err(|e| file_error(e.to_string()))?;
+        crate::reference::check(&base).map_err(|e| file_error(e.to_string()))?;
         let line_path = match base.catenary.parameters.get(LINE_PARAMETER) {
             Some(crate::scenario::ParameterValue::Text(line)) if line.ends_with(".toml") => {
                 Some(PathBuf::from(line))

@@ -1,14 +1,16 @@
 //! `cases.csv`: one row per case, read back from the cases' `stats.json` (their record):
-//! the parameters, every pantograph's statistics and verdicts, and the seed's criteria.
+//! the parameters, every pantograph's statistics and verdicts, and the verdicts of the
+//! reference comparison beside the study ([`crate::reference::for_sweep`]).
 
 use std::fmt::Write;
 use std::path::Path;
 
-use crate::reference::seed378::{self, Row, Seed378, Table};
+use crate::number::short;
+use crate::reference::{self, sweep378::Sweep378};
 use crate::report::json::{PantographStats, StatsJson};
 
 use super::case::{CaseState, case_dir, state};
-use super::study::{Case, Study, short};
+use super::study::{Case, Study};
 
 /// A statistic of a case's `stats.json` record.
 type Statistic = fn(&PantographStats) -> Option<f64>;
@@ -35,10 +37,9 @@ pub struct PantographRow {
     pub stats: Vec<Option<f64>>,
     /// Our EN 50367 rule set's overall verdict.
     pub en50367_pass: bool,
-    /// Every criterion of seed Table 4 (one pantograph) / Table 5 (more) passes.
-    pub seed_criteria_pass: bool,
-    /// Statistical and actual minimum positive (the seed's sweep criterion, 4.3).
-    pub minima_positive: bool,
+    /// The reference comparison's verdicts, in the order of its columns
+    /// ([`crate::reference::sweep378::COLUMNS`]).
+    pub reference: Vec<bool>,
 }
 
 impl PantographRow {
@@ -48,21 +49,6 @@ impl PantographRow {
             .iter()
             .position(|(s, _)| *s == suffix)
             .and_then(|k| self.stats[k])
-    }
-
-    /// As a seed-table row.
-    pub fn seed_row(&self) -> Row {
-        Row {
-            mean: self.get("mean_N"),
-            std: self.get("std_N"),
-            stat_max: self.get("stat_max_N"),
-            stat_min: self.get("stat_min_N"),
-            panhead_range_mm: self.get("panhead_range_mm"),
-            support_uplift_mm: self.get("support_uplift_mm"),
-            actual_max: self.get("max_N"),
-            actual_min: self.get("min_N"),
-            all_pass: None,
-        }
     }
 }
 
@@ -79,33 +65,18 @@ pub struct CaseRow {
     pub pantographs: Vec<PantographRow>,
 }
 
-fn pantograph_row(p: &PantographStats, seed: &Seed378, table: Table) -> PantographRow {
-    let stats = STAT_COLUMNS.iter().map(|(_, value)| value(p)).collect();
-    let mut row = PantographRow {
+fn pantograph_row(p: &PantographStats, comparison: &Sweep378) -> PantographRow {
+    PantographRow {
         name: p.name.clone(),
-        stats,
+        stats: STAT_COLUMNS.iter().map(|(_, value)| value(p)).collect(),
         en50367_pass: p.en50367.pass,
-        seed_criteria_pass: false,
-        minima_positive: false,
-    };
-    let seed_row = row.seed_row();
-    row.seed_criteria_pass = seed378::all_pass(&seed378::acceptance_checks(
-        &seed.acceptance.value,
-        &seed_row,
-        table,
-    ));
-    row.minima_positive = seed378::minima_positive(&seed_row);
-    row
+        reference: comparison.verdicts(p),
+    }
 }
 
 /// Reads every case's state and, when done, its stats.json.
 pub fn collect(study: &Study, out: &Path) -> Vec<CaseRow> {
-    let seed = contactline_reference::seed_378();
-    let table = if study.pantographs.len() > 1 {
-        Table::Five
-    } else {
-        Table::Four
-    };
+    let comparison = reference::for_sweep(study.pantographs.len());
     study
         .cases
         .iter()
@@ -119,7 +90,7 @@ pub fn collect(study: &Study, out: &Path) -> Vec<CaseRow> {
                             None,
                             json.pantographs
                                 .iter()
-                                .map(|p| pantograph_row(p, seed, table))
+                                .map(|p| pantograph_row(p, &comparison))
                                 .collect(),
                         ),
                         Err(e) => ("failed", Some(e.to_string()), Vec::new()),
@@ -145,13 +116,13 @@ fn csv_field(text: &str) -> String {
 /// The CSV text (no wall times: the same cases give the same file on any machine).
 pub fn cases_csv(study: &Study, rows: &[CaseRow]) -> String {
     let mut csv = String::new();
+    let columns = reference::for_sweep(study.pantographs.len()).columns();
     let mut header = vec!["case".to_string(), "status".to_string()];
     header.extend(study.axes.iter().map(|a| a.column()));
     for p in &study.pantographs {
         header.extend(STAT_COLUMNS.iter().map(|(s, _)| format!("{p}.{s}")));
         header.push(format!("{p}.en50367_pass"));
-        header.push(format!("{p}.seed_criteria_pass"));
-        header.push(format!("{p}.minima_positive"));
+        header.extend(columns.iter().map(|c| format!("{p}.{}", c.csv)));
     }
     header.push("error".into());
     let header: Vec<String> = header.iter().map(|h| csv_field(h)).collect();
@@ -168,10 +139,12 @@ pub fn cases_csv(study: &Study, rows: &[CaseRow]) -> String {
                             .map(|v| v.map_or(String::new(), |v| format!("{v:.4}"))),
                     );
                     fields.push(p.en50367_pass.to_string());
-                    fields.push(p.seed_criteria_pass.to_string());
-                    fields.push(p.minima_positive.to_string());
+                    fields.extend(p.reference.iter().map(bool::to_string));
                 }
-                None => fields.extend(std::iter::repeat_n(String::new(), STAT_COLUMNS.len() + 3)),
+                None => fields.extend(std::iter::repeat_n(
+                    String::new(),
+                    STAT_COLUMNS.len() + 1 + columns.len(),
+                )),
             }
         }
         fields.push(csv_field(row.error.as_deref().unwrap_or("")));

@@ -1,0 +1,179 @@
+//! The seed's 378 km/h study (section 4.3) beside a sweep: the verdict columns every
+//! pantograph of a case gets in `cases.csv` and the sweep's `report.md` (the acceptance of seed
+//! Table 4 or 5, [`seed378::acceptance_checks`], and the seed's sweep criterion, minima
+//! positive), and the seed's conclusions beside the cases when the study's axes have the roles
+//! [`Role::Interval`] and [`Role::MessengerTension`] (`role = "..."` in a study file).
+
+use std::fmt::Write;
+
+use serde::Deserialize;
+
+use super::seed378::{self, Row, Table};
+use crate::number::short;
+use crate::report::json::PantographStats;
+
+/// What an axis of a study is in the seed's study (`role` in the study file), for the
+/// comparison with its conclusions.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Role {
+    /// Distance between the pantographs, m.
+    Interval,
+    /// Messenger-wire tension, N.
+    MessengerTension,
+}
+
+/// A verdict column of the comparison: its name in `cases.csv` (after `{pantograph}.`) and its
+/// heading in `report.md` (after the pantograph's name).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Column {
+    /// `cases.csv` suffix.
+    pub csv: &'static str,
+    /// `report.md` heading.
+    pub heading: &'static str,
+}
+
+/// The verdict columns, in the order of [`Sweep378::verdicts`].
+pub const COLUMNS: [Column; 2] = [
+    Column {
+        csv: "seed_criteria_pass",
+        heading: "seed criteria",
+    },
+    Column {
+        csv: "minima_positive",
+        heading: "minima > 0",
+    },
+];
+
+/// Position of the seed's sweep criterion (minima positive) in [`COLUMNS`].
+const MINIMA_POSITIVE: usize = 1;
+
+/// The comparison for a study of `pantographs` pantographs.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Sweep378 {
+    table: Table,
+}
+
+/// A pantograph's `stats.json` statistics as a seed-table row (N, mm).
+fn row_of(p: &PantographStats) -> Row {
+    Row {
+        mean: Some(p.mean_n),
+        std: Some(p.std_n),
+        stat_max: Some(p.stat_max_n),
+        stat_min: Some(p.stat_min_n),
+        panhead_range_mm: Some(p.panhead_range_mm),
+        support_uplift_mm: p.max_support_uplift_mm,
+        actual_max: Some(p.max_n),
+        actual_min: Some(p.min_n),
+        all_pass: None,
+    }
+}
+
+impl Sweep378 {
+    /// Seed Table 4 for one pantograph, Table 5 for more.
+    pub fn new(pantographs: usize) -> Self {
+        Self {
+            table: if pantographs > 1 {
+                Table::Five
+            } else {
+                Table::Four
+            },
+        }
+    }
+
+    /// The verdict columns ([`COLUMNS`]).
+    pub fn columns(&self) -> &'static [Column] {
+        &COLUMNS
+    }
+
+    /// The verdicts of one pantograph of a finished case, in [`COLUMNS`] order: every
+    /// criterion of the seed's acceptance table passes; statistical and actual minimum positive
+    /// (the seed's criterion in its section 4.3).
+    pub fn verdicts(&self, p: &PantographStats) -> Vec<bool> {
+        let seed = contactline_reference::seed_378();
+        let row = row_of(p);
+        vec![
+            seed378::all_pass(&seed378::acceptance_checks(
+                &seed.acceptance.value,
+                &row,
+                self.table,
+            )),
+            seed378::minima_positive(&row),
+        ]
+    }
+
+    /// What the columns mean, for the criteria sentence of the sweep's `report.md`.
+    pub fn criteria(&self) -> String {
+        format!(
+            "*seed criteria* = the acceptance column of seed Table {} as the seed applies it; \
+             *minima > 0* = statistical and actual minimum positive, the seed's criterion in its \
+             section 4.3.",
+            match self.table {
+                Table::Four => 4,
+                Table::Five => 5,
+            }
+        )
+    }
+
+    /// The seed's section 4.3 statements beside the cases, when the axes (`roles`, one per
+    /// axis) have an interval and a messenger tension; else empty. `cases`: every finished
+    /// case's axis values and its trailing (last) pantograph's [`Sweep378::verdicts`].
+    pub fn conclusions(&self, roles: &[Option<Role>], cases: &[(&[f64], &[bool])]) -> String {
+        let mut md = String::new();
+        let role = |r: Role| roles.iter().position(|a| *a == Some(r));
+        let (Some(interval), Some(tension)) = (role(Role::Interval), role(Role::MessengerTension))
+        else {
+            return md;
+        };
+        let seed = contactline_reference::seed_378();
+        let _ = writeln!(
+            md,
+            "\n## Against the seed's conclusion (section 4.3)\n\nThe seed finds the trailing \
+             pantograph acceptable (statistical and actual minimum positive) at 27 kN for 190–215 m, \
+             at 29 kN for every interval but 205, 220 and 230 m, at the nominal 21 kN at 205 m, and in \
+             only two cases over 19–25 kN together; its conclusion: 205 m and 27–29 kN \
+             (tests/reference/seed-378.toml).\n"
+        );
+        let _ = writeln!(
+            md,
+            "| interval (m) | messenger tension (kN) | seed: acceptable | contactline: minima > 0 | agree |\n|---:|---:|---|---|---|"
+        );
+        let (mut agree, mut stated) = (0, 0);
+        let mut ours_low_tension = 0;
+        for (values, verdicts) in cases {
+            let minima_positive = verdicts[MINIMA_POSITIVE];
+            let i = values[interval];
+            let t_kn = values[tension] * 1e-3;
+            if t_kn < 26.0 && minima_positive {
+                ours_low_tension += 1;
+            }
+            let Some(seed_says) = seed.acceptable(t_kn, i) else {
+                continue;
+            };
+            stated += 1;
+            if seed_says == minima_positive {
+                agree += 1;
+            }
+            let _ = writeln!(
+                md,
+                "| {} | {} | {} | {} | {} |",
+                short(i),
+                short(t_kn),
+                if seed_says { "yes" } else { "no" },
+                if minima_positive { "yes" } else { "no" },
+                if seed_says == minima_positive {
+                    "yes"
+                } else {
+                    "**no**"
+                }
+            );
+        }
+        let _ = writeln!(
+            md,
+            "\nOf the {stated} finished cases the seed states an outcome for, {agree} agree. Acceptable \
+             trailing-pantograph cases below 26 kN: {ours_low_tension} here, {} in the seed.",
+            seed.study.other_tensions_acceptable_count.value
+        );
+        md
+    }
+}
