@@ -1,11 +1,12 @@
 //! `contactline statics LINE`: form-finding and static analysis of a line, the pre-sag /
-//! elasticity table of a central span beside seed Table 1, SVG plots, optional JSON.
+//! elasticity table of a central span beside the reference values
+//! ([`contactline::reference::en50318_reference`]), SVG plots, optional JSON.
 
 use anyhow::Context;
 use catenary::analysis::{StaticAnalysis, StaticTable};
 use catenary::line::resolve_line;
 use catenary::mesh::WireKind;
-use contactline::reference::en50318_reference;
+use contactline::reference::{EN50318_REFERENCE_SOURCE, en50318_reference};
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -112,7 +113,7 @@ pub fn run(args: &StaticsArgs) -> anyhow::Result<ExitCode> {
         out!("{}", table.render());
         if let Some(w) = table.worst_elasticity_error() {
             outln!(
-                "largest elasticity error {:.2} % (seed Table 1, benchmark column)",
+                "largest elasticity error {:.2} % ({EN50318_REFERENCE_SOURCE}, benchmark column)",
                 w * 100.0
             );
         }
@@ -337,7 +338,7 @@ fn plot_elasticity(along: &[(f64, f64)], table: &StaticTable, path: &Path) -> an
         .x_label_area_size(40)
         .y_label_area_size(60)
         .caption(
-            "elasticity along the span (line: model, dots: seed Table 1)",
+            format!("elasticity along the span (line: model, dots: {EN50318_REFERENCE_SOURCE})"),
             ("sans-serif", 20),
         )
         .build_cartesian_2d(x0..x1, 0.0..e1)?;

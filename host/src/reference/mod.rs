@@ -2,7 +2,8 @@
 //! that the physics crates and the generic reports do not hold: seed Table 1 of the EN 50318
 //! line for the static table ([`en50318_reference`]), seed Table 2 beside a run
 //! ([`seed_table2`]) and the seed's 378 km/h comparisons, Tables 3–5 ([`seed378`]), and the
-//! seed's 378 km/h study beside a sweep ([`sweep378`]).
+//! seed's 378 km/h study beside a sweep ([`sweep378`]); seed Table 2 as the target of the
+//! EN 50318 validation ([`validation`]).
 //!
 //! The generic modules call only the hooks here: [`check`] (the scenario's `compare`, before a
 //! run), [`beside_ours`] (the section a run's report shows beside its statistics),
@@ -12,6 +13,7 @@
 pub mod seed378;
 pub mod seed_table2;
 pub mod sweep378;
+pub mod validation;
 
 use std::fmt::Write;
 use std::sync::OnceLock;
@@ -64,6 +66,9 @@ pub fn beside_ours(scenario: &Scenario, results: &[PantographResult]) -> String 
     }
     md
 }
+
+/// The source of [`en50318_reference`] as tables and plots name it.
+pub const EN50318_REFERENCE_SOURCE: &str = "seed Table 1";
 
 /// Seed Table 1 for the EN 50318 reference catenary: support and droppers d1–d9 of a span, as
 /// the reference points of [`catenary::analysis::StaticAnalysis::table`].

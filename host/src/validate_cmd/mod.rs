@@ -3,7 +3,7 @@
 //! reference pantograph (pantograph-lumped), at 320 km/h, run by the host's monolithic runner
 //! (`contactline::monolithic`, the one behind `contactline run --monolithic`); statistics over
 //! the central analysis section (220–330 m, spans 5–6 of 10) with the host's filters, beside
-//! seed Table 2 (tests/reference/seed.toml).
+//! the reference benchmark ([`contactline::reference::validation`]).
 //!
 //! `contactline validate [options]` runs one variant and prints its table; `--from-csv FILE`
 //! re-evaluates a saved record; `--suite FILE.md` runs every variant of docs/validation.md as
@@ -47,7 +47,7 @@ fn print_single(o: &RunOptions) -> Result<()> {
     );
     out!(
         "{}",
-        table::against_table2(result.stats(o.filter), Some(result.max_support_uplift))
+        table::against_target(result.stats(o.filter), Some(result.max_support_uplift))
     );
     outln!(
         "\n{} unknowns; set-up {:.1} s; {} steps of {} s in {:.1} s wall: wall/simulated = {:.1}",
@@ -83,6 +83,6 @@ pub fn run(args: &ValidateArgs) -> Result<()> {
         "record {path}; section {start}–{end} m ({samples} samples); filter: {}",
         o.filter.describe()
     );
-    out!("{}", table::against_table2(&stats, None));
+    out!("{}", table::against_target(&stats, None));
     Ok(())
 }

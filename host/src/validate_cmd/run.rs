@@ -53,7 +53,8 @@ impl Stats {
         }
     }
 
-    /// The seven statistics of seed Table 2, in its order.
+    /// The seven statistics of the validation's target, in the order of
+    /// [`contactline::reference::validation::target`].
     pub fn table2(&self) -> [f64; 7] {
         [
             self.mean,

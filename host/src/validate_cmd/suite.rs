@@ -14,7 +14,9 @@ use contactline::stats::en50367::mean_force_band;
 use super::options::SuiteOptions;
 use super::report::{self, FmuResult, SuiteResults};
 use super::run::{RunResult, Stats};
-use super::table::{error, target_mean};
+use contactline::reference::validation::{self, target_mean};
+
+use super::table::error;
 
 /// Baseline static uplift F0 (N), the default of a run: the reference pantograph's.
 pub const BASELINE_F0: f64 = pantograph_lumped::PantographParameters::REFERENCE.static_force;
@@ -63,6 +65,11 @@ impl Job {
         }
     }
 
+    /// A setting of the reference model ([`validation::SourceSetting`]) as a job.
+    fn source(setting: validation::SourceSetting, group: Group) -> Self {
+        Self::run(setting.key, setting.label, setting.args, group)
+    }
+
     /// The options as they would be typed (`–` for none).
     pub fn option_text(&self) -> String {
         if self.args.is_empty() {
@@ -105,24 +112,14 @@ fn fixed_jobs(with_fmu: bool) -> Vec<Job> {
             &["--beta", "0", "--newton-relative-tolerance", "1e-5"],
             Numerics,
         ),
-        Job::run(
-            "mesh-contact-0.25",
-            "contact-wire elements 0.25 m (the seed's; default 0.5 m)",
-            &["--contact-element", "0.25"],
-            Numerics,
-        ),
+        Job::source(validation::SOURCE_CONTACT_MESH, Numerics),
         Job::run(
             "mesh-messenger-1.0",
             "messenger elements 1.0 m (default 0.5 m)",
             &["--messenger-element", "1.0"],
             Numerics,
         ),
-        Job::run(
-            "kc-200k",
-            "contact stiffness k_c = 200 kN/m (the seed's value)",
-            &["--contact-stiffness", "200000"],
-            Sensitivity,
-        ),
+        Job::source(validation::SOURCE_CONTACT_STIFFNESS, Sensitivity),
         Job::run(
             "beta-0",
             "Rayleigh β = 0 (α only)",

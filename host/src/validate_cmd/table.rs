@@ -1,93 +1,24 @@
-//! Markdown tables: statistics beside seed Table 2, and variants beside the baseline.
+//! Markdown tables: statistics beside the validation's target (the reference comparison,
+//! [`contactline::reference::validation`]), and variants beside the baseline.
 
-use std::fmt::Write;
+use contactline::reference::validation;
 
 use super::run::Stats;
-
-/// Seed Table 2, "Benchmark" column (tests/reference/seed.toml): (label, value N), in the
-/// order of [`Stats::table2`].
-pub fn target() -> Vec<(&'static str, f64)> {
-    contactline_reference::seed()
-        .table_2
-        .statistics
-        .iter()
-        .map(|s| (s.label.as_str(), s.value))
-        .collect()
-}
-
-/// Tolerances against seed Table 2 (fraction; tests/reference/tolerances.toml), in the order of
-/// [`target`].
-pub fn tolerance() -> Vec<f64> {
-    let tolerances = &contactline_reference::tolerances().table_2;
-    contactline_reference::seed()
-        .table_2
-        .statistics
-        .iter()
-        .map(|s| tolerances.of(&s.key))
-        .collect()
-}
-
-/// The Fm target (N).
-pub fn target_mean() -> f64 {
-    contactline_reference::seed().table_2.value("mean")
-}
 
 /// Relative error of `value` against `target` (fraction).
 pub fn error(value: f64, target: f64) -> f64 {
     (value - target) / target
 }
 
-/// The statistics that miss their tolerance: (name, error).
+/// The statistics that miss their tolerance against the validation's target: (name, error).
 pub fn misses(stats: &Stats) -> Vec<(&'static str, f64)> {
-    let mut out: Vec<(&'static str, f64)> = target()
-        .into_iter()
-        .zip(stats.table2().iter().zip(tolerance()))
-        .filter_map(|((name, target), (value, tolerance))| {
-            let e = error(*value, target);
-            (e.abs() > tolerance).then_some((name, e))
-        })
-        .collect();
-    if stats.loss_of_contact > 0.0 {
-        out.push(("contact loss", stats.loss_of_contact));
-    }
-    out
+    validation::misses(&stats.table2(), stats.loss_of_contact)
 }
 
-/// Statistics beside seed Table 2 with error, tolerance and verdict; `uplift` adds a row.
-pub fn against_table2(stats: &Stats, uplift: Option<f64>) -> String {
-    let mut s = String::new();
-    s.push_str("| statistic | measured (N) | seed Table 2 (N) | error | tolerance | verdict |\n");
-    s.push_str("|---|---|---|---|---|---|\n");
-    for ((name, target), (value, tolerance)) in
-        target().iter().zip(stats.table2().iter().zip(tolerance()))
-    {
-        let e = error(*value, *target);
-        let verdict = if e.abs() <= tolerance { "pass" } else { "MISS" };
-        let _ = writeln!(
-            s,
-            "| {name} | {value:.2} | {target:.2} | {:+.1} % | {:.0} % | {verdict} |",
-            100.0 * e,
-            100.0 * tolerance
-        );
-    }
-    let _ = writeln!(
-        s,
-        "| contact loss | {:.2} % | 0 % | | 0 | {} |",
-        100.0 * stats.loss_of_contact,
-        if stats.loss_of_contact == 0.0 {
-            "pass"
-        } else {
-            "MISS"
-        }
-    );
-    if let Some(u) = uplift {
-        let _ = writeln!(
-            s,
-            "| max support uplift (section) | {:.1} mm | | | | |",
-            1e3 * u
-        );
-    }
-    s
+/// Statistics beside the validation's target with error, tolerance and verdict; `uplift`
+/// adds a row.
+pub fn against_target(stats: &Stats, uplift: Option<f64>) -> String {
+    validation::against_target(&stats.table2(), stats.loss_of_contact, uplift)
 }
 
 /// `value` and its change from `base` ("162.4 (+0.2 %)").
@@ -115,27 +46,10 @@ pub fn variant_row(label: &str, option: &str, stats: &Stats, base: Option<&Stats
     )
 }
 
-/// Two runs of the same case side by side, all seven statistics.
+/// Two runs of the same case side by side, all seven statistics and the target.
 pub fn side_by_side(left_name: &str, left: &Stats, right_name: &str, right: &Stats) -> String {
-    let mut s = String::new();
-    let _ = writeln!(
-        s,
-        "| statistic | {left_name} | {right_name} | difference | seed Table 2 |"
-    );
-    s.push_str("|---|---|---|---|---|\n");
-    for (k, (name, target)) in target().iter().enumerate() {
-        let (a, b) = (left.table2()[k], right.table2()[k]);
-        let _ = writeln!(
-            s,
-            "| {name} | {a:.2} | {b:.2} | {:+.2} % | {target:.2} |",
-            100.0 * error(b, a)
-        );
-    }
-    let _ = writeln!(
-        s,
-        "| contact loss | {:.2} % | {:.2} % | | 0 % |",
-        100.0 * left.loss_of_contact,
-        100.0 * right.loss_of_contact
-    );
-    s
+    validation::side_by_side(
+        (left_name, &left.table2(), left.loss_of_contact),
+        (right_name, &right.table2(), right.loss_of_contact),
+    )
 }
