@@ -83,12 +83,13 @@ pub fn support_positions(scenario: &Scenario, outcome: &RunOutcome) -> Vec<f64> 
 /// Largest uplift of the supports inside the section while the pantograph whose track
 /// positions are `positions` passes them, m; None without uplift outputs.
 ///
-/// Support uplift is a per-pantograph quantity (seed Table 5 gives the leading and the
-/// trailing pantograph their own): support j counts for a pantograph over the samples in
-/// which that pantograph is nearer to support j than to its neighbours, i.e. between the
-/// midpoints to the previous and the next support (half `span_length_m`, else the record,
-/// when a support has no neighbour). Supports whose position is unknown cannot be
-/// attributed; their largest uplift over the whole run counts for every pantograph.
+/// Support uplift is a per-pantograph quantity (the reference comparison of two pantographs in
+/// [`crate::reference`] gives the leading and the trailing one their own): support j counts
+/// for a pantograph over the samples in which that pantograph is nearer to support j than to
+/// its neighbours, i.e. between the midpoints to the previous and the next support (half
+/// `span_length_m`, else the record, when a support has no neighbour). Supports whose position
+/// is unknown cannot be attributed; their largest uplift over the whole run counts for every
+/// pantograph.
 pub fn support_uplift_while_passing(
     scenario: &Scenario,
     outcome: &RunOutcome,
@@ -132,8 +133,8 @@ pub fn support_uplift_while_passing(
     attributed.chain(unknown).reduce(f64::max)
 }
 
-/// Peak-to-peak head displacement over the sample window, m (the seed's "range of panhead
-/// vibration", Table 3).
+/// Peak-to-peak head displacement over the sample window, m (the "range of panhead
+/// vibration" of the reference comparison at 378 km/h in [`crate::reference`]).
 pub fn panhead_range(outcome: &RunOutcome, head_position: usize, window: Range<usize>) -> f64 {
     let head = &outcome.series.columns[head_position][window];
     let (lo, hi) = head

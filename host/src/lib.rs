@@ -18,7 +18,7 @@
 //! name) → [`cosim`] (the co-simulation run) · [`monolithic`] (the in-process run) →
 //! [`analysis`] (statistics and verdicts per pantograph) → [`report`] (result files) → [`ssp`]
 //! (SSP packages) · [`study`] (the co-simulation error study) → [`reference`](crate::reference)
-//! (the comparisons with the seed's tables) → [`run_files`] (a run analysed and written, for
+//! (the comparisons with reference data) → [`run_files`] (a run analysed and written, for
 //! `run` and every sweep case) → [`sweep`] (parameter studies).
 #![warn(missing_docs)]
 

@@ -1,5 +1,5 @@
-//! `report.md`: run summary, conventions, statistics, seed Table 2 beside ours, EN 50367
-//! verdicts and the plots.
+//! `report.md`: run summary, conventions, statistics, the reference comparison beside them
+//! (made by the caller, [`crate::reference::beside_ours`]), EN 50367 verdicts and the plots.
 
 use std::fmt::Write;
 
