@@ -6,6 +6,7 @@ use std::path::Path;
 
 use anyhow::{Context, Result};
 use catenary::analysis::StaticAnalysis;
+use contactline::reference::validation::{target, target_mean, tolerance};
 use contactline::reference::{EN50318_REFERENCE_SOURCE, en50318_reference};
 use contactline::stats::band::FilterKind;
 use contactline::stats::en50367::mean_force_band;
@@ -15,8 +16,6 @@ use super::run::{self, RunResult, Stats};
 use super::suite::{
     BASELINE_F0, CHECK_SPEED_KMH, Group, Job, Outcome, queue_position, static_force_of,
 };
-use contactline::reference::validation::{target, target_mean, tolerance};
-
 use super::table::{self, error};
 
 /// First line of the generated block.
@@ -369,6 +368,41 @@ fn calibration_section(
     }
 }
 
+/// The baseline row's label: the values of a run with every option at its default, read from
+/// where each default lives (the catenary's parameters, the reference pantograph, the default
+/// line, the catenary's time step).
+fn baseline_label() -> String {
+    let o = RunOptions::default();
+    let (arm, contact, messenger) = match run::line(&o) {
+        Ok(line) => (
+            line.supports
+                .iter()
+                .find_map(|s| s.steady_arm.as_ref())
+                .map_or(f64::NAN, |a| a.length),
+            line.sections
+                .first()
+                .map_or(f64::NAN, |s| s.contact_wire.element_length),
+            line.sections
+                .first()
+                .and_then(|s| s.messenger_wire.as_ref())
+                .map_or(f64::NAN, |w| w.element_length),
+        ),
+        Err(_) => (f64::NAN, f64::NAN, f64::NAN),
+    };
+    let step = o.step.unwrap_or(catenary::parameters::TIME_STEP.default);
+    let dampings: Vec<String> = o.dampings().iter().map(f64::to_string).collect();
+    format!(
+        "baseline (k_c {} kN/m, c {}, F0 {} N, α {}, β {:e}, arm {arm} m, {contact} m / {messenger} m \
+         elements, {} ms)",
+        o.contact_stiffness * 1e-3,
+        dampings.join("/"),
+        o.static_force,
+        o.alpha,
+        o.beta,
+        step * 1e3
+    )
+}
+
 fn variant_table(results: &SuiteResults, group: Group, title: &str, s: &mut String) {
     s.push_str(title);
     let Some((_, base)) = run_of(results, "baseline") else {
@@ -377,7 +411,7 @@ fn variant_table(results: &SuiteResults, group: Group, title: &str, s: &mut Stri
     };
     s.push_str(table::VARIANT_HEADER);
     s.push_str(&table::variant_row(
-        "baseline (k_c 50 kN/m, c 100/0/0, F0 169 N, α 0.0125, β 1e-4, arm 1.5 m, 0.5 m / 0.5 m elements, 0.5 ms)",
+        &baseline_label(),
         "–",
         &base.butterworth,
         None,
@@ -556,4 +590,19 @@ pub fn splice_into(path: &Path, generated: &str) -> Result<()> {
         None => format!("{}\n{block}", old.trim_end()),
     };
     std::fs::write(path, new).with_context(|| format!("writing {}", path.display()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Golden (guards a regression): the label docs/validation.md shows for the baseline row.
+    #[test]
+    fn the_baseline_label_gives_the_defaults_of_a_run() {
+        assert_eq!(
+            baseline_label(),
+            "baseline (k_c 50 kN/m, c 100/0/0, F0 169 N, α 0.0125, β 1e-4, arm 1.5 m, \
+             0.5 m / 0.5 m elements, 0.5 ms)"
+        );
+    }
 }
