@@ -148,6 +148,20 @@ mod tests {
     }
 
     #[test]
+    fn the_terminal_shows_only_the_comparison_asked_for_and_an_unknown_one_is_refused() {
+        let mut scenario = Scenario::builtin_default().unwrap();
+        let results = [at_seed_table_2()];
+        assert!(check(&scenario).is_ok());
+        assert_eq!(terminal_section(&scenario, &results), None);
+        scenario.compare = Some("seed-378-single".into());
+        let shown = terminal_section(&scenario, &results).unwrap();
+        assert!(shown.starts_with("## Seed Table 3"), "{shown}");
+        assert_eq!(terminal_section(&scenario, &[]), None);
+        scenario.compare = Some("seed-379".into());
+        assert!(check(&scenario).is_err());
+    }
+
+    #[test]
     fn seed_table_1_has_the_support_and_nine_droppers_with_their_numbers() {
         let points = en50318_reference();
         let names: Vec<&str> = points.iter().map(|p| p.name.as_str()).collect();

@@ -177,3 +177,71 @@ impl Sweep378 {
         md
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::report::json::VerdictJson;
+
+    /// A pantograph of `stats.json` with the statistics of a seed-table row (its σ bands and
+    /// contact loss, which the comparison does not read, at zero).
+    fn stats_of(name: &str, row: &Row) -> PantographStats {
+        PantographStats {
+            name: name.into(),
+            mean_n: row.mean.unwrap(),
+            std_n: row.std.unwrap_or(0.0),
+            std_0_2_n: 0.0,
+            std_0_5_n: 0.0,
+            std_5_20_n: 0.0,
+            stat_max_n: row.stat_max.unwrap(),
+            stat_min_n: row.stat_min.unwrap(),
+            max_n: row.actual_max.unwrap(),
+            min_n: row.actual_min.unwrap(),
+            loss_of_contact_pct: 0.0,
+            max_support_uplift_mm: row.support_uplift_mm,
+            panhead_range_mm: row.panhead_range_mm.unwrap_or(0.0),
+            en50367: VerdictJson {
+                pass: false,
+                checks: Vec::new(),
+            },
+        }
+    }
+
+    #[test]
+    fn seed_table_5_rows_get_the_seed_verdicts_and_the_criteria_name_the_table() {
+        let seed = contactline_reference::seed_378();
+        let double = Sweep378::new(2);
+        let leading = stats_of("leading", &seed.table5.leading.value);
+        let trailing = stats_of("trailing", &seed.table5.trailing.value);
+        // Seed Table 5: the leading pantograph passes every criterion, the trailing one fails
+        // on both minima (so its minima are not both positive either).
+        assert_eq!(double.verdicts(&leading), [true, true]);
+        assert_eq!(double.verdicts(&trailing), [false, false]);
+        assert_eq!(double.columns().len(), double.verdicts(&leading).len());
+        assert!(double.criteria().contains("seed Table 5"));
+        assert!(Sweep378::new(1).criteria().contains("seed Table 4"));
+    }
+
+    #[test]
+    fn conclusions_need_both_roles_and_count_the_cases_that_agree() {
+        let comparison = Sweep378::new(2);
+        let roles = [Some(Role::Interval), Some(Role::MessengerTension)];
+        // Seed section 4.3: acceptable at 27 kN for 215 m, not at 27 kN for 220 m; no outcome
+        // stated at 21 kN for 210 m (below 26 kN: counted as ours when minima are positive).
+        let cases: [(&[f64], &[bool]); 3] = [
+            (&[215.0, 27_000.0], &[false, true]),
+            (&[220.0, 27_000.0], &[false, true]),
+            (&[210.0, 21_000.0], &[false, true]),
+        ];
+        let md = comparison.conclusions(&roles, &cases);
+        assert!(md.contains("| 215 | 27 | yes | yes | yes |"), "{md}");
+        assert!(md.contains("| 220 | 27 | no | yes | **no** |"), "{md}");
+        assert!(!md.contains("| 210 |"), "{md}");
+        assert!(
+            md.contains("Of the 2 finished cases the seed states an outcome for, 1 agree.")
+                && md.contains("below 26 kN: 1 here"),
+            "{md}"
+        );
+        assert_eq!(comparison.conclusions(&roles[..1], &cases), "");
+    }
+}
