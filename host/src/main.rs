@@ -61,8 +61,8 @@ enum Command {
     Statics(statics_cmd::StaticsArgs),
     /// Parameter study: every case of a study file, in parallel and resumable.
     Sweep(sweep_cmd::SweepArgs),
-    /// EN 50318 validation, monolithic, beside seed Table 2: one variant, a saved record, or
-    /// the whole suite of docs/validation.md.
+    /// EN 50318 validation, monolithic, beside the reference statistics: one variant, a saved
+    /// record, or the whole suite of docs/validation.md.
     Validate(Box<validate_cmd::ValidateArgs>),
     /// Write a scenario's coupled system as an SSP 1.0 package (FMUs, connections, parameter
     /// values, default experiment) for system simulators.

@@ -14,7 +14,7 @@ use super::butterworth::FilterDesignError;
 
 /// The assessment band (EN 50367 frequency range of interest).
 pub const BAND_0_20: Band = Band::up_to(20.0);
-/// Low-frequency band of seed Table 2.
+/// Low-frequency band of the EN 50318 statistics (0–2 Hz).
 pub const BAND_0_2: Band = Band::up_to(2.0);
 /// Band 0–5 Hz.
 pub const BAND_0_5: Band = Band::up_to(5.0);

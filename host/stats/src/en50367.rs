@@ -1,6 +1,6 @@
 //! EN 50367 acceptance checks on contact-force statistics, as a versioned rule set.
 //!
-//! Rule set [`RULE_SET`] (AC lines, v > 200 km/h; EN 50367 as quoted by the seed paper):
+//! Rule set [`RULE_SET`] (AC lines, v > 200 km/h; EN 50367 as quoted by the paper behind tests/reference/seed.toml):
 //! 1. `mean_force`: 0.00047 v² + 60 < Fm < 0.00097 v² + 70 N (v in km/h; only defined above
 //!    200 km/h, otherwise not evaluated);
 //! 2. `statistical_min`: Fm − 3σ > 0;
@@ -12,7 +12,7 @@
 //!
 //! The checks are one rule code over a [`LimitSet`] ([`evaluate`]); [`assess`] applies the
 //! limits above, a report that applies another document's limits to the same indicators (the
-//! host's comparison with the seed's 378 km/h acceptance) gives its own set.
+//! host's reference comparisons) gives its own set.
 
 use serde::{Deserialize, Serialize};
 
