@@ -61,9 +61,9 @@ pub struct RunArgs {
     /// Run the monolithic reference (catenary and pantograph models in-process, no FMI).
     #[arg(long)]
     monolithic: bool,
-    /// Catenary model: nonlinear (the Catenary FMU's default: the full model, the reference)
-    /// or linearised (faster, accuracy in docs/performance.md); sets the catenary parameter
-    /// `model`.
+    /// Catenary model: nonlinear (the Catenary FMU's default: the full model, the reference),
+    /// linearised (fastest) or split (the nonlinear force through the linearised matrices);
+    /// accuracy and speed in docs/performance.md; sets the catenary parameter `model`.
     #[arg(long, value_name = "MODEL", value_parser = ["linearised", "nonlinear", "split"])]
     catenary_model: Option<String>,
     /// Relative Newton tolerance of the nonlinear catenary model (e.g. 1e-8 for a tight
