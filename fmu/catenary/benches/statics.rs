@@ -3,23 +3,13 @@
 //!
 //! Run: `cargo bench -p catenary --bench statics` (optionally `-- LINE.toml`).
 
-use catenary::analysis::{ReferencePoint, StaticAnalysis};
+use catenary::analysis::StaticAnalysis;
 use catenary::line::resolve_line;
 use std::time::Instant;
 
-/// Seed Table 1 (tests/reference/seed.toml) as the static table's reference points.
-fn en50318_reference() -> Vec<ReferencePoint> {
-    contactline_reference::seed()
-        .table_1
-        .points
-        .iter()
-        .map(|p| ReferencePoint {
-            name: p.name.clone(),
-            pre_sag: p.pre_sag,
-            elasticity: p.elasticity,
-        })
-        .collect()
-}
+#[path = "../tests/support/seed_table1.rs"]
+mod seed_table1;
+use seed_table1::en50318_reference;
 
 fn main() {
     faer::set_global_parallelism(faer::Par::Seq);

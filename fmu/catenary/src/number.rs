@@ -1,6 +1,6 @@
 //! Numbers in messages, printed compactly: Rust's `{}` writes 1e300 as a 301-digit decimal,
 //! which buries the message a host shows from the FMU log; [`Compact`] writes `1e300`.
-//! (The host has the same rule for its own messages, `host/src/number.rs`.)
+//! The host writes its own messages with it too (`host/src/number.rs`).
 
 use std::fmt;
 
@@ -27,12 +27,39 @@ mod tests {
     use super::Compact;
 
     #[test]
-    fn ordinary_numbers_print_as_with_display_and_extreme_ones_with_an_exponent() {
+    fn message_numbers_keep_their_digits_and_extreme_ones_take_an_exponent() {
         assert_eq!(Compact(277.5).to_string(), "277.5");
         assert_eq!(Compact(1e300).to_string(), "1e300");
         assert_eq!(Compact(-2.5e-300).to_string(), "-2.5e-300");
         assert_eq!(Compact(f64::NAN).to_string(), "NaN");
         assert_eq!(format!("{:.1}", Compact(3.6e300)), "3.6e300");
         assert_eq!(format!("{:.2}", Compact(127.664)), "127.66");
+    }
+
+    #[test]
+    fn ordinary_numbers_print_as_with_display_and_extreme_ones_with_an_exponent() {
+        let cases = [
+            (14000.0, "14000"),
+            (0.001, "0.001"),
+            (-5.0, "-5"),
+            (0.0, "0"),
+            (1e15, "1e15"),
+            (1e308, "1e308"),
+            (-2.5e-300, "-2.5e-300"),
+            (123_456_789_012_345.0, "123456789012345"),
+            (f64::NAN, "NaN"),
+            (f64::INFINITY, "inf"),
+        ];
+        for (value, text) in cases {
+            assert_eq!(Compact(value).to_string(), text, "{value:e}");
+        }
+    }
+
+    #[test]
+    fn a_precision_is_honoured_in_both_forms() {
+        assert_eq!(format!("{:.2}", Compact(355.555_6)), "355.56");
+        assert_eq!(format!("{:.4}", Compact(2.25e301)), "2.2500e301");
+        assert_eq!(format!("{:.1}", Compact(-3e-9)), "-3.0e-9");
+        assert_eq!(format!("{:.1}", Compact(0.0)), "0.0");
     }
 }

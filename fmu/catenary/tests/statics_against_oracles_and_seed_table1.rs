@@ -2,25 +2,15 @@
 //! catenary (seed Table 1). Reference numbers, tolerances and their sources:
 //! tests/reference/{seed,oracles,tolerances}.toml.
 
-use catenary::analysis::{ReferencePoint, StaticAnalysis};
+use catenary::analysis::StaticAnalysis;
 use catenary::assembly::Assembly;
 use catenary::linalg::generalized_eigen;
 use catenary::line::builtin_line;
 use catenary::mesh::mesh_line;
 
-/// Seed Table 1 (tests/reference/seed.toml) as the static table's reference points.
-fn en50318_reference() -> Vec<ReferencePoint> {
-    contactline_reference::seed()
-        .table_1
-        .points
-        .iter()
-        .map(|p| ReferencePoint {
-            name: p.name.clone(),
-            pre_sag: p.pre_sag,
-            elasticity: p.elasticity,
-        })
-        .collect()
-}
+#[path = "support/seed_table1.rs"]
+mod seed_table1;
+use seed_table1::en50318_reference;
 
 #[test]
 fn oracle_wire_sag() {
