@@ -361,12 +361,6 @@ impl LinearisedStepper {
         })
     }
 
-    /// Remainder passes (linear solves of the nonlinear model) over all steps so far; 0 for
-    /// the linearised model.
-    pub fn remainder_passes(&self) -> usize {
-        self.remainder.as_ref().map_or(0, |r| r.passes)
-    }
-
     /// The split model's remainder the next step starts from (part of the state it
     /// continues from); `None` for the linearised model or before the first step.
     pub fn remainder_start(&self) -> Option<&[f64]> {
@@ -608,7 +602,6 @@ impl LinearisedStepper {
             }
             let tolerance = self.params.residual_tolerance + self.params.relative_tolerance * scale;
             if norm <= tolerance {
-                g.passes += solves;
                 return Ok((passes, changes, norm));
             }
             // Solve again with the new g: the free acceleration moves by −J⁻¹(g − g_held).
@@ -628,9 +621,6 @@ impl LinearisedStepper {
             if solves >= self.params.remainder_passes {
                 // Accepted unevaluated: the next step starts from g at the last evaluated
                 // iterate (in `trial_full`), which the saved state carries.
-                if let Some(g) = &mut self.remainder {
-                    g.passes += solves;
-                }
                 return Ok((passes, changes, norm));
             }
         }

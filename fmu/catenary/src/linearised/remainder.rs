@@ -37,8 +37,6 @@ pub(super) struct Remainder {
     /// Trial unknowns and velocities.
     pub(super) q: Vec<f64>,
     pub(super) v: Vec<f64>,
-    /// Remainder passes (linear solves) over all steps.
-    pub(super) passes: usize,
 }
 
 impl Remainder {
@@ -56,7 +54,6 @@ impl Remainder {
             product: vec![0.0; n],
             q: vec![0.0; n],
             v: vec![0.0; n],
-            passes: 0,
         }
     }
 
