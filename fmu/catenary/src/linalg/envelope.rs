@@ -372,6 +372,64 @@ impl EnvelopeCholesky {
         layout.unpermute(w, rhs);
     }
 
+    /// Solves $A x = b$ in place for a `rhs` that is zero outside a few clustered rows, over
+    /// the rows where the solution matters (original numbering, as
+    /// [`Self::solve_in_place`]).
+    ///
+    /// As [`Self::inverse_column`] for a block of columns: the forward substitution starts at
+    /// the first non-zero row of $b$ (factor numbering) and stops, after the last one, once a
+    /// half-bandwidth of consecutive entries is below `negligible` times the largest; the
+    /// backward one stops the same way below the first non-zero row. Entries outside are set
+    /// to zero. Returns the rows computed (a zero `rhs` computes none).
+    pub fn solve_local_in_place(&mut self, rhs: &mut [f64], negligible: f64) -> usize {
+        let layout = &self.layout;
+        let n = layout.dim();
+        let window = self.window;
+        let w = &mut self.work;
+        layout.permute(rhs, w);
+        let Some(lo) = w.iter().position(|x| *x != 0.0) else {
+            rhs.fill(0.0);
+            return 0;
+        };
+        let hi = w.iter().rposition(|x| *x != 0.0).expect("a non-zero row");
+        let mut end = n;
+        let (mut largest, mut quiet) = (0.0f64, 0);
+        for i in lo..n {
+            forward_row(layout, &self.factor, &self.inverse_diagonal, w, i);
+            largest = largest.max(w[i].abs());
+            if i > hi && w[i].abs() < negligible * largest {
+                quiet += 1;
+                if quiet >= window {
+                    end = i + 1;
+                    break;
+                }
+            } else {
+                quiet = 0;
+            }
+        }
+        w[end..].fill(0.0);
+        let mut begin = 0;
+        let (mut largest, mut quiet) = (0.0f64, 0);
+        for i in (0..end).rev() {
+            let x = backward_row(layout, &self.factor, &self.inverse_diagonal, w, i);
+            largest = largest.max(x.abs());
+            if i < lo && x.abs() < negligible * largest {
+                quiet += 1;
+                if quiet >= window {
+                    begin = i;
+                    break;
+                }
+            } else {
+                quiet = 0;
+            }
+        }
+        // Rows below `begin` hold partial sums of the backward pass: the solution there is
+        // negligible.
+        w[..begin].fill(0.0);
+        layout.unpermute(w, rhs);
+        end - begin
+    }
+
     /// Column `k` (factor numbering) of $A^{-1}$ over the segment where it matters: returns
     /// the segment's first position and its values (factor numbering).
     ///
@@ -686,6 +744,38 @@ mod tests {
                 assert!((kept - x).abs() <= 1e-11 * largest, "entry {p}");
             }
         }
+    }
+
+    #[test]
+    fn a_local_solve_is_the_full_solve_where_it_matters() {
+        let n = 400;
+        let a = scrambled_band(n, 3);
+        let mut llt = EnvelopeCholesky::new(a.symbolic());
+        llt.factorize(a.val()).unwrap();
+        let order = llt.layout().order().to_vec();
+        // A load on a few clustered rows (factor numbering 150..160) and one more at 190.
+        let mut b = vec![0.0; n];
+        for (k, p) in (150..160).chain([190]).enumerate() {
+            b[order[p]] = 1.0 + k as f64;
+        }
+        let mut full = b.clone();
+        llt.solve_in_place(&mut full);
+        let largest = full.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        // Nothing negligible: bit for bit the full solve.
+        let mut x = b.clone();
+        assert_eq!(llt.solve_local_in_place(&mut x, 0.0), n);
+        assert!(x.iter().zip(&full).all(|(a, b)| a.to_bits() == b.to_bits()));
+        // Stopped where negligible: fewer rows, the solve's values to that size.
+        let mut x = b.clone();
+        let rows = llt.solve_local_in_place(&mut x, 1e-12);
+        assert!(rows < n && rows >= 41, "{rows} rows");
+        for (p, (kept, exact)) in x.iter().zip(&full).enumerate() {
+            assert!((kept - exact).abs() <= 1e-11 * largest, "entry {p}");
+        }
+        // A zero load computes nothing.
+        let mut zero = vec![0.0; n];
+        assert_eq!(llt.solve_local_in_place(&mut zero, 1e-12), 0);
+        assert!(zero.iter().all(|x| *x == 0.0));
     }
 
     #[test]
