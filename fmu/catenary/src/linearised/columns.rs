@@ -16,7 +16,7 @@ pub(crate) const TRUNCATION: f64 = 1e-15;
 
 /// Relative size (of the largest entry so far) at which the local solve of a column stops:
 /// three orders below [`TRUNCATION`], so the kept entries are the full solve's to rounding.
-const NEGLIGIBLE: f64 = 1e-18;
+pub(super) const NEGLIGIBLE: f64 = 1e-18;
 
 /// Columns kept at most (each a few thousand values): a pantograph passes a contact-wire
 /// node every ≈ 10 steps at 320 km/h, a dropper goes slack every ≈ 60 steps.
@@ -43,6 +43,9 @@ impl Column {
 pub(crate) struct ColumnCache {
     columns: HashMap<usize, (Column, u64)>,
     tick: u64,
+    /// The tick at which the current set began ([`Self::begin_set`]): a column used since
+    /// is never evicted, so a set larger than [`CAPACITY`] grows the cache instead.
+    set_start: u64,
     solves: usize,
 }
 
@@ -51,6 +54,7 @@ impl ColumnCache {
         Self {
             columns: HashMap::new(),
             tick: 0,
+            set_start: 0,
             solves: 0,
         }
     }
@@ -60,7 +64,13 @@ impl ColumnCache {
         self.solves
     }
 
-    /// Makes sure column `dof` (original numbering) is cached.
+    /// Starts a new set of columns: those [`Self::ensure`]d from now on stay cached together.
+    pub(crate) fn begin_set(&mut self) {
+        self.set_start = self.tick + 1;
+    }
+
+    /// Makes sure column `dof` (original numbering) is cached, evicting the least recently
+    /// used column outside the current set when the cache is full.
     pub(crate) fn ensure(&mut self, dof: usize, llt: &mut EnvelopeCholesky, position: &[usize]) {
         self.tick += 1;
         if let Some(entry) = self.columns.get_mut(&dof) {
@@ -71,6 +81,7 @@ impl ColumnCache {
             && let Some(oldest) = self
                 .columns
                 .iter()
+                .filter(|(_, (_, used))| *used < self.set_start)
                 .min_by_key(|(_, (_, used))| *used)
                 .map(|(d, _)| *d)
         {
@@ -103,5 +114,59 @@ pub(crate) fn compute(dof: usize, llt: &mut EnvelopeCholesky, position: &[usize]
     Column {
         start: begin + first,
         values: values[first..=last].to_vec(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use faer::sparse::{SparseColMat, Triplet};
+
+    #[test]
+    fn a_set_larger_than_the_cache_keeps_every_column_of_the_set() {
+        // A tridiagonal positive definite matrix with more unknowns than the cache holds.
+        let n = CAPACITY + 100;
+        let mut triplets = Vec::new();
+        for i in 0..n {
+            triplets.push(Triplet::new(i, i, 4.0));
+            if i > 0 {
+                triplets.push(Triplet::new(i, i - 1, -1.0));
+                triplets.push(Triplet::new(i - 1, i, -1.0));
+            }
+        }
+        let a = SparseColMat::<usize, f64>::try_new_from_triplets(n, n, &triplets).unwrap();
+        let mut llt = EnvelopeCholesky::new(a.symbolic());
+        llt.factorize(a.val()).unwrap();
+        let mut position = vec![0; n];
+        for (new, &old) in llt.layout().order().iter().enumerate() {
+            position[old] = new;
+        }
+        let mut cache = ColumnCache::new();
+        // An earlier set fills the cache; the next, larger than the cache, must keep all its
+        // columns (the old ones go first) and each column must be the solve of its unit
+        // vector.
+        cache.begin_set();
+        for dof in 0..CAPACITY {
+            cache.ensure(dof, &mut llt, &position);
+        }
+        cache.begin_set();
+        let set: Vec<usize> = (50..n).collect();
+        for &dof in &set {
+            cache.ensure(dof, &mut llt, &position);
+        }
+        for &dof in &set {
+            let mut unit = vec![0.0; n];
+            unit[dof] = 1.0;
+            llt.solve_in_place(&mut unit);
+            let column = cache.get(dof);
+            for (old, x) in unit.iter().enumerate() {
+                assert!(
+                    (column.at(position[old]) - x).abs() <= 1e-14,
+                    "column {dof}"
+                );
+            }
+        }
+        // The first set's columns outside the second were the ones evicted.
+        assert!(cache.columns.len() >= set.len());
     }
 }
