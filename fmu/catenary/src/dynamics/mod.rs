@@ -65,7 +65,9 @@ mod structure_tests;
 #[cfg(test)]
 mod tests;
 
-pub use params::{DynamicsParams, LinearSolver, NewtonMode, Rayleigh, Scheme};
+pub use params::{
+    DEFAULT_REMAINDER_THRESHOLD, DynamicsParams, LinearSolver, NewtonMode, Rayleigh, Scheme,
+};
 pub use report::{StageTimers, StepError, StepReport};
 pub(crate) use sparse::{SymmetricLower, checked_pattern};
 pub use state::DynamicState;

@@ -114,6 +114,13 @@ pub struct DynamicsParams {
     /// accepted without that evaluation.
     #[serde(default = "default_remainder_passes")]
     pub remainder_passes: usize,
+    /// Slope change below which a wire element is left out of the split model's remainder
+    /// (dimensionless, ≥ 0; default [`DEFAULT_REMAINDER_THRESHOLD`]): an element whose nodal
+    /// slopes all moved less from the static state contributes about $EA\,\theta^2$ or less
+    /// (`crate::linearised`'s `moved` module). 0 sums the whole structure's force every
+    /// evaluation.
+    #[serde(default = "default_remainder_threshold")]
+    pub remainder_threshold: f64,
 }
 
 /// Default [`DynamicsParams::remainder_passes`]: a predictor and one corrector, one force
@@ -123,6 +130,16 @@ pub const DEFAULT_REMAINDER_PASSES: usize = 2;
 
 fn default_remainder_passes() -> usize {
     DEFAULT_REMAINDER_PASSES
+}
+
+/// Default [`DynamicsParams::remainder_threshold`]: 1e-5, where an element left out
+/// contributes about $EA\,\theta^2 \approx 10^{-3}$ N (contact wire, $EA \approx 1.2 \cdot 10^7$ N);
+/// the 378 km/h double run's statistics are those of the whole force to 0.01 N
+/// (docs/performance.md, "The remainder over the elements that moved").
+pub const DEFAULT_REMAINDER_THRESHOLD: f64 = 1e-5;
+
+fn default_remainder_threshold() -> f64 {
+    DEFAULT_REMAINDER_THRESHOLD
 }
 
 impl Default for DynamicsParams {
@@ -140,6 +157,7 @@ impl Default for DynamicsParams {
             consistent_initial_acceleration: true,
             linear_solver: LinearSolver::Envelope,
             remainder_passes: DEFAULT_REMAINDER_PASSES,
+            remainder_threshold: DEFAULT_REMAINDER_THRESHOLD,
         }
     }
 }
@@ -173,6 +191,7 @@ impl DynamicsParams {
             ("rayleigh.beta", self.rayleigh.beta),
             ("residual_tolerance", self.residual_tolerance),
             ("relative_tolerance", self.relative_tolerance),
+            ("remainder_threshold", self.remainder_threshold),
         ] {
             if !(value.is_finite() && value >= 0.0) {
                 return Err(bad(name, value));

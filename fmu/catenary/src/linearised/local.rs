@@ -64,6 +64,21 @@ impl LocalMember {
         }
     }
 
+    /// [`Self::change`] without the derivative.
+    pub(super) fn change_force(&self, e: &DVector<f64>) -> DVector<f64> {
+        let f = match self.kernel {
+            Kernel::Beam(k) => DVector::from_column_slice(
+                k.internal_force(&nalgebra::SVector::from_column_slice(e.as_slice()))
+                    .as_slice(),
+            ),
+            Kernel::Arm(k) => DVector::from_column_slice(
+                k.internal_force(&nalgebra::SVector::from_column_slice(e.as_slice()))
+                    .as_slice(),
+            ),
+        };
+        f - &self.f0 - &self.k0 * (e - &self.e0)
+    }
+
     /// Exact force at `e` less its linearisation in the factorised model, with the derivative.
     pub(super) fn change(&self, e: &DVector<f64>) -> (DVector<f64>, DMatrix<f64>) {
         let (f, k) = self.force_and_tangent(e);

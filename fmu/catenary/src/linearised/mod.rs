@@ -36,6 +36,7 @@
 
 mod columns;
 mod local;
+mod moved;
 mod remainder;
 
 #[cfg(test)]
@@ -58,8 +59,18 @@ use remainder::{Remainder, Which};
 /// Active-set passes per step at most; the last one is kept if they do not settle.
 const MAX_ACTIVE_SET_PASSES: usize = 16;
 
-/// Newton iterations on the small system of the slack droppers (their exact force).
-const MAX_DROPPER_NEWTON: usize = 8;
+/// Iterations on the small system of the events (the slack droppers' and local members'
+/// exact forces) at most.
+const MAX_SMALL_NEWTON: usize = 16;
+
+/// A reused factorisation of the small system is refreshed when an iteration's step is more
+/// than this fraction of the one before.
+const SLOW_CONTRACTION: f64 = 0.1;
+
+/// Relative size of a small-system step (of the largest event force) at which the members'
+/// rounding sets in: a step this small that no longer contracts ends the iteration. Measured
+/// on the 378 km/h line: steps stall at 1e-10 to 3e-10 of the force.
+const ROUNDING_FLOOR: f64 = 1e-8;
 
 /// A dropper of the linearised model: its reference branch (the one at the static state)
 /// linearised at $e_0$, $f_0 + K_0 (e - e_0)$, is in the factorised model; when its bit
@@ -155,6 +166,7 @@ pub struct LinearisedStepper {
     remainder: Option<Remainder>,
     /// The split model's members solved exactly in the small system ([`local`]).
     local: LocalMembers,
+
     timers: StageTimers,
 }
 
@@ -258,8 +270,16 @@ impl LinearisedStepper {
                 springs.push((d.0, spring.damping));
             }
         }
-        let remainder = nonlinear
-            .then(|| Remainder::new(SymmetricLower::new(pattern.as_ref(), &k0), springs, n));
+        let by_element = (nonlinear && params.remainder_threshold > 0.0)
+            .then(|| moved::MovedElements::new(system, &state.q, params.remainder_threshold));
+        let remainder = nonlinear.then(|| {
+            Remainder::new(
+                SymmetricLower::new(pattern.as_ref(), &k0),
+                springs,
+                n,
+                by_element,
+            )
+        });
         let jm = 1.0 + gamma * dt * rayleigh.alpha;
         let jk = gamma * dt * rayleigh.beta + beta_newmark * dt * dt;
         let mut jacobian: Vec<f64> = mass.iter().zip(&k0).map(|(m, k)| jm * m + jk * k).collect();
@@ -434,11 +454,16 @@ impl LinearisedStepper {
             lap(&mut timers.force, || {
                 self.local.choose(system, &self.q0, t_new);
                 if !r.current {
+                    let forced = moved::Forced {
+                        changed_droppers: &self.changed,
+                        local: &self.local.chosen,
+                    };
                     r.evaluate(
                         system,
                         state.t,
                         (&state.q, &state.v),
                         (&self.q0, &self.r0),
+                        &forced,
                         Which::AtStart,
                     );
                     r.current = true;
@@ -575,7 +600,18 @@ impl LinearisedStepper {
                     v[i] = vp[i] + gdt * a[i];
                 }
                 let (q, v) = (std::mem::take(&mut g.q), std::mem::take(&mut g.v));
-                let scale = g.evaluate(system, t_new, (&q, &v), (&self.q0, &self.r0), Which::Trial);
+                let forced = moved::Forced {
+                    changed_droppers: &self.changed,
+                    local: &self.local.chosen,
+                };
+                let scale = g.evaluate(
+                    system,
+                    t_new,
+                    (&q, &v),
+                    (&self.q0, &self.r0),
+                    &forced,
+                    Which::Trial,
+                );
                 Remainder::without_exact(
                     &g.trial_full,
                     &mut g.trial,
@@ -610,7 +646,17 @@ impl LinearisedStepper {
                 rhs[i] = trial[i] - held[i];
                 held[i] = trial[i];
             }
-            lap(&mut timers.solve, || self.llt.solve_in_place(&mut self.rhs));
+            // By element, g − g_held sits on the pantographs' neighbourhood: so does the
+            // correction, to the columns' negligible size.
+            let by_element = g.by_element();
+            lap(&mut timers.solve, || {
+                if by_element {
+                    self.llt
+                        .solve_local_in_place(&mut self.rhs, columns::NEGLIGIBLE);
+                } else {
+                    self.llt.solve_in_place(&mut self.rhs);
+                }
+            });
             for (f, r) in self.free.iter_mut().zip(&self.rhs) {
                 *f -= r;
             }
@@ -774,6 +820,7 @@ impl LinearisedStepper {
                 }
             }
         }
+        self.columns.begin_set();
         for &dof in &set {
             self.columns.ensure(dof, &mut self.llt, &self.position);
         }
@@ -809,11 +856,30 @@ impl LinearisedStepper {
                 )
             })
             .collect();
+        // Newton on the small system, chord-style: the Jacobian I − S G (S the slope of the
+        // event forces in a_S, block-sparse: 4 × 4 a contact, 12 × 12 a dropper or wire
+        // element, 6 × 6 an arm) is formed and factorised at the first iteration and again
+        // only when an iteration contracts slowly; between, the iterations reuse its LU and
+        // evaluate the members' forces without their tangents.
+        let mut contact_blocks: Vec<(Vec<Option<usize>>, DMatrix<f64>)> = Vec::new();
+        for (r, &on) in rows.iter().zip(active) {
+            let (Some(r), true) = (r, on) else { continue };
+            let idx: Vec<Option<usize>> = (0..r.count)
+                .map(|k| Some(local(&mut set, r.dofs[k])))
+                .collect();
+            let block = DMatrix::from_fn(r.count, r.count, |k, l| {
+                -r.stiffness * bdt2 * r.weights[k] * r.weights[l]
+            });
+            contact_blocks.push((idx, block));
+        }
         let mut y = DVector::<f64>::zeros(m);
-        for _ in 0..MAX_DROPPER_NEWTON {
+        let mut lu: Option<nalgebra::LU<f64, nalgebra::Dyn, nalgebra::Dyn>> = None;
+        let mut last_step = f64::INFINITY;
+        for _ in 0..MAX_SMALL_NEWTON {
             let a_s = &free_s + &g * &y;
             let mut target = &h + &b * &a_s;
-            let mut slope = b.clone();
+            let fresh = lu.is_none();
+            let mut blocks: Vec<(&[Option<usize>], DMatrix<f64>)> = Vec::new();
             for (k, idx) in &changed {
                 let d = &self.droppers[*k];
                 let e = SVector::<f64, 12>::from_fn(|i, _| match (d.dofs[i], idx[i]) {
@@ -822,13 +888,15 @@ impl LinearisedStepper {
                 });
                 let (change, derivative) = d.change(&e);
                 for j in 0..12 {
-                    let Some(lj) = idx[j] else { continue };
-                    target[lj] -= change[j];
-                    for (mcol, lm) in idx.iter().enumerate() {
-                        if let Some(lm) = lm {
-                            slope[(lj, *lm)] -= bdt2 * derivative[(j, mcol)];
-                        }
+                    if let Some(lj) = idx[j] {
+                        target[lj] -= change[j];
                     }
+                }
+                if fresh {
+                    blocks.push((
+                        &idx[..],
+                        DMatrix::from_fn(12, 12, |i, j| derivative[(i, j)]),
+                    ));
                 }
             }
             for (id, idx) in &members {
@@ -839,27 +907,64 @@ impl LinearisedStepper {
                         e[i] = qt[*dof] + bdt2 * a_s[*l];
                     }
                 }
-                let (change, derivative) = member.change(&e);
+                let change = if fresh {
+                    let (change, derivative) = member.change(&e);
+                    blocks.push((&idx[..], derivative));
+                    change
+                } else {
+                    member.change_force(&e)
+                };
                 for j in 0..idx.len() {
-                    let Some(lj) = idx[j] else { continue };
-                    target[lj] -= change[j];
-                    for (mcol, lm) in idx.iter().enumerate() {
-                        if let Some(lm) = lm {
-                            slope[(lj, *lm)] -= bdt2 * derivative[(j, mcol)];
-                        }
+                    if let Some(lj) = idx[j] {
+                        target[lj] -= change[j];
                     }
                 }
             }
             let residual = &y - &target;
-            let jacobian = DMatrix::<f64>::identity(m, m) - &slope * &g;
-            let Some(step) = jacobian.lu().solve(&(-residual)) else {
+            if fresh {
+                // J = I − S G, S = B − β Δt² Σ (block derivatives), over the blocks only.
+                let mut jacobian = DMatrix::<f64>::identity(m, m);
+                let weighted = contact_blocks
+                    .iter()
+                    .map(|(idx, block)| (&idx[..], block, 1.0))
+                    .chain(blocks.iter().map(|(idx, block)| (*idx, block, -bdt2)));
+                for (idx, block, scale) in weighted {
+                    for col in 0..m {
+                        for (c, lc) in idx.iter().enumerate() {
+                            let Some(lc) = lc else { continue };
+                            let gc = scale * g[(*lc, col)];
+                            if gc == 0.0 {
+                                continue;
+                            }
+                            for (r, lr) in idx.iter().enumerate() {
+                                if let Some(lr) = lr {
+                                    jacobian[(*lr, col)] -= block[(r, c)] * gc;
+                                }
+                            }
+                        }
+                    }
+                }
+                lu = Some(jacobian.lu());
+            }
+            let Some(step) = lu.as_ref().and_then(|lu| lu.solve(&(-residual))) else {
                 break;
             };
             y += &step;
             let size = y.amax().max(f64::MIN_POSITIVE);
-            if (changed.is_empty() && members.is_empty()) || step.amax() <= 1e-13 * size {
+            let step_size = step.amax();
+            if (changed.is_empty() && members.is_empty()) || step_size <= 1e-13 * size {
                 break;
             }
+            let slow = step_size > SLOW_CONTRACTION * last_step;
+            if slow && step_size <= ROUNDING_FLOOR * size {
+                // At the rounding of the members' forces (their coordinates are hundreds of
+                // metres, their stiffness 10^7 N/m): further iterations only wander.
+                break;
+            }
+            if slow && !fresh {
+                lu = None;
+            }
+            last_step = step_size;
         }
         // a += Σ_j y_j J⁻¹e_j, summed in factor numbering over the columns' union segment
         // (contiguous, vectorised) and scattered once: the same additions in the same order

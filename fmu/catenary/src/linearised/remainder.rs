@@ -14,6 +14,7 @@ use nalgebra::SVector;
 
 use super::DropperCorrection;
 use super::local::LocalMembers;
+use super::moved::{Forced, MovedElements};
 use crate::contact::ContactSystem;
 use crate::dynamics::{DynamicSystem, SymmetricLower};
 
@@ -37,11 +38,20 @@ pub(super) struct Remainder {
     /// Trial unknowns and velocities.
     pub(super) q: Vec<f64>,
     pub(super) v: Vec<f64>,
+    /// The elements summed one by one when the threshold is positive; `None`: the whole
+    /// structure's force.
+    moved: Option<MovedElements>,
 }
 
 impl Remainder {
-    pub(super) fn new(stiffness: SymmetricLower, springs: Vec<(usize, f64)>, n: usize) -> Self {
+    pub(super) fn new(
+        stiffness: SymmetricLower,
+        springs: Vec<(usize, f64)>,
+        n: usize,
+        moved: Option<MovedElements>,
+    ) -> Self {
         Self {
+            moved,
             stiffness,
             springs,
             at_start: vec![0.0; n],
@@ -57,17 +67,34 @@ impl Remainder {
         }
     }
 
-    /// The full remainder $g$ at (`q`, `v`) (every element in it) into `out`; returns the
-    /// largest $|f_i|$ of the structure's force (the scale of the relative tolerance).
+    /// Whether the elements are summed one by one over those that moved
+    /// ([`MovedElements`]).
+    pub(super) fn by_element(&self) -> bool {
+        self.moved.is_some()
+    }
+
+    /// The remainder $g$ at (`q`, `v`) into `out`: the whole structure's force less its
+    /// linearisation, or summed over the elements that moved and the `forced` ones. Returns
+    /// the largest $|f_i|$ of the structure's force (the scale of the relative tolerance);
+    /// 0 when summed by element, which does not form the whole force.
     pub(super) fn evaluate(
         &mut self,
         system: &mut ContactSystem<'_>,
         t: f64,
         (q, v): (&[f64], &[f64]),
         (q0, r0): (&[f64], &[f64]),
+        forced: &Forced<'_>,
         out: Which,
     ) -> f64 {
         let n = q.len();
+        if let Some(moved) = &mut self.moved {
+            let g = match out {
+                Which::AtStart => &mut self.at_start,
+                Which::Trial => &mut self.trial_full,
+            };
+            moved.evaluate(&q[..n], forced, &mut g[..n]);
+            return 0.0;
+        }
         system.structure_mut().force(t, q, v, &mut self.force, None);
         for ((d, q), q0) in self.displacement[..n].iter_mut().zip(q).zip(q0) {
             *d = q - q0;

@@ -247,7 +247,7 @@ fn the_split_model_converged_is_newton_and_two_passes_stay_within_two_percent() 
     // be Newton to round-off; with its default two passes (the last accepted unevaluated) it
     // is an approximation, judged here where the nonlinearity is strongest: the head pressed
     // 4 cm up, contact forces from 2 kN down to 80 N, droppers going slack and taut.
-    let run = |model, tolerance, passes| {
+    let run = |model, tolerance, passes, threshold| {
         let path = concat!(
             env!("CARGO_MANIFEST_DIR"),
             "/../../examples/lines/short-3span.toml"
@@ -263,6 +263,7 @@ fn the_split_model_converged_is_newton_and_two_passes_stay_within_two_percent() 
         config.model = model;
         config.dynamics.relative_tolerance = tolerance;
         config.dynamics.remainder_passes = passes;
+        config.dynamics.remainder_threshold = threshold;
         let mut sim = CatenarySimulation::try_new(&config).unwrap();
         let head = [HeadInput {
             position: 0.04,
@@ -275,7 +276,9 @@ fn the_split_model_converged_is_newton_and_two_passes_stay_within_two_percent() 
             })
             .collect::<Vec<f64>>()
     };
-    let reference = run(CatenaryModel::Nonlinear, 1e-9, 2);
+    let whole = 0.0;
+    let by_element = crate::dynamics::DEFAULT_REMAINDER_THRESHOLD;
+    let reference = run(CatenaryModel::Nonlinear, 1e-9, 2, whole);
     let largest = reference.iter().fold(0.0f64, |m, f| m.max(f.abs()));
     let distance = |forces: &[f64]| {
         forces
@@ -284,13 +287,21 @@ fn the_split_model_converged_is_newton_and_two_passes_stay_within_two_percent() 
             .fold(0.0f64, |m, (a, b)| m.max((a - b).abs()))
     };
     assert!(largest > 1000.0, "the head did not press: {largest} N");
-    let converged = distance(&run(CatenaryModel::Split, 1e-9, 25));
+    let converged = distance(&run(CatenaryModel::Split, 1e-9, 25, whole));
     // Measured 7.5e-6 N of 2 151 N: the remainder and the exact members are the whole model.
     assert!(
         converged <= 1e-7 * largest,
         "converged split against Newton: {converged:e} N of {largest} N"
     );
-    let two_passes = distance(&run(CatenaryModel::Split, 1e-3, 2));
+    // Summed over the elements that moved more than the default threshold, converged: the
+    // elements left out are the whole difference, measured 1.4e-4 N (each contributes about
+    // EA θ² ≈ 1e-3 N at most); bound 1e-6 of the largest force (2 mN).
+    let converged_by_element = distance(&run(CatenaryModel::Split, 1e-9, 25, by_element));
+    assert!(
+        converged_by_element <= 1e-6 * largest,
+        "converged split by element against Newton: {converged_by_element:e} N of {largest} N"
+    );
+    let two_passes = distance(&run(CatenaryModel::Split, 1e-3, 2, by_element));
     // Measured 24.4 N (1.1 %), at 130-320 N while droppers change state; the linearised
     // model is 26.7 N off here.
     assert!(
