@@ -5,8 +5,9 @@
 //! (200 m would take the leading one past the 550 m line).
 //! Prints a Markdown table (the one in docs/performance.md) and each run's wall and CPU time.
 //!
-//! `cargo run --release -p contactline --example catenary_models -- [--tolerance 1e-8] [--jobs 2] [--case K]`
-//! (`--case K`: only case K, 0-based, of the three).
+//! `cargo run --release -p contactline --example catenary_models -- [--tolerance 1e-8] [--jobs 2] [--case K] [--models LIST]`
+//! (`--case K`: only case K, 0-based, of the three; `--models split,nonlinear`: only those
+//! catenary models' runs).
 
 use std::time::Instant;
 
@@ -107,6 +108,16 @@ fn main() {
     let tolerance = value("--tolerance").unwrap_or(1e-8);
     let jobs = value("--jobs").unwrap_or(2.0).max(1.0) as usize;
     let modes = MODES.map(|(label, model, t)| (label, model, t.map(|_| tolerance)));
+    // `--models split,nonlinear`: only those models' runs (no reference rows without the
+    // nonlinear one).
+    let models = args
+        .iter()
+        .position(|a| a == "--models")
+        .and_then(|i| args.get(i + 1));
+    let modes: Vec<_> = modes
+        .into_iter()
+        .filter(|m| models.is_none_or(|list| list.split(',').any(|k| k == m.1)))
+        .collect();
     let only = value("--case").map(|k| k as usize);
     let runs: Vec<(usize, usize)> = (0..CASES.len())
         .filter(|c| only.is_none_or(|k| k == *c))
@@ -168,7 +179,11 @@ fn main() {
                 Err(e) => println!("| {name} | {} | failed: {e} |||||||", modes[m].0),
             }
         }
-        let Ok(reference) = &of_case[modes.len() - 1] else {
+        // The reference (the tight tolerance) is the last mode when it is run.
+        let (true, Ok(reference)) = (
+            modes.last().is_some_and(|m| m.2.is_some()),
+            &of_case[modes.len() - 1],
+        ) else {
             continue;
         };
         for (m, result) in of_case[..modes.len() - 1].iter().enumerate() {

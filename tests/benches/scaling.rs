@@ -40,7 +40,15 @@ use pantograph_lumped::{PantographParameters, ThreeMassPantograph};
 mod support;
 use support::peak_memory_mib;
 
-const CASES: &[&str] = &["5", "10", "20", "50", "two-sections", "wire"];
+const CASES: &[&str] = &[
+    "5",
+    "10",
+    "20",
+    "50",
+    "two-sections",
+    "chengdu-chongqing",
+    "wire",
+];
 
 /// EN 50318 line data (examples/lines/en50318.toml) with `spans` spans in its one section.
 fn en50318_with_spans(spans: usize) -> Line {
@@ -71,6 +79,7 @@ fn thread_cpu() -> f64 {
 fn line_case(name: &str, steps: usize, model: CatenaryModel) {
     let line = match name {
         "two-sections" => example("two-sections.toml"),
+        "chengdu-chongqing" => example("chengdu-chongqing.toml"),
         spans => en50318_with_spans(spans.parse().expect("span count")),
     };
     let estimate = estimate_size(&line);
@@ -93,6 +102,12 @@ fn line_case(name: &str, steps: usize, model: CatenaryModel) {
         }],
     );
     config.model = model;
+    if let Some(theta) = std::env::var("PERF_REMAINDER_THRESHOLD")
+        .ok()
+        .and_then(|v| v.parse().ok())
+    {
+        config.dynamics.remainder_threshold = theta;
+    }
     let mut sim = CatenarySimulation::try_new(&config).expect("set-up");
     let mut pantograph =
         ThreeMassPantograph::try_new(PantographParameters::default()).expect("pantograph");
@@ -113,6 +128,18 @@ fn line_case(name: &str, steps: usize, model: CatenaryModel) {
     let cpu = thread_cpu() - t;
     let wall = wall.elapsed().as_secs_f64();
     let simulated = steps as f64 * sim.dt();
+    let stages = sim.timers();
+    let per_step = |d: std::time::Duration| d.as_secs_f64() * 1e3 / steps as f64;
+    println!(
+        "STAGES {name} model={} ms_per_step predict={:.4} force={:.4} assemble={:.4} factorize={:.4} solve={:.4} commit={:.4}",
+        model.name(),
+        per_step(stages.predict),
+        per_step(stages.force),
+        per_step(stages.assemble),
+        per_step(stages.factorize),
+        per_step(stages.solve),
+        per_step(stages.commit)
+    );
     let peak = peak_memory_mib();
     let mib = 1024.0 * 1024.0;
     println!(
