@@ -12,10 +12,10 @@ use std::time::Instant;
 
 use catenary::parameters::NEWTON_RELATIVE_TOLERANCE;
 use contactline::analysis::analyse;
-use contactline::fmi::Value;
 use contactline::monolithic;
 use contactline::scenario::Scenario;
 use contactline::scenario::overrides::Overrides;
+use contactline_engine::fmi::Value;
 
 struct Case {
     name: &'static str,

@@ -9,16 +9,20 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use crate::coupling::interface::{self, CatenaryPorts, InterfaceError, PantographPorts};
-use crate::coupling::names::{CATENARY_MODEL, NEWTON_RELATIVE_TOLERANCE, STATIC_CONTACT_FORCE};
-use crate::coupling::system::{Connection, CoupledSystem, Port, Quantity};
-use crate::fmi::model_description::ModelDescription;
-use crate::fmi::{Fmu, FmuError, FmuInstance, LoadOptions, Value};
-use crate::master::settings::MasterKind;
-use crate::master::{self, Master, MasterError};
 use crate::plan::{self, Endpoint, Subsystem};
 use crate::record::{Layout, Progress, RunOutcome, TimeSeries, describe_catenary_model};
 use crate::scenario::Scenario;
+use contactline_engine::coupling::interface::{
+    self, CatenaryPorts, InterfaceError, PantographPorts,
+};
+use contactline_engine::coupling::names::{
+    CATENARY_MODEL, NEWTON_RELATIVE_TOLERANCE, STATIC_CONTACT_FORCE,
+};
+use contactline_engine::coupling::system::{Connection, CoupledSystem, Port, Quantity};
+use contactline_engine::fmi::model_description::ModelDescription;
+use contactline_engine::fmi::{Fmu, FmuError, FmuInstance, LoadOptions, Value};
+use contactline_engine::master::settings::MasterKind;
+use contactline_engine::master::{self, Master, MasterError};
 
 /// Set-up failures (before the first step).
 #[derive(Debug, thiserror::Error)]

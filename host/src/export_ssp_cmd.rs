@@ -7,9 +7,9 @@ use anyhow::{Context, Result};
 use clap::Args;
 
 use contactline::cosim::RunOptions;
-use contactline::master::settings::{Hold, MasterKind};
 use contactline::scenario::Scenario;
 use contactline::scenario::overrides::Overrides;
+use contactline_engine::master::settings::{Hold, MasterKind};
 
 /// Arguments of `contactline export-ssp`.
 #[derive(Args)]

@@ -26,10 +26,10 @@ use catenary::simulation::{CatenarySimulation, PantographPlacement, SimulationCo
 use pantograph_lumped::PantographParameters;
 use pantograph_lumped_coupling::LumpedPantograph;
 
-use crate::fmi::Value;
-use crate::fmi::describe::read_model_description;
 use crate::record::{Layout, Progress, RunOutcome, TimeSeries, describe_catenary_model};
 use crate::scenario::Scenario;
+use contactline_engine::fmi::Value;
+use contactline_engine::fmi::describe::read_model_description;
 
 /// Why the monolithic run cannot be done.
 #[derive(Debug, thiserror::Error)]

@@ -128,7 +128,7 @@ pub fn read_own(path: &Path, limit: u64) -> io::Result<String> {
     if std::fs::symlink_metadata(path)?.file_type().is_symlink() {
         return Err(io::Error::other("a symbolic link (not followed)"));
     }
-    crate::input_file::read_text(path, limit)
+    contactline_engine::input_file::read_text(path, limit)
 }
 
 #[cfg(test)]

@@ -3,13 +3,13 @@
 //! (`cosim::run`, which resolves the names to value references) and the SSP export
 //! (`ssp::export`, which writes them as connections and parameter sets) both read.
 
-use crate::coupling::names::{CatenaryNames, PantographNames};
-use crate::fmi::Value;
-use crate::fmi::model_description::ModelDescription;
 use crate::scenario::Scenario;
+use contactline_engine::coupling::names::{CatenaryNames, PantographNames};
+use contactline_engine::fmi::Value;
+use contactline_engine::fmi::model_description::ModelDescription;
 
-use crate::coupling::interface::{CatenaryPorts, indexed};
-use crate::coupling::system::Quantity;
+use contactline_engine::coupling::interface::{CatenaryPorts, indexed};
+use contactline_engine::coupling::system::Quantity;
 
 /// One subsystem of the coupled system (a co-simulation unit: one FMU of the run).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]

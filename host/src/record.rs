@@ -198,7 +198,7 @@ pub struct RunOutcome {
     pub catenary_model: String,
     /// The wall time of the catenary FMU's doStep calls (what a real-time rig needs on time
     /// every step); None for the monolithic run, which has no FMU.
-    pub catenary_step_times: Option<crate::step_times::StepTimeSummary>,
+    pub catenary_step_times: Option<contactline_engine::step_times::StepTimeSummary>,
 }
 
 /// How reports name the catenary model of `model` (a `model` parameter value, if any) and

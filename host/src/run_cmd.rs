@@ -11,13 +11,13 @@ use indicatif::{ProgressBar, ProgressStyle};
 
 use contactline::analysis::PantographResult;
 use contactline::cosim::{self, RunOptions};
-use contactline::master::settings::{Hold, MasterKind};
 use contactline::output::{CsvStream, OutputDir};
 use contactline::record::Progress;
 use contactline::run_files::{Series, analyse_and_write};
 use contactline::scenario::Scenario;
 use contactline::scenario::overrides::Overrides;
 use contactline::stats::band::FilterKind;
+use contactline_engine::master::settings::{Hold, MasterKind};
 
 use crate::interrupt;
 

@@ -11,9 +11,9 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
-pub use crate::coupling::names::{CatenaryNames, PantographNames};
-pub use crate::master::settings::{Hold, Iteration, MasterKind};
 use crate::stats::band::FilterKind;
+pub use contactline_engine::coupling::names::{CatenaryNames, PantographNames};
+pub use contactline_engine::master::settings::{Hold, Iteration, MasterKind};
 
 pub mod overrides;
 pub mod track;
@@ -78,7 +78,7 @@ fn default_step() -> f64 {
 }
 
 /// A parameter value (number, integer, boolean or string such as the catenary `line`).
-pub use crate::fmi::Value as ParameterValue;
+pub use contactline_engine::fmi::Value as ParameterValue;
 
 /// The catenary FMU.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -230,7 +230,8 @@ impl Scenario {
             source,
         };
         // Regular files only, read with a cap: a FIFO or /dev/zero is refused, not waited on.
-        let text = crate::input_file::read_text(path, MAX_SCENARIO_BYTES).map_err(read_error)?;
+        let text = contactline_engine::input_file::read_text(path, MAX_SCENARIO_BYTES)
+            .map_err(read_error)?;
         let base = path.parent().unwrap_or(Path::new("."));
         Self::from_toml(&text, path, base)
     }
@@ -307,11 +308,14 @@ impl Scenario {
             let Some(path) = pantograph.parameter_file.clone() else {
                 continue;
             };
-            let text = crate::input_file::read_text(&path, crate::input_file::MAX_TEXT_BYTES)
-                .map_err(|source| ScenarioError::Read {
-                    path: path.clone(),
-                    source,
-                })?;
+            let text = contactline_engine::input_file::read_text(
+                &path,
+                contactline_engine::input_file::MAX_TEXT_BYTES,
+            )
+            .map_err(|source| ScenarioError::Read {
+                path: path.clone(),
+                source,
+            })?;
             let file: ParameterFile =
                 toml::from_str(&text).map_err(|source| ScenarioError::Parse {
                     path: path.clone(),

@@ -8,10 +8,10 @@
 use std::sync::OnceLock;
 
 use contactline::analysis::analyse;
-use contactline::fmi::Value;
 use contactline::monolithic;
 use contactline::scenario::Scenario;
 use contactline::stats::contact::ContactStatistics;
+use contactline_engine::fmi::Value;
 use contactline_reference::ModelAccuracy;
 
 mod support;

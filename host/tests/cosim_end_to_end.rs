@@ -10,8 +10,8 @@ use std::process::Command;
 
 use contactline::analysis::analyse;
 use contactline::cosim::{self, RunOptions};
-use contactline::fmi::Value;
 use contactline::scenario::{MasterKind, Scenario};
+use contactline_engine::fmi::Value;
 
 mod support;
 use support::{contactline, packaged_fmu};

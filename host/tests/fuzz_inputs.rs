@@ -15,9 +15,9 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::sync::mpsc;
 use std::time::Duration;
 
-use contactline::fmi::archive::{self, ArchiveError};
-use contactline::fmi::model_description::{FmiVersion, ModelDescription};
 use contactline::scenario::Scenario;
+use contactline_engine::fmi::archive::{self, ArchiveError};
+use contactline_engine::fmi::model_description::{FmiVersion, ModelDescription};
 use proptest::prelude::*;
 use proptest::test_runner::{Config, TestCaseError, TestRunner};
 

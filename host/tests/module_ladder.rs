@@ -1,5 +1,5 @@
 //! The module ladders written at the top of the host's crates (host/src/lib.rs, host/src/main.rs,
-//! host/stats/src/lib.rs, host/fmi-api/src/lib.rs) hold: no module uses one on its own rung or
+//! host/engine/src/lib.rs, host/stats/src/lib.rs, host/fmi-api/src/lib.rs) hold: no module uses one on its own rung or
 //! below it. The ladder is read from the crate root's doc comment — the paragraph that starts
 //! "Modules form a ladder": its intra-doc links [`name`] in order, a `→` between two of them
 //! starting a lower rung, `·` keeping them on one — and every module the root declares must be
@@ -234,6 +234,7 @@ fn every_host_crate_keeps_its_written_module_ladder() {
     for (src, root) in [
         (host().join("src"), "lib.rs"),
         (host().join("src"), "main.rs"),
+        (host().join("engine/src"), "lib.rs"),
         (host().join("stats/src"), "lib.rs"),
         (host().join("fmi-api/src"), "lib.rs"),
     ] {

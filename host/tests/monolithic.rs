@@ -1,8 +1,8 @@
 //! The monolithic reference run (catenary + lumped pantograph in-process, no FMI).
 
-use contactline::fmi::Value;
 use contactline::monolithic;
 use contactline::scenario::Scenario;
+use contactline_engine::fmi::Value;
 
 fn short_default(steps: usize) -> Scenario {
     let mut s = Scenario::builtin_default().unwrap();

@@ -3,9 +3,9 @@
 
 use std::path::PathBuf;
 
-use contactline::coupling::interface::{InterfaceError, resolve_pantograph};
-use contactline::fmi::{Fmu, FmuError, FmuInstance, LoadOptions, Value};
 use contactline::scenario::PantographNames;
+use contactline_engine::coupling::interface::{InterfaceError, resolve_pantograph};
+use contactline_engine::fmi::{Fmu, FmuError, FmuInstance, LoadOptions, Value};
 
 fn fmu_path(version: u8) -> PathBuf {
     let path = PathBuf::from(env!("CARGO_MANIFEST_DIR"))

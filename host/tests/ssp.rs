@@ -8,9 +8,9 @@ mod support;
 use std::io::{Read, Write};
 use std::path::{Path, PathBuf};
 
-use contactline::fmi::Value;
 use contactline::ssp::model::{Connection, parameter_set, parse_ssd};
 use contactline::ssp::xml;
+use contactline_engine::fmi::Value;
 use support::{contactline, packaged_fmu, workspace};
 
 fn scenario() -> PathBuf {

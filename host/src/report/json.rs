@@ -30,7 +30,7 @@ pub struct StatsJson {
     /// The catenary FMU's doStep wall times ([`RunOutcome::catenary_step_times`]); absent
     /// for the monolithic run.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub catenary_step_times: Option<crate::step_times::StepTimeSummary>,
+    pub catenary_step_times: Option<contactline_engine::step_times::StepTimeSummary>,
     /// Every pantograph, leading first.
     pub pantographs: Vec<PantographStats>,
 }
@@ -191,12 +191,12 @@ impl StatsJson {
     /// [`StatsJsonError`] for an unreadable file or one that is not a `stats.json`.
     pub fn read(path: &Path) -> Result<Self, StatsJsonError> {
         // Our own file in an output folder: never through a planted link, under the text cap.
-        let text = crate::output_file::read_own(path, crate::input_file::MAX_TEXT_BYTES).map_err(
-            |source| StatsJsonError::Read {
-                path: path.to_path_buf(),
-                source,
-            },
-        )?;
+        let text =
+            crate::output_file::read_own(path, contactline_engine::input_file::MAX_TEXT_BYTES)
+                .map_err(|source| StatsJsonError::Read {
+                    path: path.to_path_buf(),
+                    source,
+                })?;
         serde_json::from_str(&text).map_err(|source| StatsJsonError::Parse {
             path: path.to_path_buf(),
             source,

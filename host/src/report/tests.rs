@@ -233,7 +233,7 @@ fn the_filtered_and_the_unfiltered_minimum_are_both_reported_and_named() {
 #[test]
 fn the_catenary_step_times_are_written_to_stats_json_and_the_report() {
     let (scenario, mut outcome) = synthetic(8000);
-    let mut times = crate::step_times::StepTimes::default();
+    let mut times = contactline_engine::step_times::StepTimes::default();
     for micros in [300, 400, 2500] {
         times.record(std::time::Duration::from_micros(micros));
     }

@@ -101,14 +101,14 @@ impl Scenario {
         }
         if let Some(model) = &overrides.catenary_model {
             self.catenary.parameters.insert(
-                crate::coupling::names::CATENARY_MODEL.into(),
-                crate::fmi::Value::Text(model.clone()),
+                contactline_engine::coupling::names::CATENARY_MODEL.into(),
+                contactline_engine::fmi::Value::Text(model.clone()),
             );
         }
         if let Some(tolerance) = overrides.newton_relative_tolerance {
             self.catenary.parameters.insert(
-                crate::coupling::names::NEWTON_RELATIVE_TOLERANCE.into(),
-                crate::fmi::Value::Real(tolerance),
+                contactline_engine::coupling::names::NEWTON_RELATIVE_TOLERANCE.into(),
+                contactline_engine::fmi::Value::Real(tolerance),
             );
         }
         self.validate("(after command-line overrides)")

@@ -13,10 +13,10 @@ use zip::CompressionMethod;
 use zip::write::SimpleFileOptions;
 
 use crate::cosim::{self, LoadedSystem, RunOptions};
-use crate::fmi::Value;
-use crate::fmi::model_description::{Causality, ModelDescription, ValueType};
 use crate::plan::{self, Subsystem};
 use crate::scenario::{LINE_PARAMETER, Scenario};
+use contactline_engine::fmi::Value;
+use contactline_engine::fmi::model_description::{Causality, ModelDescription, ValueType};
 
 use super::model::{
     Component, Connection, Connector, ConnectorKind, Package, RunSettings, TypeKind,
@@ -148,9 +148,11 @@ fn resource_name(path: &Path, taken: &mut Vec<String>) -> String {
 
 fn read(path: &Path) -> Result<Vec<u8>, SspError> {
     // An FMU or line file put into the package: regular files only, no larger than a package.
-    crate::input_file::read_bytes(path, super::MAX_PACKAGE_BYTES).map_err(|source| SspError::Io {
-        path: path.to_path_buf(),
-        source,
+    contactline_engine::input_file::read_bytes(path, super::MAX_PACKAGE_BYTES).map_err(|source| {
+        SspError::Io {
+            path: path.to_path_buf(),
+            source,
+        }
     })
 }
 
@@ -202,7 +204,7 @@ pub fn export(scenario: &Scenario, out: &Path, options: &RunOptions) -> Result<E
     }
     let descriptions: Vec<&ModelDescription> = std::iter::once(&loaded.catenary)
         .chain(&loaded.pantographs)
-        .map(crate::fmi::Fmu::description)
+        .map(contactline_engine::fmi::Fmu::description)
         .collect();
     let fmu_paths: Vec<&PathBuf> = std::iter::once(&scenario.catenary.fmu)
         .chain(scenario.pantographs.iter().map(|p| &p.fmu))

@@ -15,16 +15,16 @@ use std::path::{Component as PathComponent, Path, PathBuf};
 use clap::ValueEnum;
 use tempfile::TempDir;
 
-use crate::coupling::interface::indexed;
-use crate::fmi::Value;
-use crate::fmi::model_description::{Causality, ModelDescription};
-use crate::fmi::{archive, unpack_dir};
 use crate::plan::{self, Subsystem};
 use crate::scenario::{
     Analysis, Catenary, CatenaryNames, LINE_PARAMETER, MasterKind, Output, Pantograph,
     PantographNames, Scenario, Simulation, Train,
 };
 use crate::stats::band::FilterKind;
+use contactline_engine::coupling::interface::indexed;
+use contactline_engine::fmi::Value;
+use contactline_engine::fmi::model_description::{Causality, ModelDescription};
+use contactline_engine::fmi::{archive, unpack_dir};
 
 use super::export::connector_for;
 use super::model::{self, Component, Connection, Package, TypeKind};
@@ -83,7 +83,7 @@ pub(super) fn inside(root: &Path, source: &str, what: &str) -> Result<PathBuf, S
 }
 
 fn read_capped(path: &Path, limit: u64) -> Result<Vec<u8>, SspError> {
-    crate::input_file::read_bytes(path, limit).map_err(|source| SspError::Io {
+    contactline_engine::input_file::read_bytes(path, limit).map_err(|source| SspError::Io {
         path: path.to_path_buf(),
         source,
     })
@@ -102,10 +102,11 @@ fn model_description(fmu: &Path, component: &str) -> Result<ModelDescription, Ss
         component: component.into(),
         problem,
     };
-    let file = crate::input_file::open_regular(fmu).map_err(|source| SspError::Io {
-        path: fmu.to_path_buf(),
-        source,
-    })?;
+    let file =
+        contactline_engine::input_file::open_regular(fmu).map_err(|source| SspError::Io {
+            path: fmu.to_path_buf(),
+            source,
+        })?;
     let mut archive = zip::ZipArchive::new(file)
         .map_err(|e| bad(format!("its FMU is not a zip archive: {e}")))?;
     let mut entry = archive
@@ -259,7 +260,7 @@ pub fn import(path: &Path, options: &ImportOptions) -> Result<Imported, SspError
         path: path.to_path_buf(),
         source,
     };
-    let package = crate::input_file::open_regular(path).map_err(io)?;
+    let package = contactline_engine::input_file::open_regular(path).map_err(io)?;
     let parent = options
         .temp_parent
         .clone()
@@ -368,10 +369,11 @@ pub fn import(path: &Path, options: &ImportOptions) -> Result<Imported, SspError
             .position(|c| c.name == name)
             .map(|i| &descriptions[i])
     };
-    let interface =
-        |e: crate::coupling::interface::InterfaceError| SspError::Coupling(e.to_string());
+    let interface = |e: contactline_engine::coupling::interface::InterfaceError| {
+        SspError::Coupling(e.to_string())
+    };
     if let Some(md) = md_of(&catenary.name) {
-        crate::coupling::interface::resolve_catenary(
+        contactline_engine::coupling::interface::resolve_catenary(
             md,
             &catenary.name,
             &scenario.catenary.variables,
@@ -381,7 +383,8 @@ pub fn import(path: &Path, options: &ImportOptions) -> Result<Imported, SspError
     }
     for (name, names) in &found {
         if let Some(md) = md_of(name) {
-            crate::coupling::interface::resolve_pantograph(md, name, names).map_err(interface)?;
+            contactline_engine::coupling::interface::resolve_pantograph(md, name, names)
+                .map_err(interface)?;
         }
     }
     if let Some(catenary_md) = md_of(&catenary.name) {

@@ -90,7 +90,7 @@ pub enum SspError {
         /// The package.
         path: PathBuf,
         /// What is wrong.
-        source: Box<crate::fmi::archive::ArchiveError>,
+        source: Box<contactline_engine::fmi::archive::ArchiveError>,
     },
     /// A file the package needs is not in it.
     #[error("{what} is not in the package: {name}")]

@@ -4,7 +4,7 @@
 //! attributes, SSP version 1.0, connector kinds and types, unique names, every connection's
 //! endpoints existing and pointing the right way, parameter values of their declared type.
 
-use crate::fmi::Value;
+use contactline_engine::fmi::Value;
 
 use super::xml::Element;
 use super::{NS_OSP, NS_SSC, NS_SSD, NS_SSV, OSP_ANNOTATION, RUN_ANNOTATION, SspError};

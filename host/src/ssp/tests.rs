@@ -1,6 +1,6 @@
 //! The SSP model on small texts: what is read, and the rules whose breach is refused.
 
-use crate::fmi::Value;
+use contactline_engine::fmi::Value;
 
 use super::SspError;
 use super::model::{
@@ -167,9 +167,9 @@ fn broken_parameter_sets_are_refused_naming_the_parameter() {
 
 #[test]
 fn the_coupling_table_names_every_slot() {
-    use crate::coupling::system::Quantity;
     use crate::plan::{Subsystem, connections};
     use crate::scenario::{CatenaryNames, PantographNames};
+    use contactline_engine::coupling::system::Quantity;
     let renamed = PantographNames {
         contact_force: "F".into(),
         head_position: "z".into(),

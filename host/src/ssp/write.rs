@@ -2,7 +2,7 @@
 
 use std::fmt::Write;
 
-use crate::fmi::Value;
+use contactline_engine::fmi::Value;
 
 use super::model::{Package, RunSettings, TypeKind};
 use super::xml::attr;

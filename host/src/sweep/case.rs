@@ -37,9 +37,10 @@ pub fn case_dir(out: &Path, case: &Case) -> PathBuf {
 /// The state of `case` in `out`.
 pub fn state(out: &Path, case: &Case) -> CaseState {
     let dir = case_dir(out, case);
-    if let Ok(error) =
-        crate::output_file::read_own(&dir.join(FAILED), crate::input_file::MAX_TEXT_BYTES)
-    {
+    if let Ok(error) = crate::output_file::read_own(
+        &dir.join(FAILED),
+        contactline_engine::input_file::MAX_TEXT_BYTES,
+    ) {
         return CaseState::Failed(error.trim().to_string());
     }
     if dir.join("stats.json").is_file() && !dir.join("INCOMPLETE").exists() {

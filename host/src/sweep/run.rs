@@ -74,8 +74,11 @@ pub fn claim(
     let fingerprint = study.fingerprint();
     let claim_path = out.join(CLAIM);
     if claim_path.is_file() {
-        let text = crate::output_file::read_own(&claim_path, crate::input_file::MAX_TEXT_BYTES)
-            .map_err(|e| io(format!("{}: {e}", claim_path.display())))?;
+        let text = crate::output_file::read_own(
+            &claim_path,
+            contactline_engine::input_file::MAX_TEXT_BYTES,
+        )
+        .map_err(|e| io(format!("{}: {e}", claim_path.display())))?;
         let claimed: serde_json::Value = serde_json::from_str(&text).unwrap_or_default();
         if claimed["fingerprint"].as_str() != Some(fingerprint.as_str()) {
             return Err(ClaimError::Foreign {

@@ -370,7 +370,12 @@ impl Study {
             path: path.to_path_buf(),
             message,
         };
-        let read = |p: &Path| crate::input_file::read_text(p, crate::input_file::MAX_TEXT_BYTES);
+        let read = |p: &Path| {
+            contactline_engine::input_file::read_text(
+                p,
+                contactline_engine::input_file::MAX_TEXT_BYTES,
+            )
+        };
         let text = read(path).map_err(|e| file_error(format!("cannot read: {e}")))?;
         let file: StudyFile = toml::from_str(&text).map_err(|e| file_error(e.to_string()))?;
         if file.axes.is_empty() {
@@ -748,8 +753,11 @@ impl Study {
         hash.update(self.line_text.as_deref().unwrap_or_default().as_bytes());
         for p in self.parameter_files() {
             hash.update(
-                crate::input_file::read_bytes(&p, crate::input_file::MAX_TEXT_BYTES)
-                    .unwrap_or_default(),
+                contactline_engine::input_file::read_bytes(
+                    &p,
+                    contactline_engine::input_file::MAX_TEXT_BYTES,
+                )
+                .unwrap_or_default(),
             );
         }
         format!("fnv1a64:{:016x}", hash.0)

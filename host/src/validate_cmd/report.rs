@@ -571,8 +571,11 @@ pub fn generate(
 /// The file cannot be read or written, or has a BEGIN without an END.
 pub fn splice_into(path: &Path, generated: &str) -> Result<()> {
     let old = if path.exists() {
-        contactline::input_file::read_text(path, contactline::input_file::MAX_TEXT_BYTES)
-            .with_context(|| format!("reading {}", path.display()))?
+        contactline_engine::input_file::read_text(
+            path,
+            contactline_engine::input_file::MAX_TEXT_BYTES,
+        )
+        .with_context(|| format!("reading {}", path.display()))?
     } else {
         String::new()
     };

@@ -7,12 +7,12 @@ use std::time::Instant;
 use anyhow::{Context, Result, anyhow, bail};
 use catenary::line::{Line, resolve_line};
 use catenary::simulation::{CatenarySimulation, SimulationConfig};
-use contactline::fmi::Value;
 use contactline::monolithic::{self, Customise};
 use contactline::scenario::Scenario;
 use contactline::scenario::overrides::Overrides;
 use contactline::stats::band::FilterKind;
 use contactline::stats::contact::{ContactStatistics, window_from_positions};
+use contactline_engine::fmi::Value;
 use serde::{Deserialize, Serialize};
 
 use super::options::RunOptions;
@@ -316,9 +316,9 @@ pub fn simulate(o: &RunOptions) -> Result<RunResult> {
 /// # Errors
 /// An unreadable or malformed record.
 pub fn from_csv(o: &RunOptions, path: &str) -> Result<(Stats, Stats, usize)> {
-    let text = contactline::input_file::read_text(
+    let text = contactline_engine::input_file::read_text(
         std::path::Path::new(path),
-        contactline::input_file::MAX_RECORD_BYTES,
+        contactline_engine::input_file::MAX_RECORD_BYTES,
     )
     .with_context(|| format!("reading {path}"))?;
     let rows: Vec<Vec<f64>> = text

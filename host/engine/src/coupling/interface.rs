@@ -230,7 +230,7 @@ pub fn resolve_pantograph(
 }
 
 /// `pattern` with `key` (`{i}` or `{j}`) replaced by the 1-based `index`.
-pub(crate) fn indexed(pattern: &str, key: &str, index: usize) -> String {
+pub fn indexed(pattern: &str, key: &str, index: usize) -> String {
     pattern.replace(key, &index.to_string())
 }
 

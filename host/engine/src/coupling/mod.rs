@@ -3,9 +3,8 @@
 //!
 //! Entry points: [`interface`] checks that FMUs have the catenary / pantograph interface and
 //! resolves names to value references (the names of [`names`]); [`system::CoupledSystem`]
-//! holds slaves and connections. The coupling of a scenario by name is `crate::plan`, above
-//! the scenario module.
-//! [`system::CoupledSystem`] holds slaves and connections.
+//! holds slaves and connections. Which FMU plays which part is the caller's choice (the host's
+//! scenario plan names them).
 
 pub mod interface;
 pub mod names;

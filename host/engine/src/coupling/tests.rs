@@ -13,7 +13,7 @@ fn fixture(supports: usize) -> ModelDescription {
             60 + j
         ));
     }
-    let xml = include_str!("../../tests/fixtures/test_catenary.xml").replace("SUPPORTS", &lines);
+    let xml = include_str!("../../../tests/fixtures/test_catenary.xml").replace("SUPPORTS", &lines);
     ModelDescription::parse(&xml).unwrap()
 }
 

@@ -107,7 +107,7 @@ impl Scratch {
 fn the_committed_catenary_descriptions_give_the_model_start_value_in_both_versions() {
     // FMI 3 writes a String start as a child element, FMI 2 as an attribute.
     let root =
-        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription/Catenary");
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../modelDescription/Catenary");
     for file in ["FMI2.xml", "FMI3.xml"] {
         let xml = std::fs::read_to_string(root.join(file)).unwrap();
         let md = ModelDescription::parse(&xml).unwrap();

@@ -1,11 +1,13 @@
 //! The masters' settings: which master ([`MasterKind`]), how the explicit masters hold an input
-//! over a step ([`Hold`]) and when the iterative master has converged ([`Iteration`]). Scenario
-//! files and the command line spell them as the serde and clap names here.
+//! over a step ([`Hold`]) and when the iterative master has converged ([`Iteration`]). Files and
+//! command lines spell them as the serde names here (the clap names, with feature `clap`, are
+//! the same).
 
 use serde::{Deserialize, Serialize};
 
 /// Co-simulation master.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
 pub enum MasterKind {
     /// All FMUs step in parallel from the outputs at t_n.
@@ -29,7 +31,8 @@ impl MasterKind {
 }
 
 /// How the explicit masters (Jacobi, Gauss-Seidel) hold an input over a communication step.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default, clap::ValueEnum)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 #[serde(rename_all = "kebab-case")]
 pub enum Hold {
     /// The newest output sample, held constant (the textbook zero-order hold).
