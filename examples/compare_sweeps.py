@@ -9,7 +9,9 @@ cases finished in both.
 
 Used in docs/study-378.md for the 54 cases on the linearised catenary against the same cases on
 the nonlinear one. The sweeps must vary the same parameters; a case id with other parameter
-values in the two files is refused. Standard library only.
+values in the two files is refused, and so is a verdict column a file does not have (the seed's
+`seed_criteria_pass` and `minima_positive` are there only for a study with `compare =
+"seed-378"`; `en50367_pass` always). Standard library only.
 """
 
 import argparse
@@ -36,7 +38,16 @@ def load(path, pantograph):
         known = ", ".join(sorted(names)) or "none"
         sys.exit(f"{path}: no pantograph '{pantograph}' (it has {known})")
     parameters = [c for c in columns if c not in FIXED and c.split(".")[0] not in names]
-    return parameters, {row["case"]: row for row in rows}
+    return parameters, columns, {row["case"]: row for row in rows}
+
+
+def require_verdict(path, columns, pantograph, verdict):
+    # The seed's verdict columns are there only when the study asked for its comparison
+    # (`compare = "seed-378"`); a missing column is never read as "false".
+    if f"{pantograph}.{verdict}" not in columns:
+        known = ", ".join(v for v in VERDICTS if f"{pantograph}.{v}" in columns) or "none"
+        sys.exit(f"{path}: no column '{pantograph}.{verdict}' (its verdicts: {known}; the seed's "
+                 f"columns are written only for a study with compare = \"seed-378\")")
 
 
 def number(row, column):
@@ -47,8 +58,10 @@ def number(row, column):
 
 
 def compare(path_a, path_b, pantograph, verdict, labels):
-    params_a, cases_a = load(path_a, pantograph)
-    params_b, cases_b = load(path_b, pantograph)
+    params_a, columns_a, cases_a = load(path_a, pantograph)
+    params_b, columns_b, cases_b = load(path_b, pantograph)
+    require_verdict(path_a, columns_a, pantograph, verdict)
+    require_verdict(path_b, columns_b, pantograph, verdict)
     if params_a != params_b:
         sys.exit(f"the sweeps vary different parameters: {params_a} and {params_b}")
     a, b = labels

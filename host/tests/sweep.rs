@@ -68,7 +68,6 @@ parameter = "train.pantograph_spacing_m"
 label = "pantograph interval"
 unit = "m"
 values = [20.0, 30.0]
-role = "interval"
 
 [[axis]]
 parameter = "line.wires.messenger.tension"
@@ -79,7 +78,6 @@ display_factor = 0.001
 from = 14000.0
 to = 16000.0
 step = 2000.0
-role = "messenger-tension"
 "#;
 
 fn sweep(cwd: &Path, args: &[&str]) -> (bool, String, String) {
@@ -168,6 +166,78 @@ fn two_by_two_sweep_runs_every_case_as_contactline_run_does() {
     }
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(report.contains("4 cases, 4 done, 0 failed"), "{report}");
+    // A study that asks for no reference comparison (this one, at 320 km/h) gets our EN 50367
+    // verdict per pantograph and none of the seed's 378 km/h columns or conclusions.
+    let plain_header = rows[0].clone();
+    let en50367 = column(&rows, "trailing.en50367_pass");
+    assert_eq!(plain_header[en50367 + 1], "error", "{plain_header:?}");
+    assert!(
+        !rows[0]
+            .iter()
+            .any(|c| c.contains("seed") || c.contains("minima")),
+        "{:?}",
+        rows[0]
+    );
+    assert!(
+        report.contains("| leading EN 50367 | trailing Fm−3σ |"),
+        "{report}"
+    );
+    assert!(!report.contains("seed"), "{report}");
+
+    // The same cases collected for a study that asks for the seed's comparison: its two verdict
+    // columns follow our EN 50367 verdict of every pantograph, and its conclusions are in the
+    // report (the comparison reads the cases' records, so nothing runs again).
+    let seed_study = dir.path().join("study-seed.toml");
+    let grid_with_roles = GRID
+        .replace(
+            "values = [20.0, 30.0]\n",
+            "values = [20.0, 30.0]\nrole = \"interval\"\n",
+        )
+        .replace(
+            "step = 2000.0\n",
+            "step = 2000.0\nrole = \"messenger-tension\"\n",
+        );
+    std::fs::write(
+        &seed_study,
+        format!(
+            "title = \"sweep test\"\nscenario = \"base.toml\"\ncompare = \"seed-378\"\n\
+             {grid_with_roles}"
+        ),
+    )
+    .unwrap();
+    let (ok, _, stderr) = sweep(
+        dir.path(),
+        &[
+            seed_study.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+            "--collect",
+        ],
+    );
+    assert!(ok, "{stderr}");
+    let seed_rows = csv_rows(&out);
+    let mut expected_header = plain_header.clone();
+    for p in ["trailing", "leading"] {
+        let at = column(&rows, &format!("{p}.en50367_pass")) + 1;
+        expected_header.insert(at, format!("{p}.minima_positive"));
+        expected_header.insert(at, format!("{p}.seed_criteria_pass"));
+    }
+    assert_eq!(seed_rows[0], expected_header);
+    for (plain, seed) in rows[1..].iter().zip(&seed_rows[1..]) {
+        let kept: Vec<&String> = seed
+            .iter()
+            .zip(&seed_rows[0])
+            .filter(|(_, c)| !c.ends_with("seed_criteria_pass") && !c.ends_with("minima_positive"))
+            .map(|(v, _)| v)
+            .collect();
+        assert_eq!(kept, plain.iter().collect::<Vec<_>>());
+    }
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(
+        report.contains("| leading seed criteria | leading minima > 0 |")
+            && report.contains("## Against the seed's conclusion (section 4.3)"),
+        "{report}"
+    );
 
     // Case 3 through `contactline run` on its own scenario gives the same statistics.
     let again = dir.path().join("again");
@@ -284,7 +354,18 @@ fn a_failing_case_is_reported_and_the_others_finish() {
 
 #[test]
 fn bad_studies_are_refused_before_any_case_runs() {
-    let cases: [(&str, &str, &str); 7] = [
+    let cases: [(&str, &str, &str); 9] = [
+        (
+            "an unknown comparison",
+            "compare = \"seed-320\"\n[[axis]]\nparameter = \"train.pantograph_spacing_m\"\nvalues = [20.0]\n",
+            "compare = \"seed-320\" is not a known study comparison (known: seed-378)",
+        ),
+        (
+            "a role without a comparison",
+            "[[axis]]\nparameter = \"train.pantograph_spacing_m\"\nvalues = [20.0]\nrole = \"interval\"\n",
+            "axis 1 (train.pantograph_spacing_m): role = \"interval\" ties the axis to a reference \
+             comparison's conclusions, but the study asks for none (set `compare = \"seed-378\"`",
+        ),
         (
             "a [set] key that is also an axis",
             "[set]\n\"train.pantograph_spacing_m\" = 25.0\n[[axis]]\nparameter = \"train.pantograph_spacing_m\"\nvalues = [20.0]\n",
@@ -556,6 +637,12 @@ fn the_seed_study_and_its_scenarios_are_valid_before_anything_runs() {
         &root.join("examples/studies/chengdu-chongqing-378.toml"),
     )
     .unwrap();
+    // It asks for the seed's comparison (its verdict columns in cases.csv, as in
+    // docs/study-378/*/cases.csv).
+    assert_eq!(
+        study.compare,
+        Some(contactline::reference::StudyComparison::Seed378)
+    );
     // Seed section 4.3: 190-230 m in 5 m steps x 19-29 kN in 2 kN steps.
     assert_eq!(study.axes[0].values.len(), 9);
     assert_eq!(study.axes[1].values, [19e3, 21e3, 23e3, 25e3, 27e3, 29e3]);
@@ -589,6 +676,7 @@ fn the_seed_study_and_its_scenarios_are_valid_before_anything_runs() {
     assert_eq!(linearised.axes[0].values, study.axes[0].values);
     assert_eq!(linearised.axes[1].values, study.axes[1].values);
     assert_eq!(linearised.fixed[0].key, "catenary.parameters.model");
+    assert_eq!(linearised.compare, study.compare);
     linearised.check_all().unwrap();
 }
 

@@ -67,3 +67,16 @@ def test_an_unknown_pantograph_is_refused_with_the_names_there_are(tmp_path):
     out = run(a, a, "--pantograph", "rear")
     assert out.returncode != 0
     assert "no pantograph 'rear'" in out.stderr and "trailing" in out.stderr
+
+
+def test_a_verdict_column_a_sweep_does_not_have_is_refused_and_en50367_is_always_there(tmp_path):
+    # A study without the seed's comparison writes our EN 50367 verdict and not the seed's.
+    plain_header = HEADER.replace("trailing.minima_positive", "trailing.en50367_pass")
+    plain = tmp_path / "plain.csv"
+    plain.write_text(plain_header + "\ncase-000,done,190,21000,189,-10.0,450.0,-5.0,false,\n")
+    out = run(plain, plain)
+    assert out.returncode != 0
+    assert "no column 'trailing.minima_positive' (its verdicts: en50367_pass;" in out.stderr
+    out = run(plain, plain, "--verdict", "en50367_pass")
+    assert out.returncode == 0, out.stderr
+    assert "en50367_pass verdicts agree in 1 of 1." in out.stdout

@@ -23,14 +23,12 @@ scenario = "base.toml"
 [[axis]]
 parameter = "train.pantograph_spacing_m"
 values = [20.0, 30.0]
-role = "interval"
 
 [[axis]]
 parameter = "line.wires.messenger.tension"
 values = [14000.0, 16000.0]
 display_unit = "kN"
 display_factor = 0.001
-role = "messenger-tension"
 """
 
 

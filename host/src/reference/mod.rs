@@ -38,11 +38,53 @@ pub fn terminal_section(scenario: &Scenario, results: &[PantographResult]) -> Op
     (!results.is_empty()).then(|| seed378::comparison_markdown(kind, results))
 }
 
-/// The comparison beside a sweep of `pantographs` pantographs: its verdict columns in
-/// `cases.csv` and `report.md`, their criteria and the conclusions. Every study gets the seed's
-/// 378 km/h one ([`sweep378`]; the study file's axis `role`s turn on its conclusions).
-pub fn for_sweep(pantographs: usize) -> sweep378::Sweep378 {
-    sweep378::Sweep378::new(pantographs)
+/// The comparison a study file asks for (`compare = "..."`), beside the sweep's own statistics
+/// and EN 50367 verdicts.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum StudyComparison {
+    /// The seed's 378 km/h study, section 4.3 ([`sweep378`]).
+    Seed378,
+}
+
+impl StudyComparison {
+    /// Every comparison, in the order the error message lists them.
+    pub const ALL: [Self; 1] = [Self::Seed378];
+
+    /// The name a study file gives it (`compare = "..."`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Seed378 => "seed-378",
+        }
+    }
+
+    /// The comparison a study file's `compare` names.
+    ///
+    /// # Errors
+    /// A message naming the value and the known ones when it names none of
+    /// [`StudyComparison::ALL`].
+    pub fn named(name: &str) -> Result<Self, String> {
+        Self::ALL
+            .into_iter()
+            .find(|c| c.name() == name)
+            .ok_or_else(|| {
+                format!(
+                    "compare = {name:?} is not a known study comparison (known: {})",
+                    Self::ALL.map(Self::name).join(", ")
+                )
+            })
+    }
+}
+
+/// The comparison beside a sweep of `pantographs` pantographs that the study asks for
+/// (`compare`): its verdict columns in `cases.csv` and `report.md`, their criteria and the
+/// conclusions (the study file's axis `role`s turn those on). None when the study asks for none.
+pub fn for_sweep(
+    compare: Option<StudyComparison>,
+    pantographs: usize,
+) -> Option<sweep378::Sweep378> {
+    compare.map(|kind| match kind {
+        StudyComparison::Seed378 => sweep378::Sweep378::new(pantographs),
+    })
 }
 
 /// The reference section of `report.md` for `scenario`'s `results`: the comparison the
@@ -159,6 +201,20 @@ mod tests {
         assert_eq!(terminal_section(&scenario, &[]), None);
         scenario.compare = Some("seed-379".into());
         assert!(check(&scenario).is_err());
+    }
+
+    #[test]
+    fn a_study_gets_the_seed_378_comparison_only_by_its_name() {
+        assert_eq!(for_sweep(None, 2), None);
+        assert_eq!(
+            StudyComparison::named("seed-378").map(|c| for_sweep(Some(c), 2)),
+            Ok(Some(sweep378::Sweep378::new(2)))
+        );
+        let error = StudyComparison::named("seed-378-double").unwrap_err();
+        assert_eq!(
+            error,
+            "compare = \"seed-378-double\" is not a known study comparison (known: seed-378)"
+        );
     }
 
     #[test]

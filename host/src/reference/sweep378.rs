@@ -1,7 +1,8 @@
-//! The seed's 378 km/h study (section 4.3) beside a sweep: the verdict columns every
-//! pantograph of a case gets in `cases.csv` and the sweep's `report.md` (the acceptance of seed
-//! Table 4 or 5, [`seed378::acceptance_checks`], and the seed's sweep criterion, minima
-//! positive), and the seed's conclusions beside the cases when the study's axes have the roles
+//! The seed's 378 km/h study (section 4.3) beside a sweep whose study file asks for it
+//! (`compare = "seed-378"`): the verdict columns every pantograph of a case gets in `cases.csv`
+//! and the sweep's `report.md` (the acceptance of seed Table 4 or 5,
+//! [`seed378::acceptance_checks`], and the seed's sweep criterion, minima positive), and the
+//! seed's conclusions beside the cases when the study's axes have the roles
 //! [`Role::Interval`] and [`Role::MessengerTension`] (`role = "..."` in a study file).
 
 use std::fmt::Write;
@@ -21,6 +22,16 @@ pub enum Role {
     Interval,
     /// Messenger-wire tension, N.
     MessengerTension,
+}
+
+impl Role {
+    /// The name a study file gives it (`role = "..."`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Role::Interval => "interval",
+            Role::MessengerTension => "messenger-tension",
+        }
+    }
 }
 
 /// A verdict column of the comparison: its name in `cases.csv` (after `{pantograph}.`) and its
@@ -220,6 +231,18 @@ mod tests {
         assert_eq!(double.columns().len(), double.verdicts(&leading).len());
         assert!(double.criteria().contains("seed Table 5"));
         assert!(Sweep378::new(1).criteria().contains("seed Table 4"));
+    }
+
+    #[test]
+    fn a_role_s_name_is_the_one_a_study_file_gives_it() {
+        #[derive(Deserialize)]
+        struct Axis {
+            role: Role,
+        }
+        for role in [Role::Interval, Role::MessengerTension] {
+            let axis: Axis = toml::from_str(&format!("role = \"{}\"", role.name())).unwrap();
+            assert_eq!(axis.role, role);
+        }
     }
 
     #[test]

@@ -1,5 +1,6 @@
 //! The study report (`report.md` of a sweep folder): which cases pass, with the verdicts and
-//! conclusions of the reference comparison beside the study ([`crate::reference::for_sweep`]).
+//! conclusions of the reference comparison the study asks for ([`crate::reference::for_sweep`];
+//! none without `compare`).
 
 use std::fmt::Write;
 
@@ -49,13 +50,20 @@ pub fn report(study: &Study, rows: &[CaseRow], plots: &[String]) -> String {
         );
     }
     let last = study.pantographs.len().saturating_sub(1);
-    let comparison = crate::reference::for_sweep(study.pantographs.len());
-    let columns = comparison.columns();
+    let comparison = crate::reference::for_sweep(study.compare, study.pantographs.len());
+    // The verdict columns: the comparison's when the study asks for one, else our EN 50367
+    // rule set's (the one verdict every case has).
+    let headings: Vec<&str> = comparison.as_ref().map_or_else(
+        || vec!["EN 50367"],
+        |c| c.columns().iter().map(|c| c.heading).collect(),
+    );
     let _ = writeln!(
         md,
         "\nCriteria: *EN 50367* = our rule set (contactline-en50367-ac-v1; its 350 N maxima are \
-         defined only up to 350 km/h, so above that speed no case passes it as a whole); {}\n",
-        comparison.criteria()
+         defined only up to 350 km/h, so above that speed no case passes it as a whole){}\n",
+        comparison
+            .as_ref()
+            .map_or_else(|| ".".to_string(), |c| format!("; {}", c.criteria()))
     );
     let mut header = "| case |".to_string();
     let mut rule = "|---|".to_string();
@@ -66,8 +74,8 @@ pub fn report(study: &Study, rows: &[CaseRow], plots: &[String]) -> String {
     for p in &study.pantographs {
         let _ = write!(header, " {p} Fm−3σ | {p} min | {p} max |");
         rule.push_str("---:|---:|---:|");
-        for c in columns {
-            let _ = write!(header, " {p} {} |", c.heading);
+        for heading in &headings {
+            let _ = write!(header, " {p} {heading} |");
             rule.push_str("---|");
         }
     }
@@ -88,13 +96,17 @@ pub fn report(study: &Study, rows: &[CaseRow], plots: &[String]) -> String {
                         f("min_N"),
                         f("max_N")
                     );
-                    for &verdict in &p.reference {
+                    let verdicts = match comparison {
+                        Some(_) => p.reference.as_slice(),
+                        None => std::slice::from_ref(&p.en50367_pass),
+                    };
+                    for &verdict in verdicts {
                         let _ = write!(line, " {} |", yes(verdict));
                     }
                 }
                 None => {
                     let _ = write!(line, " {} | | |", row.status);
-                    line.push_str(&" |".repeat(columns.len()));
+                    line.push_str(&" |".repeat(headings.len()));
                 }
             }
         }
@@ -120,7 +132,9 @@ pub fn report(study: &Study, rows: &[CaseRow], plots: &[String]) -> String {
             Some((row.case.values.as_slice(), trailing.reference.as_slice()))
         })
         .collect();
-    md.push_str(&comparison.conclusions(&roles, &finished));
+    if let Some(comparison) = &comparison {
+        md.push_str(&comparison.conclusions(&roles, &finished));
+    }
     if !plots.is_empty() {
         let _ = writeln!(md, "\n## Plots\n");
         for plot in plots {

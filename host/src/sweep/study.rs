@@ -13,7 +13,7 @@ use std::path::{Path, PathBuf};
 use serde::Deserialize;
 
 use crate::number::{Compact, short};
-use crate::reference::sweep378::Role;
+use crate::reference::{StudyComparison, sweep378::Role};
 use crate::scenario::{LINE_PARAMETER, Scenario};
 
 /// Most cases a study may have unless its file raises the limit with `max_cases`: 1000
@@ -97,8 +97,8 @@ pub struct AxisSpec {
     /// Factor from the value to the display unit, e.g. 0.001 for N → kN.
     #[serde(default)]
     pub display_factor: Option<f64>,
-    /// What the axis is in the reference comparison beside the study
-    /// ([`crate::reference::sweep378::Role`]).
+    /// What the axis is in the reference comparison the study asks for (`compare`; the roles
+    /// of [`crate::reference::sweep378::Role`]); refused without `compare`.
     #[serde(default)]
     pub role: Option<Role>,
 }
@@ -118,6 +118,9 @@ struct StudyFile {
     /// Most cases (default [`DEFAULT_MAX_CASES`], at most [`MAX_CASES_CEILING`]).
     #[serde(default)]
     max_cases: Option<usize>,
+    /// The reference comparison beside the study ([`StudyComparison::named`]), none by default.
+    #[serde(default)]
+    compare: Option<String>,
 }
 
 /// A value every case of a study gets.
@@ -229,6 +232,8 @@ pub struct Study {
     pub cases: Vec<Case>,
     /// Pantograph names of the base scenario, leading first.
     pub pantographs: Vec<String>,
+    /// The reference comparison the study asks for (`compare`), beside its own statistics.
+    pub compare: Option<StudyComparison>,
 }
 
 fn expand(spec: &AxisSpec, max_values: usize) -> Result<Vec<f64>, String> {
@@ -384,6 +389,12 @@ impl Study {
         if let Some(problem) = crate::escape::title_problem(&file.title) {
             return Err(file_error(format!("title {:?} {problem}", file.title)));
         }
+        let compare = file
+            .compare
+            .as_deref()
+            .map(StudyComparison::named)
+            .transpose()
+            .map_err(file_error)?;
         let max_cases = file.max_cases.unwrap_or(DEFAULT_MAX_CASES);
         if !(1..=MAX_CASES_CEILING).contains(&max_cases) {
             return Err(file_error(format!(
@@ -446,6 +457,17 @@ impl Study {
                 parameter: spec.parameter.clone(),
                 message,
             };
+            if compare.is_none()
+                && let Some(role) = spec.role
+            {
+                return Err(axis_error(format!(
+                    "role = {:?} ties the axis to a reference comparison's conclusions, but the \
+                     study asks for none (set `compare = \"{}\"` in the study file, or remove \
+                     the role)",
+                    role.name(),
+                    StudyComparison::Seed378.name()
+                )));
+            }
             let values = expand(&spec, max_cases).map_err(axis_error)?;
             let (in_line, rest) = match spec.parameter.strip_prefix("line.") {
                 Some(rest) => (true, rest),
@@ -545,6 +567,7 @@ impl Study {
             axes,
             cases,
             pantographs: base.pantographs.iter().map(|p| p.name.clone()).collect(),
+            compare,
         })
     }
 

@@ -1,6 +1,7 @@
 //! `cases.csv`: one row per case, read back from the cases' `stats.json` (their record):
-//! the parameters, every pantograph's statistics and verdicts, and the verdicts of the
-//! reference comparison beside the study ([`crate::reference::for_sweep`]).
+//! the parameters, every pantograph's statistics and EN 50367 verdict, and the verdicts of the
+//! reference comparison the study asks for ([`crate::reference::for_sweep`]; none without
+//! `compare`).
 
 use std::fmt::Write;
 use std::path::Path;
@@ -37,8 +38,8 @@ pub struct PantographRow {
     pub stats: Vec<Option<f64>>,
     /// Our EN 50367 rule set's overall verdict.
     pub en50367_pass: bool,
-    /// The reference comparison's verdicts, in the order of its columns
-    /// ([`crate::reference::sweep378::COLUMNS`]).
+    /// The verdicts of the reference comparison the study asks for, in the order of its
+    /// columns ([`crate::reference::sweep378::COLUMNS`]); empty without one.
     pub reference: Vec<bool>,
 }
 
@@ -65,18 +66,18 @@ pub struct CaseRow {
     pub pantographs: Vec<PantographRow>,
 }
 
-fn pantograph_row(p: &PantographStats, comparison: &Sweep378) -> PantographRow {
+fn pantograph_row(p: &PantographStats, comparison: Option<&Sweep378>) -> PantographRow {
     PantographRow {
         name: p.name.clone(),
         stats: STAT_COLUMNS.iter().map(|(_, value)| value(p)).collect(),
         en50367_pass: p.en50367.pass,
-        reference: comparison.verdicts(p),
+        reference: comparison.map_or_else(Vec::new, |c| c.verdicts(p)),
     }
 }
 
 /// Reads every case's state and, when done, its stats.json.
 pub fn collect(study: &Study, out: &Path) -> Vec<CaseRow> {
-    let comparison = reference::for_sweep(study.pantographs.len());
+    let comparison = reference::for_sweep(study.compare, study.pantographs.len());
     study
         .cases
         .iter()
@@ -90,7 +91,7 @@ pub fn collect(study: &Study, out: &Path) -> Vec<CaseRow> {
                             None,
                             json.pantographs
                                 .iter()
-                                .map(|p| pantograph_row(p, &comparison))
+                                .map(|p| pantograph_row(p, comparison.as_ref()))
                                 .collect(),
                         ),
                         Err(e) => ("failed", Some(e.to_string()), Vec::new()),
@@ -116,7 +117,8 @@ fn csv_field(text: &str) -> String {
 /// The CSV text (no wall times: the same cases give the same file on any machine).
 pub fn cases_csv(study: &Study, rows: &[CaseRow]) -> String {
     let mut csv = String::new();
-    let columns = reference::for_sweep(study.pantographs.len()).columns();
+    let columns = reference::for_sweep(study.compare, study.pantographs.len())
+        .map_or(&[][..], |c| c.columns());
     let mut header = vec!["case".to_string(), "status".to_string()];
     header.extend(study.axes.iter().map(|a| a.column()));
     for p in &study.pantographs {
