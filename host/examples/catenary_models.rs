@@ -11,7 +11,7 @@
 use std::time::Instant;
 
 use catenary::parameters::NEWTON_RELATIVE_TOLERANCE;
-use contactline::analysis::analyse;
+use contactline::assessment::analyse;
 use contactline::monolithic;
 use contactline::scenario::Scenario;
 use contactline::scenario::overrides::Overrides;

@@ -15,14 +15,14 @@
 //! a run: time series, column layout, outcome) · [`output`] (the `--out` directory) ·
 //! [`output_file`] (outputs that are not inputs, links or devices) → [`scenario`] (the scenario
 //! file format) → [`plan`] (a scenario's coupling by name) → [`cosim`] (the co-simulation run)
-//! · [`monolithic`] (the in-process run) → [`analysis`] (statistics and verdicts per
+//! · [`monolithic`] (the in-process run) → [`assessment`] (statistics and verdicts per
 //! pantograph) → [`report`] (result files) → [`ssp`] (SSP packages) · [`study`] (the
 //! co-simulation error study) → [`reference`](crate::reference) (the comparisons with reference
 //! data) → [`run_files`] (a run analysed and written, for `run` and every sweep case) →
 //! [`sweep`] (parameter studies).
 #![warn(missing_docs)]
 
-pub mod analysis;
+pub mod assessment;
 pub mod cosim;
 pub mod escape;
 pub mod jobs;

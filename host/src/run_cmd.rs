@@ -9,7 +9,7 @@ use anyhow::{Context, Result, bail};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 
-use contactline::analysis::PantographResult;
+use contactline::assessment::PantographResult;
 use contactline::cosim::{self, RunOptions};
 use contactline::output::{CsvStream, OutputDir};
 use contactline::record::Progress;

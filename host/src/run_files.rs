@@ -4,7 +4,7 @@
 
 use std::path::PathBuf;
 
-use crate::analysis::{PantographResult, analyse};
+use crate::assessment::{PantographResult, analyse};
 use crate::record::RunOutcome;
 use crate::report::{ReportError, RunInfo, write_results, write_summary};
 use crate::scenario::Scenario;

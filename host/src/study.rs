@@ -6,7 +6,7 @@
 
 use std::fmt::Write;
 
-use crate::analysis::{AnalysisError, analyse};
+use crate::assessment::{AnalysisError, analyse};
 use crate::cosim::{self, RunError, RunOptions};
 use crate::jobs::{After, run_jobs};
 use crate::monolithic::{self, MonolithicError};

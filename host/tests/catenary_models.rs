@@ -7,7 +7,7 @@
 
 use std::sync::OnceLock;
 
-use contactline::analysis::analyse;
+use contactline::assessment::analyse;
 use contactline::monolithic;
 use contactline::scenario::Scenario;
 use contactline::stats::contact::ContactStatistics;

@@ -8,7 +8,7 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
-use contactline::analysis::analyse;
+use contactline::assessment::analyse;
 use contactline::cosim::{self, RunOptions};
 use contactline::scenario::{MasterKind, Scenario};
 use contactline_engine::fmi::Value;

@@ -7,7 +7,7 @@
 //! (EN 50318 line, 10 spans, 320 km/h, 4 s, section 220–330 m); they run side by side on two
 //! threads.
 
-use contactline::analysis::analyse;
+use contactline::assessment::analyse;
 use contactline::cosim::{self, RunOptions};
 use contactline::monolithic;
 use contactline::record::RunOutcome;

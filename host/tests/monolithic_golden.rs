@@ -14,7 +14,7 @@
 
 mod support;
 
-use contactline::analysis::analyse;
+use contactline::assessment::analyse;
 use contactline::monolithic;
 use contactline::scenario::Scenario;
 

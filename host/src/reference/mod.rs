@@ -20,7 +20,7 @@ use std::sync::OnceLock;
 
 use catenary::analysis::ReferencePoint;
 
-use crate::analysis::PantographResult;
+use crate::assessment::PantographResult;
 use crate::scenario::Scenario;
 
 /// Checks the comparison `scenario` asks for (`compare`) before a run starts.

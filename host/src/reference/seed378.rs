@@ -9,7 +9,7 @@ use std::fmt::Write;
 
 pub use contactline_reference::seed_378::{Acceptance, Row, Seed378};
 
-use crate::analysis::PantographResult;
+use crate::assessment::PantographResult;
 use crate::scenario::Scenario;
 use crate::stats::en50367::{Indicators, LimitSet, Outcome, evaluate};
 

@@ -4,7 +4,7 @@
 
 use std::fmt::Write;
 
-use crate::analysis::PantographResult;
+use crate::assessment::PantographResult;
 
 /// Our value of the seed Table 2 statistic `key` (tests/reference/seed.toml).
 fn ours(r: &PantographResult, key: &str) -> f64 {

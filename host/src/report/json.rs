@@ -6,7 +6,7 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 
-use crate::analysis::PantographResult;
+use crate::assessment::PantographResult;
 use crate::record::RunOutcome;
 use crate::stats::en50367::Outcome;
 

@@ -3,7 +3,7 @@
 
 use std::fmt::Write;
 
-use crate::analysis::PantographResult;
+use crate::assessment::PantographResult;
 use crate::record::RunOutcome;
 use crate::stats::band::FilterKind;
 use crate::stats::en50367::{Outcome, RULE_SET};

@@ -11,7 +11,7 @@ mod plots;
 
 use std::path::{Path, PathBuf};
 
-use crate::analysis::PantographResult;
+use crate::assessment::PantographResult;
 use crate::record::RunOutcome;
 use crate::scenario::Scenario;
 

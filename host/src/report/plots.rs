@@ -6,7 +6,7 @@ use std::path::Path;
 
 use plotters::prelude::*;
 
-use crate::analysis::{PantographResult, support_positions};
+use crate::assessment::{PantographResult, support_positions};
 use crate::record::RunOutcome;
 use crate::stats::spectrum::amplitude_spectrum;
 

@@ -2,7 +2,7 @@
 
 use std::f64::consts::PI;
 
-use crate::analysis::analyse;
+use crate::assessment::analyse;
 use crate::record::{PantographColumns, RunOutcome, TimeSeries};
 use crate::scenario::Scenario;
 
