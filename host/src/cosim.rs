@@ -9,9 +9,6 @@ use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-use crate::plan::{self, Endpoint, Subsystem};
-use crate::record::{Layout, Progress, RunOutcome, TimeSeries, describe_catenary_model};
-use crate::scenario::Scenario;
 use contactline_engine::coupling::interface::{
     self, CatenaryPorts, InterfaceError, PantographPorts,
 };
@@ -23,6 +20,10 @@ use contactline_engine::fmi::model_description::ModelDescription;
 use contactline_engine::fmi::{Fmu, FmuError, FmuInstance, LoadOptions, Value};
 use contactline_engine::master::settings::MasterKind;
 use contactline_engine::master::{self, Master, MasterError};
+
+use crate::plan::{self, Endpoint, Subsystem};
+use crate::record::{Layout, Progress, RunOutcome, TimeSeries, describe_catenary_model};
+use crate::scenario::Scenario;
 
 /// Set-up failures (before the first step).
 #[derive(Debug, thiserror::Error)]

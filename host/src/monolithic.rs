@@ -23,13 +23,13 @@ use catenary::coupling::MonolithicPantograph;
 use catenary::line::resolve_line;
 use catenary::parameters::{CatenaryParameters, ParameterValue};
 use catenary::simulation::{CatenarySimulation, PantographPlacement, SimulationConfig};
+use contactline_engine::fmi::Value;
+use contactline_engine::fmi::describe::read_model_description;
 use pantograph_lumped::PantographParameters;
 use pantograph_lumped_coupling::LumpedPantograph;
 
 use crate::record::{Layout, Progress, RunOutcome, TimeSeries, describe_catenary_model};
 use crate::scenario::Scenario;
-use contactline_engine::fmi::Value;
-use contactline_engine::fmi::describe::read_model_description;
 
 /// Why the monolithic run cannot be done.
 #[derive(Debug, thiserror::Error)]

@@ -3,10 +3,11 @@
 //! (`cosim::run`, which resolves the names to value references) and the SSP export
 //! (`ssp::export`, which writes them as connections and parameter sets) both read.
 
-use crate::scenario::Scenario;
 use contactline_engine::coupling::names::{CatenaryNames, PantographNames};
 use contactline_engine::fmi::Value;
 use contactline_engine::fmi::model_description::ModelDescription;
+
+use crate::scenario::Scenario;
 
 use contactline_engine::coupling::interface::{CatenaryPorts, indexed};
 use contactline_engine::coupling::system::Quantity;

@@ -9,11 +9,12 @@
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
+pub use contactline_engine::coupling::names::{CatenaryNames, PantographNames};
+use contactline_engine::input_file;
+pub use contactline_engine::master::settings::{Hold, Iteration, MasterKind};
 use serde::{Deserialize, Serialize};
 
 use crate::stats::band::FilterKind;
-pub use contactline_engine::coupling::names::{CatenaryNames, PantographNames};
-pub use contactline_engine::master::settings::{Hold, Iteration, MasterKind};
 
 pub mod overrides;
 pub mod track;
@@ -230,8 +231,7 @@ impl Scenario {
             source,
         };
         // Regular files only, read with a cap: a FIFO or /dev/zero is refused, not waited on.
-        let text = contactline_engine::input_file::read_text(path, MAX_SCENARIO_BYTES)
-            .map_err(read_error)?;
+        let text = input_file::read_text(path, MAX_SCENARIO_BYTES).map_err(read_error)?;
         let base = path.parent().unwrap_or(Path::new("."));
         Self::from_toml(&text, path, base)
     }
@@ -308,14 +308,13 @@ impl Scenario {
             let Some(path) = pantograph.parameter_file.clone() else {
                 continue;
             };
-            let text = contactline_engine::input_file::read_text(
-                &path,
-                contactline_engine::input_file::MAX_TEXT_BYTES,
-            )
-            .map_err(|source| ScenarioError::Read {
-                path: path.clone(),
-                source,
-            })?;
+            let text =
+                input_file::read_text(&path, input_file::MAX_TEXT_BYTES).map_err(|source| {
+                    ScenarioError::Read {
+                        path: path.clone(),
+                        source,
+                    }
+                })?;
             let file: ParameterFile =
                 toml::from_str(&text).map_err(|source| ScenarioError::Parse {
                     path: path.clone(),

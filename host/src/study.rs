@@ -6,6 +6,8 @@
 
 use std::fmt::Write;
 
+use contactline_engine::master::settings::{Hold, MasterKind};
+
 use crate::assessment::{AnalysisError, analyse};
 use crate::cosim::{self, RunError, RunOptions};
 use crate::jobs::{After, run_jobs};
@@ -13,7 +15,6 @@ use crate::monolithic::{self, MonolithicError};
 use crate::record::{Progress, RunOutcome};
 use crate::scenario::{Scenario, ScenarioError};
 use crate::stats::contact::ContactStatistics;
-use contactline_engine::master::settings::{Hold, MasterKind};
 
 /// The steps of the study, s.
 pub const STUDY_STEPS: [f64; 3] = [2.5e-4, 5e-4, 1e-3];

@@ -9,14 +9,15 @@ use std::collections::BTreeMap;
 use std::io::Write;
 use std::path::{Path, PathBuf};
 
+use contactline_engine::fmi::Value;
+use contactline_engine::fmi::model_description::{Causality, ModelDescription, ValueType};
+use contactline_engine::input_file;
 use zip::CompressionMethod;
 use zip::write::SimpleFileOptions;
 
 use crate::cosim::{self, LoadedSystem, RunOptions};
 use crate::plan::{self, Subsystem};
 use crate::scenario::{LINE_PARAMETER, Scenario};
-use contactline_engine::fmi::Value;
-use contactline_engine::fmi::model_description::{Causality, ModelDescription, ValueType};
 
 use super::model::{
     Component, Connection, Connector, ConnectorKind, Package, RunSettings, TypeKind,
@@ -148,11 +149,9 @@ fn resource_name(path: &Path, taken: &mut Vec<String>) -> String {
 
 fn read(path: &Path) -> Result<Vec<u8>, SspError> {
     // An FMU or line file put into the package: regular files only, no larger than a package.
-    contactline_engine::input_file::read_bytes(path, super::MAX_PACKAGE_BYTES).map_err(|source| {
-        SspError::Io {
-            path: path.to_path_buf(),
-            source,
-        }
+    input_file::read_bytes(path, super::MAX_PACKAGE_BYTES).map_err(|source| SspError::Io {
+        path: path.to_path_buf(),
+        source,
     })
 }
 

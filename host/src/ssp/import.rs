@@ -13,6 +13,11 @@ use std::io::Read;
 use std::path::{Component as PathComponent, Path, PathBuf};
 
 use clap::ValueEnum;
+use contactline_engine::coupling::interface::indexed;
+use contactline_engine::fmi::Value;
+use contactline_engine::fmi::model_description::{Causality, ModelDescription};
+use contactline_engine::fmi::{archive, unpack_dir};
+use contactline_engine::input_file;
 use tempfile::TempDir;
 
 use crate::plan::{self, Subsystem};
@@ -21,10 +26,6 @@ use crate::scenario::{
     PantographNames, Scenario, Simulation, Train,
 };
 use crate::stats::band::FilterKind;
-use contactline_engine::coupling::interface::indexed;
-use contactline_engine::fmi::Value;
-use contactline_engine::fmi::model_description::{Causality, ModelDescription};
-use contactline_engine::fmi::{archive, unpack_dir};
 
 use super::export::connector_for;
 use super::model::{self, Component, Connection, Package, TypeKind};
@@ -83,7 +84,7 @@ pub(super) fn inside(root: &Path, source: &str, what: &str) -> Result<PathBuf, S
 }
 
 fn read_capped(path: &Path, limit: u64) -> Result<Vec<u8>, SspError> {
-    contactline_engine::input_file::read_bytes(path, limit).map_err(|source| SspError::Io {
+    input_file::read_bytes(path, limit).map_err(|source| SspError::Io {
         path: path.to_path_buf(),
         source,
     })
@@ -102,11 +103,10 @@ fn model_description(fmu: &Path, component: &str) -> Result<ModelDescription, Ss
         component: component.into(),
         problem,
     };
-    let file =
-        contactline_engine::input_file::open_regular(fmu).map_err(|source| SspError::Io {
-            path: fmu.to_path_buf(),
-            source,
-        })?;
+    let file = input_file::open_regular(fmu).map_err(|source| SspError::Io {
+        path: fmu.to_path_buf(),
+        source,
+    })?;
     let mut archive = zip::ZipArchive::new(file)
         .map_err(|e| bad(format!("its FMU is not a zip archive: {e}")))?;
     let mut entry = archive
@@ -260,7 +260,7 @@ pub fn import(path: &Path, options: &ImportOptions) -> Result<Imported, SspError
         path: path.to_path_buf(),
         source,
     };
-    let package = contactline_engine::input_file::open_regular(path).map_err(io)?;
+    let package = input_file::open_regular(path).map_err(io)?;
     let parent = options
         .temp_parent
         .clone()

@@ -6,9 +6,10 @@
 //! (σ 2.2 N instead of 28 N), so each end is checked for its causality, its unit, and, where
 //! the pantograph uses the interface's own names, for the name of its role.
 
-use crate::scenario::{CatenaryNames, PantographNames};
 use contactline_engine::coupling::interface::indexed;
 use contactline_engine::fmi::model_description::{Causality, ModelDescription};
+
+use crate::scenario::{CatenaryNames, PantographNames};
 
 use super::SspError;
 

@@ -10,6 +10,7 @@
 
 use std::path::{Path, PathBuf};
 
+use contactline_engine::input_file;
 use serde::Deserialize;
 
 use crate::number::{Compact, short};
@@ -375,12 +376,7 @@ impl Study {
             path: path.to_path_buf(),
             message,
         };
-        let read = |p: &Path| {
-            contactline_engine::input_file::read_text(
-                p,
-                contactline_engine::input_file::MAX_TEXT_BYTES,
-            )
-        };
+        let read = |p: &Path| input_file::read_text(p, input_file::MAX_TEXT_BYTES);
         let text = read(path).map_err(|e| file_error(format!("cannot read: {e}")))?;
         let file: StudyFile = toml::from_str(&text).map_err(|e| file_error(e.to_string()))?;
         if file.axes.is_empty() {
@@ -775,13 +771,7 @@ impl Study {
         // The base line file's text: the case scenarios only name it when no axis varies it.
         hash.update(self.line_text.as_deref().unwrap_or_default().as_bytes());
         for p in self.parameter_files() {
-            hash.update(
-                contactline_engine::input_file::read_bytes(
-                    &p,
-                    contactline_engine::input_file::MAX_TEXT_BYTES,
-                )
-                .unwrap_or_default(),
-            );
+            hash.update(input_file::read_bytes(&p, input_file::MAX_TEXT_BYTES).unwrap_or_default());
         }
         format!("fnv1a64:{:016x}", hash.0)
     }

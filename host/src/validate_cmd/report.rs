@@ -10,6 +10,7 @@ use contactline::reference::validation::{target, target_mean, tolerance};
 use contactline::reference::{EN50318_REFERENCE_SOURCE, en50318_reference};
 use contactline::stats::band::FilterKind;
 use contactline::stats::en50367::mean_force_band;
+use contactline_engine::input_file;
 
 use super::options::{RunOptions, SuiteOptions};
 use super::run::{self, RunResult, Stats};
@@ -571,11 +572,8 @@ pub fn generate(
 /// The file cannot be read or written, or has a BEGIN without an END.
 pub fn splice_into(path: &Path, generated: &str) -> Result<()> {
     let old = if path.exists() {
-        contactline_engine::input_file::read_text(
-            path,
-            contactline_engine::input_file::MAX_TEXT_BYTES,
-        )
-        .with_context(|| format!("reading {}", path.display()))?
+        input_file::read_text(path, input_file::MAX_TEXT_BYTES)
+            .with_context(|| format!("reading {}", path.display()))?
     } else {
         String::new()
     };

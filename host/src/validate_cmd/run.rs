@@ -13,6 +13,7 @@ use contactline::scenario::overrides::Overrides;
 use contactline::stats::band::FilterKind;
 use contactline::stats::contact::{ContactStatistics, window_from_positions};
 use contactline_engine::fmi::Value;
+use contactline_engine::input_file;
 use serde::{Deserialize, Serialize};
 
 use super::options::RunOptions;
@@ -316,11 +317,8 @@ pub fn simulate(o: &RunOptions) -> Result<RunResult> {
 /// # Errors
 /// An unreadable or malformed record.
 pub fn from_csv(o: &RunOptions, path: &str) -> Result<(Stats, Stats, usize)> {
-    let text = contactline_engine::input_file::read_text(
-        std::path::Path::new(path),
-        contactline_engine::input_file::MAX_RECORD_BYTES,
-    )
-    .with_context(|| format!("reading {path}"))?;
+    let text = input_file::read_text(std::path::Path::new(path), input_file::MAX_RECORD_BYTES)
+        .with_context(|| format!("reading {path}"))?;
     let rows: Vec<Vec<f64>> = text
         .lines()
         .skip(1)
