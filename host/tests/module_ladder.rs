@@ -1,10 +1,11 @@
 //! The module ladders written at the top of the host's crates (host/src/lib.rs, host/src/main.rs,
-//! host/engine/src/lib.rs, host/stats/src/lib.rs, host/fmi-api/src/lib.rs) hold: no module uses one on its own rung or
-//! below it. The ladder is read from the crate root's doc comment — the paragraph that starts
-//! "Modules form a ladder": its intra-doc links [`name`] in order, a `→` between two of them
-//! starting a lower rung, `·` keeping them on one — and every module the root declares must be
-//! on it exactly once. A use is `crate::name` or `crate::{name, ..}` anywhere in a module's
-//! files (comments apart), and `super::name` in a file directly below `src/`.
+//! host/engine/src/lib.rs, host/stats/src/lib.rs, host/fmi-api/src/lib.rs) hold: no module uses
+//! one on its own rung or below it. The ladder is read from the crate root's doc comment — the
+//! paragraph that starts "Modules form a ladder": its intra-doc links [`name`] in order, a `→`
+//! between two of them starting a lower rung, `·` keeping them on one — and every module the
+//! root declares must be on it exactly once. A use is `crate::name` or `crate::{name, ..}`
+//! anywhere in a module's files (comments apart), and `super::name` in a file directly below
+//! `src/`.
 
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
