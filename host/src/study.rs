@@ -6,10 +6,11 @@
 
 use std::fmt::Write;
 
-use crate::analysis::{AnalysisError, analyse};
+use contactline_engine::master::settings::{Hold, MasterKind};
+
+use crate::assessment::{AnalysisError, analyse};
 use crate::cosim::{self, RunError, RunOptions};
 use crate::jobs::{After, run_jobs};
-use crate::master::settings::{Hold, MasterKind};
 use crate::monolithic::{self, MonolithicError};
 use crate::record::{Progress, RunOutcome};
 use crate::scenario::{Scenario, ScenarioError};

@@ -7,11 +7,11 @@
 
 use std::sync::OnceLock;
 
-use contactline::analysis::analyse;
-use contactline::fmi::Value;
+use contactline::assessment::analyse;
 use contactline::monolithic;
 use contactline::scenario::Scenario;
 use contactline::stats::contact::ContactStatistics;
+use contactline_engine::fmi::Value;
 use contactline_reference::ModelAccuracy;
 
 mod support;

@@ -13,12 +13,13 @@ use std::io::Read;
 use std::path::{Component as PathComponent, Path, PathBuf};
 
 use clap::ValueEnum;
+use contactline_engine::coupling::interface::indexed;
+use contactline_engine::fmi::Value;
+use contactline_engine::fmi::model_description::{Causality, ModelDescription};
+use contactline_engine::fmi::{archive, unpack_dir};
+use contactline_engine::input_file;
 use tempfile::TempDir;
 
-use crate::coupling::interface::indexed;
-use crate::fmi::Value;
-use crate::fmi::model_description::{Causality, ModelDescription};
-use crate::fmi::{archive, unpack_dir};
 use crate::plan::{self, Subsystem};
 use crate::scenario::{
     Analysis, Catenary, CatenaryNames, LINE_PARAMETER, MasterKind, Output, Pantograph,
@@ -83,7 +84,7 @@ pub(super) fn inside(root: &Path, source: &str, what: &str) -> Result<PathBuf, S
 }
 
 fn read_capped(path: &Path, limit: u64) -> Result<Vec<u8>, SspError> {
-    crate::input_file::read_bytes(path, limit).map_err(|source| SspError::Io {
+    input_file::read_bytes(path, limit).map_err(|source| SspError::Io {
         path: path.to_path_buf(),
         source,
     })
@@ -102,7 +103,7 @@ fn model_description(fmu: &Path, component: &str) -> Result<ModelDescription, Ss
         component: component.into(),
         problem,
     };
-    let file = crate::input_file::open_regular(fmu).map_err(|source| SspError::Io {
+    let file = input_file::open_regular(fmu).map_err(|source| SspError::Io {
         path: fmu.to_path_buf(),
         source,
     })?;
@@ -259,7 +260,7 @@ pub fn import(path: &Path, options: &ImportOptions) -> Result<Imported, SspError
         path: path.to_path_buf(),
         source,
     };
-    let package = crate::input_file::open_regular(path).map_err(io)?;
+    let package = input_file::open_regular(path).map_err(io)?;
     let parent = options
         .temp_parent
         .clone()
@@ -368,10 +369,11 @@ pub fn import(path: &Path, options: &ImportOptions) -> Result<Imported, SspError
             .position(|c| c.name == name)
             .map(|i| &descriptions[i])
     };
-    let interface =
-        |e: crate::coupling::interface::InterfaceError| SspError::Coupling(e.to_string());
+    let interface = |e: contactline_engine::coupling::interface::InterfaceError| {
+        SspError::Coupling(e.to_string())
+    };
     if let Some(md) = md_of(&catenary.name) {
-        crate::coupling::interface::resolve_catenary(
+        contactline_engine::coupling::interface::resolve_catenary(
             md,
             &catenary.name,
             &scenario.catenary.variables,
@@ -381,7 +383,8 @@ pub fn import(path: &Path, options: &ImportOptions) -> Result<Imported, SspError
     }
     for (name, names) in &found {
         if let Some(md) = md_of(name) {
-            crate::coupling::interface::resolve_pantograph(md, name, names).map_err(interface)?;
+            contactline_engine::coupling::interface::resolve_pantograph(md, name, names)
+                .map_err(interface)?;
         }
     }
     if let Some(catenary_md) = md_of(&catenary.name) {

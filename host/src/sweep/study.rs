@@ -10,10 +10,11 @@
 
 use std::path::{Path, PathBuf};
 
+use contactline_engine::input_file;
 use serde::Deserialize;
 
 use crate::number::{Compact, short};
-use crate::reference::sweep378::Role;
+use crate::reference::{StudyComparison, sweep378::Role};
 use crate::scenario::{LINE_PARAMETER, Scenario};
 
 /// Most cases a study may have unless its file raises the limit with `max_cases`: 1000
@@ -97,8 +98,8 @@ pub struct AxisSpec {
     /// Factor from the value to the display unit, e.g. 0.001 for N → kN.
     #[serde(default)]
     pub display_factor: Option<f64>,
-    /// What the axis is in the reference comparison beside the study
-    /// ([`crate::reference::sweep378::Role`]).
+    /// What the axis is in the reference comparison the study asks for (`compare`; the roles
+    /// of [`crate::reference::sweep378::Role`]); refused without `compare`.
     #[serde(default)]
     pub role: Option<Role>,
 }
@@ -118,6 +119,9 @@ struct StudyFile {
     /// Most cases (default [`DEFAULT_MAX_CASES`], at most [`MAX_CASES_CEILING`]).
     #[serde(default)]
     max_cases: Option<usize>,
+    /// The reference comparison beside the study ([`StudyComparison::named`]), none by default.
+    #[serde(default)]
+    compare: Option<String>,
 }
 
 /// A value every case of a study gets.
@@ -229,6 +233,8 @@ pub struct Study {
     pub cases: Vec<Case>,
     /// Pantograph names of the base scenario, leading first.
     pub pantographs: Vec<String>,
+    /// The reference comparison the study asks for (`compare`), beside its own statistics.
+    pub compare: Option<StudyComparison>,
 }
 
 fn expand(spec: &AxisSpec, max_values: usize) -> Result<Vec<f64>, String> {
@@ -370,7 +376,7 @@ impl Study {
             path: path.to_path_buf(),
             message,
         };
-        let read = |p: &Path| crate::input_file::read_text(p, crate::input_file::MAX_TEXT_BYTES);
+        let read = |p: &Path| input_file::read_text(p, input_file::MAX_TEXT_BYTES);
         let text = read(path).map_err(|e| file_error(format!("cannot read: {e}")))?;
         let file: StudyFile = toml::from_str(&text).map_err(|e| file_error(e.to_string()))?;
         if file.axes.is_empty() {
@@ -379,6 +385,12 @@ impl Study {
         if let Some(problem) = crate::escape::title_problem(&file.title) {
             return Err(file_error(format!("title {:?} {problem}", file.title)));
         }
+        let compare = file
+            .compare
+            .as_deref()
+            .map(StudyComparison::named)
+            .transpose()
+            .map_err(file_error)?;
         let max_cases = file.max_cases.unwrap_or(DEFAULT_MAX_CASES);
         if !(1..=MAX_CASES_CEILING).contains(&max_cases) {
             return Err(file_error(format!(
@@ -441,6 +453,17 @@ impl Study {
                 parameter: spec.parameter.clone(),
                 message,
             };
+            if compare.is_none()
+                && let Some(role) = spec.role
+            {
+                return Err(axis_error(format!(
+                    "role = {:?} ties the axis to a reference comparison's conclusions, but the \
+                     study asks for none (set `compare = \"{}\"` in the study file, or remove \
+                     the role)",
+                    role.name(),
+                    StudyComparison::Seed378.name()
+                )));
+            }
             let values = expand(&spec, max_cases).map_err(axis_error)?;
             let (in_line, rest) = match spec.parameter.strip_prefix("line.") {
                 Some(rest) => (true, rest),
@@ -540,6 +563,7 @@ impl Study {
             axes,
             cases,
             pantographs: base.pantographs.iter().map(|p| p.name.clone()).collect(),
+            compare,
         })
     }
 
@@ -747,10 +771,7 @@ impl Study {
         // The base line file's text: the case scenarios only name it when no axis varies it.
         hash.update(self.line_text.as_deref().unwrap_or_default().as_bytes());
         for p in self.parameter_files() {
-            hash.update(
-                crate::input_file::read_bytes(&p, crate::input_file::MAX_TEXT_BYTES)
-                    .unwrap_or_default(),
-            );
+            hash.update(input_file::read_bytes(&p, input_file::MAX_TEXT_BYTES).unwrap_or_default());
         }
         format!("fnv1a64:{:016x}", hash.0)
     }
