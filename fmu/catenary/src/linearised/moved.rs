@@ -4,8 +4,9 @@
 //! The remainder is a sum over elements, $g = \sum_e g_e$ with
 //! $g_e = f_e(e) - f_e(e_0) - K_{0,e}(e - e_0)$ (springs, balance weights and the ground
 //! dampers are linear, so their share is zero). $g_e$ is of second order in the element's
-//! rotation: a wire element whose nodal slopes have changed by less than the threshold
-//! $\theta$ (every slope component) contributes at most about $EA\,\theta^2$, and is left out.
+//! rotation and stretch: a wire element whose nodal slopes and chord slope (the change of
+//! $r_B - r_A$ over its length) have changed by less than the threshold $\theta$ (every
+//! component) contributes at most about $EA\,\theta^2$, and is left out.
 //! Away from the pantographs the waves are small, so the elements summed, and the rows of the
 //! corrector's solve, are the pantographs' neighbourhood rather than the whole line. The
 //! members solved exactly in the step's small system (the slack droppers, the elements at
@@ -33,6 +34,8 @@ enum Wire {
 /// A wire element or dropper linearised at the static state.
 struct Member {
     kernel: Wire,
+    /// 1 / its unstrained length (1/m): the chord's change over it is a mean slope change.
+    inverse_length: f64,
     unknowns: [u32; 12],
     e0: SVector<f64, 12>,
     f0: SVector<f64, 12>,
@@ -99,8 +102,13 @@ impl MovedElements {
                 Wire::Beam(k) => k.internal_force_and_tangent(&e0),
                 Wire::Dropper(k) => k.internal_force_and_tangent(&e0),
             };
+            let l0 = match kernel {
+                Wire::Beam(k) => k.l0,
+                Wire::Dropper(k) => k.l0,
+            };
             members.push(Member {
                 kernel,
+                inverse_length: 1.0 / l0,
                 unknowns: ids.map(index),
                 e0,
                 f0,
@@ -155,10 +163,18 @@ impl MovedElements {
         }
         let theta = self.threshold;
         for (m, forced) in self.members.iter().zip(&self.forced) {
-            let moved = SLOPES.iter().any(|&i| {
+            let change = |i: usize| {
                 let u = m.unknowns[i];
-                u != FIXED && (q[u as usize] - m.e0[i]).abs() > theta
-            });
+                if u == FIXED {
+                    0.0
+                } else {
+                    q[u as usize] - m.e0[i]
+                }
+            };
+            // The nodal slopes and the chord (the mean slope): a mode within the element
+            // moves the nodes' positions apart while their slopes stay.
+            let moved = SLOPES.iter().any(|&i| change(i).abs() > theta)
+                || (0..3).any(|k| (change(6 + k) - change(k)).abs() * m.inverse_length > theta);
             if !(moved || *forced) {
                 continue;
             }
