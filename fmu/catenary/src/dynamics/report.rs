@@ -115,6 +115,19 @@ pub enum StepError {
         /// End time of the step.
         t: f64,
     },
+    /// The split model's remainder iteration diverged (its change in one step beyond any
+    /// force the catenary can carry).
+    #[error(
+        "the split catenary model's nonlinear remainder changed by {residual:e} N in the step to t = {t} s (limit {limit:e} N): its iteration diverges here; run this case with model = nonlinear"
+    )]
+    RemainderDiverged {
+        /// The change of the remainder in the step $\|g - g_\text{held}\|_\infty$ (N).
+        residual: f64,
+        /// The limit (N).
+        limit: f64,
+        /// End time of the step.
+        t: f64,
+    },
     /// The iteration matrix (or the mass matrix) is not positive definite.
     #[error("{matrix} matrix is not positive definite (pivot {index}) at t = {t} s")]
     NotPositiveDefinite {

@@ -67,6 +67,13 @@ const MAX_SMALL_NEWTON: usize = 16;
 /// than this fraction of the one before.
 const SLOW_CONTRACTION: f64 = 0.1;
 
+/// A change of the split model's remainder in one step beyond this (N) is a diverging
+/// iteration, refused with [`StepError::RemainderDiverged`]: 33× the largest wire tension of
+/// the example lines (30 kN). On the 378 km/h line the change stays below 1e5 N while the
+/// split model follows the nonlinear one and grows 10–200× a step once it diverges
+/// (docs/performance.md, "The split model diverges on some 378 km/h cases").
+const DIVERGED_REMAINDER: f64 = 1e6;
+
 /// Relative size of a small-system step (of the largest event force) at which the members'
 /// rounding sets in: a step this small that no longer contracts ends the iteration. Measured
 /// on the 378 km/h line: steps stall at 1e-10 to 3e-10 of the force.
@@ -627,6 +634,13 @@ impl LinearisedStepper {
             let mut norm: f64 = 0.0;
             for i in 0..n {
                 norm = norm.max((trial[i] - held[i]).abs());
+            }
+            if norm.is_finite() && norm > DIVERGED_REMAINDER {
+                return Err(StepError::RemainderDiverged {
+                    residual: norm,
+                    limit: DIVERGED_REMAINDER,
+                    t: t_new,
+                });
             }
             if !norm.is_finite() {
                 return Err(StepError::NoConvergence {
