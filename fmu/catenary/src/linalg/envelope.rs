@@ -382,16 +382,40 @@ impl EnvelopeCholesky {
     /// backward one stops the same way below the first non-zero row. Entries outside are set
     /// to zero. Returns the rows computed (a zero `rhs` computes none).
     pub fn solve_local_in_place(&mut self, rhs: &mut [f64], negligible: f64) -> usize {
+        self.layout.permute(rhs, &mut self.work);
+        let Some(lo) = self.work.iter().position(|x| *x != 0.0) else {
+            rhs.fill(0.0);
+            return 0;
+        };
+        let hi = self
+            .work
+            .iter()
+            .rposition(|x| *x != 0.0)
+            .expect("a non-zero row");
+        let (begin, end) = self.substitute_where_it_matters(lo, hi, negligible);
+        // Rows outside hold nothing (after) or partial sums of the backward pass (before):
+        // the solution there is negligible.
+        self.work[end..].fill(0.0);
+        self.work[..begin].fill(0.0);
+        self.layout.unpermute(&self.work, rhs);
+        end - begin
+    }
+
+    /// Forward and backward substitution in place in the work vector, whose non-zero rows are
+    /// `lo..=hi` (factor numbering): forward from `lo`, stopped after `hi` once a
+    /// half-bandwidth of consecutive entries is below `negligible` times the largest so far;
+    /// backward from there, stopped the same way below `lo`. Returns the rows solved
+    /// (`begin..end`).
+    fn substitute_where_it_matters(
+        &mut self,
+        lo: usize,
+        hi: usize,
+        negligible: f64,
+    ) -> (usize, usize) {
         let layout = &self.layout;
         let n = layout.dim();
         let window = self.window;
         let w = &mut self.work;
-        layout.permute(rhs, w);
-        let Some(lo) = w.iter().position(|x| *x != 0.0) else {
-            rhs.fill(0.0);
-            return 0;
-        };
-        let hi = w.iter().rposition(|x| *x != 0.0).expect("a non-zero row");
         let mut end = n;
         let (mut largest, mut quiet) = (0.0f64, 0);
         for i in lo..n {
@@ -407,7 +431,6 @@ impl EnvelopeCholesky {
                 quiet = 0;
             }
         }
-        w[end..].fill(0.0);
         let mut begin = 0;
         let (mut largest, mut quiet) = (0.0f64, 0);
         for i in (0..end).rev() {
@@ -423,11 +446,7 @@ impl EnvelopeCholesky {
                 quiet = 0;
             }
         }
-        // Rows below `begin` hold partial sums of the backward pass: the solution there is
-        // negligible.
-        w[..begin].fill(0.0);
-        layout.unpermute(w, rhs);
-        end - begin
+        (begin, end)
     }
 
     /// Column `k` (factor numbering) of $A^{-1}$ over the segment where it matters: returns
@@ -441,42 +460,9 @@ impl EnvelopeCholesky {
     /// pass (relative size `negligible`); the result is a function of the factor, `k` and
     /// `negligible` alone.
     pub fn inverse_column(&mut self, k: usize, negligible: f64) -> (usize, &[f64]) {
-        let layout = &self.layout;
-        let n = layout.dim();
-        let window = self.window;
-        let w = &mut self.work;
-        w.fill(0.0);
-        w[k] = 1.0;
-        let mut end = n;
-        let (mut largest, mut quiet) = (0.0f64, 0);
-        for i in k..n {
-            forward_row(layout, &self.factor, &self.inverse_diagonal, w, i);
-            largest = largest.max(w[i].abs());
-            if w[i].abs() < negligible * largest {
-                quiet += 1;
-                if quiet >= window {
-                    end = i + 1;
-                    break;
-                }
-            } else {
-                quiet = 0;
-            }
-        }
-        let mut begin = 0;
-        let (mut largest, mut quiet) = (0.0f64, 0);
-        for i in (0..end).rev() {
-            let x = backward_row(layout, &self.factor, &self.inverse_diagonal, w, i);
-            largest = largest.max(x.abs());
-            if i < k && x.abs() < negligible * largest {
-                quiet += 1;
-                if quiet >= window {
-                    begin = i;
-                    break;
-                }
-            } else {
-                quiet = 0;
-            }
-        }
+        self.work.fill(0.0);
+        self.work[k] = 1.0;
+        let (begin, end) = self.substitute_where_it_matters(k, k, negligible);
         (begin, &self.work[begin..end])
     }
 }
